@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.18)
+project(grader_sim CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the CLI and tests find models/ (overridable at run time by GRADER_SIM_MODELS).
+add_compile_definitions(GRADER_SIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+
+# Pure physics (no MuJoCo): powertrain, tyre, core utilities.
+file(GLOB PHYSICS_SOURCES CONFIGURE_DEPENDS
+  src/core/*.cpp src/powertrain/*.cpp src/tyre/*.cpp src/scenario/*.cpp)
+add_library(gs_physics STATIC ${PHYSICS_SOURCES})
+target_include_directories(gs_physics PUBLIC src)
+target_link_libraries(gs_physics PUBLIC tinyxml2::tinyxml2 Eigen3::Eigen)
+target_compile_options(gs_physics PRIVATE -Wall -Wextra)
+
+# MuJoCo glue: scene builder, vehicle binding, simulation loop, logging.
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
+add_library(gs_sim STATIC ${SIM_SOURCES})
+target_link_libraries(gs_sim PUBLIC gs_physics mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_options(gs_sim PRIVATE -Wall -Wextra)
+
+add_executable(grader-sim src/cli/main.cpp)
+target_link_libraries(grader-sim PRIVATE gs_sim CLI11::CLI11)
+
+enable_testing()
+include(GoogleTest)
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
+add_executable(unit_tests ${UNIT_TESTS})
+target_link_libraries(unit_tests PRIVATE gs_physics GTest::gtest_main)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB PHYSICS_TESTS CONFIGURE_DEPENDS tests/physics/*.cpp)
+if(PHYSICS_TESTS)
+  add_executable(physics_tests ${PHYSICS_TESTS})
+  target_link_libraries(physics_tests PRIVATE gs_sim GTest::gtest_main)
+  target_compile_definitions(physics_tests PRIVATE GRADER_SIM_BIN="$<TARGET_FILE:grader-sim>"
+    GRADER_SIM_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios" GRADER_SIM_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
+  add_dependencies(physics_tests grader-sim)
+  gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+if(BENCH_SOURCES)
+  add_executable(benchmarks ${BENCH_SOURCES})
+  target_link_libraries(benchmarks PRIVATE gs_sim benchmark::benchmark)
+endif()

@@ -1,0 +1,136 @@
+#include "core/params.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <dirent.h>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/input_error.h"
+#include "core/xml_util.h"
+
+namespace gs {
+
+double parseNumber(const std::string& text, const std::string& file, int line,
+                   const std::string& what) {
+  const char* s = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(s, &end);
+  while (end && *end == ' ') ++end;
+  if (end == s || (end && *end != '\0') || errno == ERANGE)
+    throw InputError(file, line, what + " is not a number (got \"" + text + "\")");
+  if (!std::isfinite(v))
+    throw InputError(file, line, what + " must be finite (got " + text + ")");
+  return v;
+}
+
+std::vector<double> parseNumbers(const std::string& text, const std::string& file, int line,
+                                 const std::string& what) {
+  std::vector<double> out;
+  std::istringstream in(text);
+  std::string tok;
+  while (in >> tok) out.push_back(parseNumber(tok, file, line, what));
+  if (out.empty()) throw InputError(file, line, what + " is empty (expected a number)");
+  return out;
+}
+
+namespace {
+
+void checkRange(const std::string& name, const Param& p, const std::string& file, int line) {
+  for (double v : p.value) {
+    if (v < p.min || v > p.max) {
+      std::ostringstream os;
+      os << "parameter " << name << " out of range (got " << v << ", expected " << p.min
+         << " .. " << p.max << ")";
+      throw InputError(file, line, os.str());
+    }
+  }
+}
+
+}  // namespace
+
+void ParamSet::loadFile(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLElement* root = xml::loadRoot(doc, path, "params");
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const int line = e->GetLineNum();
+    xml::expectName(e, "param", path);
+    xml::allowOnly(e, {"name", "value", "min", "max", "source"}, path);
+    const std::string name = xml::required(e, "name", path);
+    if (params_.count(name))
+      throw InputError(path, line, "parameter " + name + " declared twice (first in " +
+                                       params_[name].file + ":" +
+                                       std::to_string(params_[name].line) + ")");
+    Param p;
+    p.value = parseNumbers(xml::required(e, "value", path), path, line, "value of " + name);
+    if (const char* mn = e->Attribute("min")) p.min = parseNumber(mn, path, line, "min of " + name);
+    if (const char* mx = e->Attribute("max")) p.max = parseNumber(mx, path, line, "max of " + name);
+    p.source = xml::required(e, "source", path);
+    p.file = path;
+    p.line = line;
+    checkRange(name, p, path, line);
+    params_[name] = std::move(p);
+  }
+}
+
+void ParamSet::loadDir(const std::string& dir) {
+  std::vector<std::string> files;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* ent = readdir(d)) {
+      std::string n = ent->d_name;
+      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".xml") == 0) files.push_back(dir + "/" + n);
+    }
+    closedir(d);
+  } else {
+    throw InputError(dir, 0, "cannot open parameter directory");
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) loadFile(f);
+}
+
+void ParamSet::set(const std::string& name, const std::string& text, const std::string& file,
+                   int line) {
+  auto it = params_.find(name);
+  if (it == params_.end())
+    throw InputError(file, line, "unknown parameter (got \"" + name +
+                                     "\", expected a name listed by `grader-sim params`)");
+  Param p = it->second;
+  p.value = parseNumbers(text, file, line, "value of " + name);
+  if (p.value.size() != it->second.value.size())
+    throw InputError(file, line, "parameter " + name + " needs " +
+                                     std::to_string(it->second.value.size()) + " value(s) (got " +
+                                     std::to_string(p.value.size()) + ")");
+  p.file = file;
+  p.line = line;
+  checkRange(name, p, file, line);
+  it->second = std::move(p);
+}
+
+void ParamSet::overrideFromFile(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLElement* root = xml::loadRoot(doc, path, "params");
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    xml::expectName(e, "param", path);
+    xml::allowOnly(e, {"name", "value", "source"}, path);
+    set(xml::required(e, "name", path), xml::required(e, "value", path), path, e->GetLineNum());
+  }
+}
+
+double ParamSet::get(const std::string& name) const {
+  const auto& v = vec(name);
+  if (v.size() != 1) throw std::logic_error("parameter " + name + " is not a scalar");
+  return v[0];
+}
+
+const std::vector<double>& ParamSet::vec(const std::string& name) const {
+  auto it = params_.find(name);
+  if (it == params_.end()) throw std::logic_error("parameter " + name + " is not declared");
+  return it->second.value;
+}
+
+}  // namespace gs

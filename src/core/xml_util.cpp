@@ -1,0 +1,73 @@
+#include "core/xml_util.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/input_error.h"
+#include "core/params.h"
+
+namespace gs::xml {
+
+const tinyxml2::XMLElement* loadRoot(tinyxml2::XMLDocument& doc, const std::string& path,
+                                     const char* rootName) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path, 0, "cannot read file");
+  const tinyxml2::XMLError err = doc.LoadFile(f);
+  std::fclose(f);
+  if (err != tinyxml2::XML_SUCCESS) {
+    const char* msg = doc.ErrorStr();
+    throw InputError(path, doc.ErrorLineNum(),
+                     std::string("malformed XML (") + (msg ? msg : "parse error") + ")");
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root) throw InputError(path, 1, "empty document (expected <" + std::string(rootName) + ">)");
+  expectName(root, rootName, path);
+  return root;
+}
+
+void expectName(const tinyxml2::XMLElement* e, const char* name, const std::string& file) {
+  if (std::string(e->Name()) != name)
+    throw InputError(file, e->GetLineNum(),
+                     "unknown element (got <" + std::string(e->Name()) + ">, expected <" + name +
+                         ">)");
+}
+
+void allowOnly(const tinyxml2::XMLElement* e, std::initializer_list<const char*> names,
+               const std::string& file) {
+  for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    bool ok = false;
+    for (const char* n : names) ok = ok || std::string(a->Name()) == n;
+    if (!ok) {
+      std::string list;
+      for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+      throw InputError(file, e->GetLineNum(),
+                       "unknown attribute of <" + std::string(e->Name()) + "> (got \"" +
+                           a->Name() + "\", expected one of " + list + ")");
+    }
+  }
+}
+
+std::string required(const tinyxml2::XMLElement* e, const char* attr, const std::string& file) {
+  const char* v = e->Attribute(attr);
+  if (!v)
+    throw InputError(file, e->GetLineNum(),
+                     "missing attribute " + std::string(attr) + " of <" + e->Name() + ">");
+  return v;
+}
+
+double number(const tinyxml2::XMLElement* e, const char* attr, const std::string& file, double lo,
+              double hi, double def) {
+  const char* v = e->Attribute(attr);
+  if (!v) return def;
+  const double x = parseNumber(v, file, e->GetLineNum(), std::string(attr));
+  if (x < lo || x > hi) {
+    std::ostringstream os;
+    os << attr << " out of range (got " << v << ", expected " << lo << " .. " << hi << ")";
+    throw InputError(file, e->GetLineNum(), os.str());
+  }
+  return x;
+}
+
+bool hasAttr(const tinyxml2::XMLElement* e, const char* attr) { return e->Attribute(attr) != nullptr; }
+
+}  // namespace gs::xml
