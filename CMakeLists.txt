@@ -59,3 +59,7 @@ if(BENCH_SOURCES)
   add_executable(benchmarks ${BENCH_SOURCES})
   target_link_libraries(benchmarks PRIVATE gs_sim benchmark::benchmark)
 endif()
+
+# Stand-alone MJCF checker (mass, static loads, deflection): build/check_model models/scene_flat.xml
+add_executable(check_model tests/tools/check_model.cpp)
+target_link_libraries(check_model PRIVATE mujoco::mujoco)

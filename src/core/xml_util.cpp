@@ -16,7 +16,7 @@ const tinyxml2::XMLElement* loadRoot(tinyxml2::XMLDocument& doc, const std::stri
   std::fclose(f);
   if (err != tinyxml2::XML_SUCCESS) {
     const char* msg = doc.ErrorStr();
-    throw InputError(path, doc.ErrorLineNum(),
+    throw InputError(path, doc.ErrorLineNum() > 0 ? doc.ErrorLineNum() : 1,
                      std::string("malformed XML (") + (msg ? msg : "parse error") + ")");
   }
   const tinyxml2::XMLElement* root = doc.RootElement();

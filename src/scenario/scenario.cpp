@@ -1,0 +1,242 @@
+#include "scenario/scenario.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/input_error.h"
+#include "core/xml_util.h"
+
+namespace gs {
+
+const char* toString(HydraulicsConfig c) {
+  switch (c) {
+    case HydraulicsConfig::None: return "none";
+    case HydraulicsConfig::SinglePumpDivider: return "single_pump_divider";
+    case HydraulicsConfig::DualPumpPto: return "dual_pump_pto";
+  }
+  return "?";
+}
+
+const char* toString(TerrainType t) {
+  switch (t) {
+    case TerrainType::Flat: return "flat";
+    case TerrainType::Slope: return "slope";
+    case TerrainType::Ramp: return "ramp";
+    case TerrainType::Platform: return "platform";
+  }
+  return "?";
+}
+
+ParamSet loadDefaultParams(const std::string& modelsDir) {
+  ParamSet p;
+  p.loadDir(modelsDir + "/params");
+  return p;
+}
+
+SurfaceRef surfaceFromParams(const ParamSet& p, const std::string& name, const std::string& file,
+                             int line) {
+  const std::string base = "surface." + name + ".";
+  if (!p.has(base + "mu")) {
+    std::string list;
+    for (const auto& kv : p.all()) {
+      const std::string& k = kv.first;
+      if (k.rfind("surface.", 0) == 0 && k.size() > 3 && k.compare(k.size() - 3, 3, ".mu") == 0)
+        list += (list.empty() ? "" : ", ") + k.substr(8, k.size() - 11);
+    }
+    throw InputError(file, line, "unknown surface (got \"" + name + "\", expected one of " + list + ")");
+  }
+  SurfaceRef s;
+  s.name = name;
+  s.mu = p.get(base + "mu");
+  s.rolling_resistance = p.get(base + "rolling_resistance");
+  s.slip_peak = p.get(base + "slip_peak");
+  s.slide_ratio = p.get(base + "slide_ratio");
+  return s;
+}
+
+namespace {
+
+using tinyxml2::XMLElement;
+
+std::string dirOf(const std::string& path) {
+  const auto pos = path.find_last_of('/');
+  return pos == std::string::npos ? "." : path.substr(0, pos);
+}
+
+int integer(const XMLElement* e, const char* attr, const std::string& file, int lo, int hi) {
+  const std::string v = xml::required(e, attr, file);
+  const double x = parseNumber(v, file, e->GetLineNum(), attr);
+  if (x != std::floor(x) || x < lo || x > hi) {
+    std::ostringstream os;
+    os << attr << " out of range (got " << v << ", expected an integer " << lo << " .. " << hi << ")";
+    throw InputError(file, e->GetLineNum(), os.str());
+  }
+  return static_cast<int>(x);
+}
+
+Mode parseMode(const XMLElement* e, const std::string& file) {
+  const std::string v = xml::required(e, "mode", file);
+  if (v == "park") return Mode::Park;
+  if (v == "work") return Mode::Work;
+  if (v == "travel") return Mode::Travel;
+  throw InputError(file, e->GetLineNum(), "unknown mode (got \"" + v + "\", expected park, work or travel)");
+}
+
+void parseSchedule(const XMLElement* s, const std::string& file, double duration, Schedule& out) {
+  xml::allowOnly(s, {}, file);
+  OperatorInputs cur;
+  double lastT = 0;
+  bool first = true;
+  for (const XMLElement* e = s->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    xml::expectName(e, "at", file);
+    xml::allowOnly(e, {"t", "gear", "throttle", "brake", "inching", "awd", "mode", "steer_deg",
+                       "blade_force_N", "diff_lock"}, file);
+    const int line = e->GetLineNum();
+    const double t = xml::number(e, "t", file, 0, duration, NAN);
+    if (!xml::hasAttr(e, "t")) throw InputError(file, line, "missing attribute t of <at>");
+    if (t < lastT)
+      throw InputError(file, line, "schedule times must not decrease (got t=" + std::string(e->Attribute("t")) +
+                                       " after t=" + std::to_string(lastT) + ")");
+    if (first && t > 0) out.add({0.0, cur});  // defaults hold until the first row
+    if (xml::hasAttr(e, "gear")) cur.gear = integer(e, "gear", file, -3, 6);
+    cur.throttle_pct = xml::number(e, "throttle", file, 0, 100, cur.throttle_pct);
+    cur.brake_pct = xml::number(e, "brake", file, 0, 100, cur.brake_pct);
+    cur.inching_pct = xml::number(e, "inching", file, 0, 100, cur.inching_pct);
+    if (xml::hasAttr(e, "awd")) cur.awd = integer(e, "awd", file, 0, 1) == 1;
+    if (xml::hasAttr(e, "diff_lock")) cur.diff_lock = integer(e, "diff_lock", file, 0, 1) == 1;
+    if (xml::hasAttr(e, "mode")) cur.mode = parseMode(e, file);
+    cur.steer_deg = xml::number(e, "steer_deg", file, -25, 25, cur.steer_deg);
+    cur.blade_force_N = xml::number(e, "blade_force_N", file, 0, 5e5, cur.blade_force_N);
+    out.add({t, cur});
+    lastT = t;
+    first = false;
+  }
+  if (first) out.add({0.0, cur});
+}
+
+SurfaceRef parseSurface(const XMLElement* e, const std::string& file, const ParamSet& p,
+                        const char* nameAttr, const char* muAttr, const char* rrAttr,
+                        const SurfaceRef* fallback) {
+  const int line = e->GetLineNum();
+  const bool named = xml::hasAttr(e, nameAttr);
+  const bool numbers = xml::hasAttr(e, muAttr) || xml::hasAttr(e, rrAttr);
+  if (named && numbers)
+    throw InputError(file, line, std::string("give either ") + nameAttr + " or " + muAttr + "/" +
+                                     rrAttr + ", not both");
+  if (named) return surfaceFromParams(p, e->Attribute(nameAttr), file, line);
+  if (numbers) {
+    if (!xml::hasAttr(e, muAttr) || !xml::hasAttr(e, rrAttr))
+      throw InputError(file, line, std::string("a custom surface needs both ") + muAttr + " and " + rrAttr);
+    SurfaceRef s;
+    s.name = "custom";
+    s.mu = xml::number(e, muAttr, file, 0.01, 2.0, 0);
+    s.rolling_resistance = xml::number(e, rrAttr, file, 0, 0.5, 0);
+    s.slip_peak = xml::number(e, "slip_peak", file, 0.01, 0.9, p.get("terrain.custom_slip_peak"));
+    s.slide_ratio = xml::number(e, "slide_ratio", file, 0.3, 1.0, p.get("terrain.custom_slide_ratio"));
+    return s;
+  }
+  if (fallback) return *fallback;
+  return surfaceFromParams(p, "dry_clay_loam", file, line);
+}
+
+void parseTerrain(const XMLElement* e, const std::string& file, const ParamSet& p, TerrainSpec& t) {
+  xml::allowOnly(e, {"type", "grade_percent", "flat_m", "slope_m", "top_m", "surface", "friction",
+                     "rolling_resistance", "slip_peak", "slide_ratio", "surface_right",
+                     "friction_right", "rolling_resistance_right"}, file);
+  const int line = e->GetLineNum();
+  const std::string type = e->Attribute("type") ? e->Attribute("type") : "flat";
+  if (type == "flat") t.type = TerrainType::Flat;
+  else if (type == "slope") t.type = TerrainType::Slope;
+  else if (type == "ramp") t.type = TerrainType::Ramp;
+  else if (type == "platform") t.type = TerrainType::Platform;
+  else throw InputError(file, line, "unknown terrain type (got \"" + type + "\", expected flat, slope, ramp or platform)");
+  // 100 % (45 deg) is far past any grader's traction; steeper is almost surely a typo.
+  t.grade_percent = xml::number(e, "grade_percent", file, -100, 100, 0);
+  if ((t.type == TerrainType::Flat || t.type == TerrainType::Platform) && t.grade_percent != 0)
+    throw InputError(file, line, "grade_percent needs type slope or ramp (got type " + type + ")");
+  t.flat_m = xml::number(e, "flat_m", file, 0, 1e4, t.flat_m);
+  t.slope_m = xml::number(e, "slope_m", file, 1, 1e4, t.slope_m);
+  t.top_m = xml::number(e, "top_m", file, 1, 1e4, t.top_m);
+  t.left = parseSurface(e, file, p, "surface", "friction", "rolling_resistance", nullptr);
+  t.split = xml::hasAttr(e, "surface_right") || xml::hasAttr(e, "friction_right");
+  t.right = parseSurface(e, file, p, "surface_right", "friction_right", "rolling_resistance_right", &t.left);
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path, const std::string& modelsDir) {
+  Scenario sc;
+  sc.file = path;
+  tinyxml2::XMLDocument doc;
+  const XMLElement* root = xml::loadRoot(doc, path, "scenario");
+  xml::allowOnly(root, {"name", "duration", "timestep", "output_dt"}, path);
+  sc.name = xml::required(root, "name", path);
+  if (sc.name.empty() || sc.name.find_first_of("/\\ \t\"") != std::string::npos)
+    throw InputError(path, root->GetLineNum(), "name must be a non-empty word without spaces, quotes or slashes (got \"" + sc.name + "\")");
+  if (!xml::hasAttr(root, "duration")) throw InputError(path, root->GetLineNum(), "missing attribute duration of <scenario>");
+  sc.duration_s = xml::number(root, "duration", path, 1e-3, 1e6, 0);
+  sc.timestep_s = xml::number(root, "timestep", path, 1e-4, 0.005, 0.002);
+  sc.output_dt_s = xml::number(root, "output_dt", path, sc.timestep_s, 10.0, std::max(0.01, sc.timestep_s));
+
+  sc.params = loadDefaultParams(modelsDir);
+  const XMLElement* terrain = nullptr;
+  const XMLElement* schedule = nullptr;
+  const XMLElement* hydraulics = nullptr;
+  for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string n = e->Name();
+    auto once = [&](const XMLElement*& slot) {
+      if (slot) throw InputError(path, e->GetLineNum(), "duplicate <" + n + "> (first at line " + std::to_string(slot->GetLineNum()) + ")");
+      slot = e;
+    };
+    if (n == "terrain") once(terrain);
+    else if (n == "schedule") once(schedule);
+    else if (n == "hydraulics") once(hydraulics);
+    else if (n == "obstacle") {
+      xml::allowOnly(e, {"x_m", "y_m", "length_m", "width_m", "height_m"}, path);
+      Obstacle o;
+      o.x_m = xml::number(e, "x_m", path, -1e4, 1e4, 0);
+      o.y_m = xml::number(e, "y_m", path, -1e4, 1e4, 0);
+      o.length_m = xml::number(e, "length_m", path, 0.01, 1e3, o.length_m);
+      o.width_m = xml::number(e, "width_m", path, 0.01, 1e3, o.width_m);
+      o.height_m = xml::number(e, "height_m", path, 0.001, 0.5, o.height_m);
+      sc.terrain.obstacles.push_back(o);
+    } else if (n == "initial") {
+      xml::allowOnly(e, {"heading_deg"}, path);
+      sc.initial.heading_deg = xml::number(e, "heading_deg", path, -180, 180, 0);
+    } else if (n == "param") {
+      xml::allowOnly(e, {"name", "value"}, path);
+      sc.params.set(xml::required(e, "name", path), xml::required(e, "value", path), path, e->GetLineNum());
+    } else if (n == "params") {
+      xml::allowOnly(e, {"file"}, path);
+      const std::string f = xml::required(e, "file", path);
+      const std::string full = f.size() && f[0] == '/' ? f : dirOf(path) + "/" + f;
+      if (FILE* fp = std::fopen(full.c_str(), "rb")) std::fclose(fp);
+      else throw InputError(path, e->GetLineNum(), "cannot read params file (got \"" + f + "\")");
+      sc.params.overrideFromFile(full);
+    } else {
+      throw InputError(path, e->GetLineNum(), "unknown element (got <" + n + ">, expected terrain, obstacle, initial, hydraulics, param, params or schedule)");
+    }
+  }
+  if (terrain) {
+    auto obstacles = std::move(sc.terrain.obstacles);
+    parseTerrain(terrain, path, sc.params, sc.terrain);
+    sc.terrain.obstacles = std::move(obstacles);
+  }
+  else sc.terrain.left = sc.terrain.right = surfaceFromParams(sc.params, "dry_clay_loam", path, root->GetLineNum());
+  if (hydraulics) {
+    xml::allowOnly(hydraulics, {"config"}, path);
+    const std::string c = xml::required(hydraulics, "config", path);
+    if (c == "none") sc.hydraulics = HydraulicsConfig::None;
+    else if (c == "single_pump_divider") sc.hydraulics = HydraulicsConfig::SinglePumpDivider;
+    else if (c == "dual_pump_pto") sc.hydraulics = HydraulicsConfig::DualPumpPto;
+    else throw InputError(path, hydraulics->GetLineNum(), "unknown hydraulics config (got \"" + c + "\", expected single_pump_divider, dual_pump_pto or none)");
+  }
+  if (schedule) parseSchedule(schedule, path, sc.duration_s, sc.schedule);
+  else sc.schedule.add({0.0, OperatorInputs{}});
+  return sc;
+}
+
+}  // namespace gs

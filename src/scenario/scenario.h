@@ -1,0 +1,67 @@
+#pragma once
+// A scenario file (DESIGN.md section 4): terrain, hydraulic configuration, parameter overrides and
+// the operator's input schedule. Parsing is strict: any unknown element, attribute or bad value is
+// an InputError naming file and line.
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "scenario/schedule.h"
+
+namespace gs {
+
+enum class TerrainType { Flat, Slope, Ramp, Platform };
+
+struct SurfaceRef {
+  std::string name;          // preset name, or "custom" when numbers were given
+  double mu = 0, rolling_resistance = 0, slip_peak = 0, slide_ratio = 0;
+};
+
+// A rigid block on the terrain (a bump, a kerb), top face at height_m above the terrain under it.
+struct Obstacle {
+  double x_m = 0, y_m = 0, length_m = 1, width_m = 1, height_m = 0.1;
+};
+
+struct TerrainSpec {
+  TerrainType type = TerrainType::Flat;
+  double grade_percent = 0;      // slope and ramp; terrain rises along +x
+  double flat_m = 20;            // ramp: flat run before the slope starts (from the tandem centre)
+  double slope_m = 30;           // ramp: horizontal length of the slope
+  double top_m = 50;             // ramp: flat top after the slope
+  SurfaceRef left;               // the surface (left wheel track when split)
+  SurfaceRef right;              // right wheel track (same as left unless split-mu)
+  bool split = false;
+  std::vector<Obstacle> obstacles;
+};
+
+// Where the machine starts: heading of its forward axis from +x [deg], on the terrain at x = 0.
+struct InitialState {
+  double heading_deg = 0;
+};
+
+enum class HydraulicsConfig { None, SinglePumpDivider, DualPumpPto };
+const char* toString(HydraulicsConfig c);
+const char* toString(TerrainType t);
+
+struct Scenario {
+  std::string file;              // path it was read from
+  std::string name;
+  double duration_s = 0;
+  double timestep_s = 0.002;
+  double output_dt_s = 0.01;
+  TerrainSpec terrain;
+  InitialState initial;
+  HydraulicsConfig hydraulics = HydraulicsConfig::None;
+  ParamSet params;               // defaults from models/params plus the scenario's overrides
+  Schedule schedule;
+};
+
+// Reads and validates a scenario. `modelsDir` holds params/*.xml (defaults) and grader.xml.
+Scenario loadScenario(const std::string& path, const std::string& modelsDir);
+// The defaults alone (for `grader-sim params` without a scenario).
+ParamSet loadDefaultParams(const std::string& modelsDir);
+// Resolves a surface preset by name from the parameter set; InputError if unknown.
+SurfaceRef surfaceFromParams(const ParamSet& p, const std::string& name, const std::string& file,
+                             int line);
+
+}  // namespace gs

@@ -1,0 +1,42 @@
+#pragma once
+// Operator input schedule. Every row fixes all channels at its time (an attribute a row leaves out
+// keeps the value it had at that time). Throttle, brake, inching, steering and blade force are
+// linear between consecutive rows; gear, AWD button, mode and diff lock are held until the next
+// row that sets them. Two rows at the same time make a step.
+#include <cstddef>
+#include <vector>
+
+namespace gs {
+
+enum class Mode { Park, Work, Travel };
+const char* toString(Mode m);
+
+struct OperatorInputs {
+  double throttle_pct = 0;
+  double brake_pct = 0;
+  double inching_pct = 0;
+  double steer_deg = 0;        // articulation angle, positive = front frame to the left
+  double blade_force_N = 0;    // draft force at the blade edge, resisting forward motion
+  int gear = 0;                // -3..-1 reverse, 0 neutral, 1..6 forward
+  bool awd = false;
+  bool diff_lock = false;      // rear differential lock
+  Mode mode = Mode::Work;
+};
+
+struct ScheduleRow {
+  double t_s = 0;
+  OperatorInputs in;           // the full state after applying this row
+};
+
+class Schedule {
+ public:
+  void add(const ScheduleRow& r) { rows_.push_back(r); }
+  const std::vector<ScheduleRow>& rows() const { return rows_; }
+  // Inputs at time t; `hint` speeds up monotone queries (index of the last row used).
+  OperatorInputs at(double t_s, std::size_t* hint = nullptr) const;
+
+ private:
+  std::vector<ScheduleRow> rows_;  // non-decreasing t; the first at t = 0
+};
+
+}  // namespace gs

@@ -1,0 +1,158 @@
+#include "sim/runner.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include "core/input_error.h"
+#include "sim/simulation.h"
+#include "sim/timeseries.h"
+
+namespace gs {
+
+void makeDirs(const std::string& dir) {
+  std::string cur;
+  size_t pos = 0;
+  while (pos != std::string::npos) {
+    pos = dir.find('/', pos + 1);
+    cur = dir.substr(0, pos);
+    if (cur.empty()) continue;
+    if (mkdir(cur.c_str(), 0755) != 0 && errno != EEXIST)
+      throw InputError(dir, 0, std::string("cannot create output directory (") + std::strerror(errno) + ")");
+  }
+  struct stat st;
+  if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || access(dir.c_str(), W_OK) != 0)
+    throw InputError(dir, 0, "output directory is not a writable directory");
+}
+
+namespace {
+
+void writeJson(const std::string& path, const nlohmann::json& j) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw InputError(path, 0, "cannot write the output file");
+    f << j.dump(2) << "\n";
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+struct Stats {
+  double max_speed_kmh = 0, max_pressure_bar = 0, max_engine_rpm = 0, min_engine_rpm = 1e9;
+  double x0 = 0, z0 = 0, path_m = 0, last_x = 0, last_y = 0, max_x = -1e9, max_z = -1e9;
+  void add(const Signals& s, bool first) {
+    if (first) {
+      x0 = last_x = s.x_m;
+      last_y = s.y_m;
+      z0 = s.z_m;
+    }
+    max_speed_kmh = std::max(max_speed_kmh, std::fabs(s.vehicle_speed_kmh));
+    max_pressure_bar = std::max(max_pressure_bar, s.pressure_high_bar);
+    max_engine_rpm = std::max(max_engine_rpm, s.engine_speed_rpm);
+    min_engine_rpm = std::min(min_engine_rpm, s.engine_speed_rpm);
+    path_m += std::hypot(s.x_m - last_x, s.y_m - last_y);
+    last_x = s.x_m;
+    last_y = s.y_m;
+    max_x = std::max(max_x, s.x_m);
+    max_z = std::max(max_z, s.z_m);
+  }
+};
+
+void progressBar(double frac, double eta_s) {
+  const int width = 40;
+  const int filled = static_cast<int>(frac * width);
+  std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  ETA %5.1f s", filled,
+               "########################################", width - filled, "", 100 * frac, eta_s);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt) {
+  Simulation sim(sc, modelsDir);  // all input errors surface here, before any file is written
+  makeDirs(opt.out_dir);
+  const std::string csvPath = opt.out_dir + "/timeseries.csv";
+  std::unique_ptr<TimeseriesWriter> csv;
+  if (opt.write_csv) csv = std::make_unique<TimeseriesWriter>(csvPath);
+
+  const double dt = sim.model()->opt.timestep;
+  const long nSteps = std::lround(sc.duration_s / dt);
+  const long every = std::max(1L, std::lround(sc.output_dt_s / dt));
+  Stats st;
+  nlohmann::json j;
+  j["scenario"] = sc.name;
+  j["file"] = sc.file;
+  j["duration_s"] = sc.duration_s;
+  j["timestep_s"] = dt;
+  j["terrain"] = toString(sc.terrain.type);
+  j["grade_percent"] = sc.terrain.grade_percent;
+  j["surface"] = sc.terrain.left.name;
+  if (sc.terrain.split) j["surface_right"] = sc.terrain.right.name;
+  j["hydraulics"] = toString(sc.hydraulics);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool tty = opt.progress && isatty(STDERR_FILENO);
+  try {
+    sim.settle();
+    if (csv) csv->write(sim.signals());
+    st.add(sim.signals(), true);
+    for (long k = 1; k <= nSteps; ++k) {
+      sim.step();
+      if (k % every == 0) {
+        if (csv) csv->write(sim.signals());
+        st.add(sim.signals(), false);
+      }
+      if (tty && k % 2500 == 0) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        progressBar(double(k) / nSteps, el * (nSteps - k) / k);
+      }
+    }
+    j["complete"] = true;
+  } catch (const SimulationError& e) {
+    if (csv) csv->close();
+    j["complete"] = false;
+    j["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
+    j["steps"] = sim.steps();
+    writeJson(opt.out_dir + "/summary.json", j);
+    if (tty) std::fprintf(stderr, "\n");
+    throw;
+  }
+  if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
+  if (csv) csv->close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Signals& s = sim.signals();
+  j["steps"] = sim.steps();
+  j["wall_time_s"] = wall;
+  j["real_time_factor"] = wall > 0 ? sc.duration_s / wall : 0.0;
+  j["distance_m"] = st.path_m;
+  j["displacement_x_m"] = s.x_m - st.x0;
+  j["height_gained_m"] = s.z_m - st.z0;
+  j["max_speed_kmh"] = st.max_speed_kmh;
+  j["final_speed_kmh"] = s.vehicle_speed_kmh;
+  j["max_pressure_bar"] = st.max_pressure_bar;
+  j["max_engine_speed_rpm"] = st.max_engine_rpm;
+  j["min_engine_speed_rpm"] = st.min_engine_rpm;
+  j["final_engine_speed_rpm"] = s.engine_speed_rpm;
+  j["final_x_m"] = s.x_m;
+  j["final_z_m"] = s.z_m;
+  const double nF = s.normal_N[FL] + s.normal_N[FR];
+  double nAll = 0;
+  for (double n : s.normal_N) nAll += n;
+  j["final_front_share"] = nAll > 0 ? nF / nAll : 0.0;
+  if (sc.terrain.type == TerrainType::Ramp) {
+    // Climbed: the tandem centre reached the flat top of the ramp.
+    j["climbed"] = st.max_x >= sc.terrain.flat_m + sc.terrain.slope_m;
+  } else if (sc.terrain.type == TerrainType::Slope) {
+    // Climbed: still moving up the slope at the end (neither stalled nor sliding back).
+    j["climbed"] = (s.x_m - st.x0) > 0 && s.vehicle_speed_kmh > 0.1;
+  }
+  writeJson(opt.out_dir + "/summary.json", j);
+  return j;
+}
+
+}  // namespace gs

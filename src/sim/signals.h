@@ -1,0 +1,40 @@
+#pragma once
+// Everything the logger writes for one sample; filled once per step by the vehicle binding.
+// SI units except where the name says otherwise (rpm, km/h, bar, cc, L/min, kW, %).
+#include <array>
+
+#include "scenario/schedule.h"
+
+namespace gs {
+
+enum Wheel { FL = 0, FR, RL_F, RL_B, RR_F, RR_B, kWheels };
+inline bool isFront(int w) { return w == FL || w == FR; }
+
+struct Signals {
+  double t_s = 0;
+  OperatorInputs in;
+  int gear_engaged = 0;
+  bool shifting = false, clutch_slipping = false;
+  bool awd_active = false;
+  double engine_speed_rpm = 0, engine_desired_rpm = 0, engine_torque_Nm = 0, engine_friction_Nm = 0;
+  double clutch_torque_Nm = 0, pump_load_torque_Nm = 0;
+  double sprocket_torque_left_Nm = 0, sprocket_torque_right_Nm = 0;
+  double vehicle_speed_kmh = 0;
+  double wheel_speed_rpm[kWheels] = {};   // absolute spin about the axle
+  double normal_N[kWheels] = {};
+  double traction_N[kWheels] = {};        // longitudinal ground force on the tyre, + forward
+  double lateral_N[kWheels] = {};
+  double slip[kWheels] = {};
+  double brake_torque_Nm[kWheels] = {};
+  // Hydrostatic front drive (zero while the configuration is none).
+  double pump_displacement_cc = 0, motor_displacement_left_cc = 0, motor_displacement_right_cc = 0;
+  double pressure_high_bar = 0, pressure_low_bar = 0;
+  double front_torque_desired_Nm = 0, front_torque_actual_Nm = 0;
+  bool diff_lock_front = false;
+  double pump_flow_lpm = 0, relief_flow_lpm = 0, flushing_flow_lpm = 0;
+  double hydraulic_power_in_kW = 0, hydraulic_power_out_kW = 0;
+  double x_m = 0, y_m = 0, z_m = 0, pitch_deg = 0, heading_deg = 0;
+  double articulation_deg = 0;
+};
+
+}  // namespace gs

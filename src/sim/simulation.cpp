@@ -1,0 +1,68 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+
+#include "core/input_error.h"
+#include "sim/scene_builder.h"
+
+namespace gs {
+
+Simulation::Simulation(const Scenario& sc, const std::string& modelsDir) : sc_(sc) {
+  model_ = compileScene(sc, modelsDir);
+  try {
+    applyVehicleParams(model_, VehicleIds::resolve(model_, modelsDir + "/grader.xml"), sc.params);
+    data_ = mj_makeData(model_);
+    vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial);
+    vehicle_->reset(model_, data_);
+  } catch (...) {
+    if (data_) mj_deleteData(data_);
+    mj_deleteModel(model_);
+    throw;
+  }
+}
+
+Simulation::~Simulation() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void Simulation::settle() {
+  OperatorInputs hold;
+  hold.brake_pct = 100;
+  const double settle = sc_.params.get("sim.settle_time_s");
+  const double dt = model_->opt.timestep;
+  for (double t = 0; t < settle; t += dt) step(hold);
+  // The schedule starts at t = 0 with the machine resting on its tyres; states carry over.
+  data_->time = 0;
+  steps_ = 0;
+  vehicle_->afterStep(model_, data_);  // signals at t = 0
+}
+
+void Simulation::step() { step(sc_.schedule.at(data_->time, &scheduleHint_)); }
+
+void Simulation::step(const OperatorInputs& in) {
+  mj_step1(model_, data_);
+  vehicle_->beforeStep(model_, data_, in, model_->opt.timestep, 0.0);
+  mj_step2(model_, data_);
+  vehicle_->afterStep(model_, data_);
+  ++steps_;
+  checkHealth();
+}
+
+void Simulation::checkHealth() {
+  const mjData* d = data_;
+  if (d->warning[mjWARN_BADQACC].number > 0)
+    throw SimulationError(d->time, "MuJoCo reported bad acceleration (the state diverged)");
+  if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0)
+    throw SimulationError(d->time, "MuJoCo ran out of contact/constraint memory");
+  for (int i = 0; i < model_->nq; ++i)
+    if (!std::isfinite(d->qpos[i])) throw SimulationError(d->time, "NaN or Inf in the position state");
+  for (int i = 0; i < model_->nv; ++i)
+    if (!std::isfinite(d->qvel[i]) || std::fabs(d->qvel[i]) > 1e4)
+      throw SimulationError(d->time, "runaway velocity in degree of freedom " + std::to_string(i));
+  const Signals& s = vehicle_->signals();
+  if (!std::isfinite(s.engine_speed_rpm) || std::fabs(s.engine_speed_rpm) > 1e5)
+    throw SimulationError(d->time, "engine speed diverged");
+}
+
+}  // namespace gs

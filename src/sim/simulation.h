@@ -1,0 +1,46 @@
+#pragma once
+// One simulated machine: the compiled scene, its mjData and the vehicle binding. Stepped as
+// mj_step1 -> vehicle (powertrain, brakes, tyres) -> mj_step2, per mjData, no global callbacks.
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+
+#include "scenario/scenario.h"
+#include "sim/vehicle.h"
+
+namespace gs {
+
+class Simulation {
+ public:
+  Simulation(const Scenario& sc, const std::string& modelsDir);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Lets the machine settle on its tyres (brakes on, neutral) and sets the clock to t = 0.
+  void settle();
+  // One step with the scheduled inputs; throws SimulationError on divergence.
+  void step();
+  // One step with given inputs (tests, rigs).
+  void step(const OperatorInputs& in);
+
+  double time() const { return data_->time; }
+  const Signals& signals() const { return vehicle_->signals(); }
+  const mjModel* model() const { return model_; }
+  mjData* data() { return data_; }
+  Vehicle& vehicle() { return *vehicle_; }
+  const Scenario& scenario() const { return sc_; }
+  long steps() const { return steps_; }
+
+ private:
+  void checkHealth();
+  Scenario sc_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  std::unique_ptr<Vehicle> vehicle_;
+  std::size_t scheduleHint_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace gs

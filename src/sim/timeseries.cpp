@@ -1,0 +1,129 @@
+#include "sim/timeseries.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/input_error.h"
+
+namespace gs {
+
+namespace {
+
+// One column: its name (with unit) and how to print it from the signals. Listed once, so the
+// header and the rows cannot drift apart.
+struct Column {
+  const char* name;
+  const char* fmt;  // printf format of one double
+  double (*get)(const Signals&);
+};
+
+double sumOf(const double* v, std::initializer_list<int> idx) {
+  double s = 0;
+  for (int i : idx) s += v[i];
+  return s;
+}
+#define FRONT(a) sumOf(s.a, {FL, FR})
+#define REAR(a) sumOf(s.a, {RL_F, RL_B, RR_F, RR_B})
+
+const std::vector<Column>& columns() {
+  static const std::vector<Column> cols = {
+      {"t_s", "%.4f", [](const Signals& s) { return s.t_s; }},
+      {"throttle_pct", "%.4g", [](const Signals& s) { return s.in.throttle_pct; }},
+      {"brake_pct", "%.4g", [](const Signals& s) { return s.in.brake_pct; }},
+      {"inching_pct", "%.4g", [](const Signals& s) { return s.in.inching_pct; }},
+      {"gear", "%.0f", [](const Signals& s) { return double(s.in.gear); }},
+      {"gear_engaged", "%.0f", [](const Signals& s) { return double(s.gear_engaged); }},
+      {"mode", "%.0f", [](const Signals& s) { return double(static_cast<int>(s.in.mode)); }},
+      {"awd_button", "%.0f", [](const Signals& s) { return s.in.awd ? 1.0 : 0.0; }},
+      {"awd_active", "%.0f", [](const Signals& s) { return s.awd_active ? 1.0 : 0.0; }},
+      {"engine_speed_rpm", "%.6g", [](const Signals& s) { return s.engine_speed_rpm; }},
+      {"engine_desired_rpm", "%.6g", [](const Signals& s) { return s.engine_desired_rpm; }},
+      {"engine_torque_Nm", "%.6g", [](const Signals& s) { return s.engine_torque_Nm; }},
+      {"engine_friction_Nm", "%.6g", [](const Signals& s) { return s.engine_friction_Nm; }},
+      {"clutch_torque_Nm", "%.6g", [](const Signals& s) { return s.clutch_torque_Nm; }},
+      {"pump_load_torque_Nm", "%.6g", [](const Signals& s) { return s.pump_load_torque_Nm; }},
+      {"vehicle_speed_kmh", "%.6g", [](const Signals& s) { return s.vehicle_speed_kmh; }},
+      {"pump_displacement_cc", "%.6g", [](const Signals& s) { return s.pump_displacement_cc; }},
+      {"motor_displacement_left_cc", "%.6g", [](const Signals& s) { return s.motor_displacement_left_cc; }},
+      {"motor_displacement_right_cc", "%.6g", [](const Signals& s) { return s.motor_displacement_right_cc; }},
+      {"pressure_high_bar", "%.6g", [](const Signals& s) { return s.pressure_high_bar; }},
+      {"pressure_low_bar", "%.6g", [](const Signals& s) { return s.pressure_low_bar; }},
+      {"front_torque_desired_Nm", "%.6g", [](const Signals& s) { return s.front_torque_desired_Nm; }},
+      {"front_torque_actual_Nm", "%.6g", [](const Signals& s) { return s.front_torque_actual_Nm; }},
+      {"wheel_speed_fl_rpm", "%.6g", [](const Signals& s) { return s.wheel_speed_rpm[FL]; }},
+      {"wheel_speed_fr_rpm", "%.6g", [](const Signals& s) { return s.wheel_speed_rpm[FR]; }},
+      {"wheel_speed_rear_rpm", "%.6g", [](const Signals& s) { return 0.25 * REAR(wheel_speed_rpm); }},
+      {"traction_front_N", "%.6g", [](const Signals& s) { return FRONT(traction_N); }},
+      {"traction_rear_N", "%.6g", [](const Signals& s) { return REAR(traction_N); }},
+      {"normal_front_N", "%.6g", [](const Signals& s) { return FRONT(normal_N); }},
+      {"normal_rear_N", "%.6g", [](const Signals& s) { return REAR(normal_N); }},
+      {"slip_front", "%.5g", [](const Signals& s) { return 0.5 * FRONT(slip); }},
+      {"slip_rear", "%.5g", [](const Signals& s) { return 0.25 * REAR(slip); }},
+      {"diff_lock", "%.0f", [](const Signals& s) { return s.diff_lock_front ? 1.0 : 0.0; }},
+      {"pump_flow_lpm", "%.6g", [](const Signals& s) { return s.pump_flow_lpm; }},
+      {"relief_flow_lpm", "%.6g", [](const Signals& s) { return s.relief_flow_lpm; }},
+      {"flushing_flow_lpm", "%.6g", [](const Signals& s) { return s.flushing_flow_lpm; }},
+      {"hydraulic_power_in_kW", "%.6g", [](const Signals& s) { return s.hydraulic_power_in_kW; }},
+      {"hydraulic_power_out_kW", "%.6g", [](const Signals& s) { return s.hydraulic_power_out_kW; }},
+      {"x_m", "%.6f", [](const Signals& s) { return s.x_m; }},
+      {"z_m", "%.6f", [](const Signals& s) { return s.z_m; }},
+      {"y_m", "%.6f", [](const Signals& s) { return s.y_m; }},
+      {"pitch_deg", "%.5g", [](const Signals& s) { return s.pitch_deg; }},
+      {"heading_deg", "%.5g", [](const Signals& s) { return s.heading_deg; }},
+      {"articulation_deg", "%.5g", [](const Signals& s) { return s.articulation_deg; }},
+      {"steer_cmd_deg", "%.4g", [](const Signals& s) { return s.in.steer_deg; }},
+      {"blade_force_N", "%.6g", [](const Signals& s) { return s.in.blade_force_N; }},
+      {"rear_diff_lock", "%.0f", [](const Signals& s) { return s.in.diff_lock ? 1.0 : 0.0; }},
+      {"sprocket_torque_left_Nm", "%.6g", [](const Signals& s) { return s.sprocket_torque_left_Nm; }},
+      {"sprocket_torque_right_Nm", "%.6g", [](const Signals& s) { return s.sprocket_torque_right_Nm; }},
+#define PER_WHEEL(prefix, field, suffix, fmt)                                              \
+  {prefix "_fl" suffix, fmt, [](const Signals& s) { return s.field[FL]; }},                \
+      {prefix "_fr" suffix, fmt, [](const Signals& s) { return s.field[FR]; }},            \
+      {prefix "_rl_f" suffix, fmt, [](const Signals& s) { return s.field[RL_F]; }},        \
+      {prefix "_rl_b" suffix, fmt, [](const Signals& s) { return s.field[RL_B]; }},        \
+      {prefix "_rr_f" suffix, fmt, [](const Signals& s) { return s.field[RR_F]; }},        \
+      {prefix "_rr_b" suffix, fmt, [](const Signals& s) { return s.field[RR_B]; }}
+      PER_WHEEL("normal", normal_N, "_N", "%.6g"),
+      PER_WHEEL("traction", traction_N, "_N", "%.6g"),
+      PER_WHEEL("slip", slip, "", "%.5g"),
+      PER_WHEEL("wheel_speed", wheel_speed_rpm, "_rpm", "%.6g"),
+#undef PER_WHEEL
+  };
+  return cols;
+}
+
+}  // namespace
+
+std::string TimeseriesWriter::header() {
+  std::string h;
+  for (const Column& c : columns()) h += (h.empty() ? "" : ",") + std::string(c.name);
+  return h;
+}
+
+TimeseriesWriter::TimeseriesWriter(const std::string& path) : path_(path) {
+  f_ = std::fopen(path.c_str(), "wb");
+  if (!f_) throw InputError(path, 0, "cannot write the output file");
+  std::fprintf(f_, "%s\n", header().c_str());
+}
+
+TimeseriesWriter::~TimeseriesWriter() { close(); }
+
+void TimeseriesWriter::close() {
+  if (f_) std::fclose(f_);
+  f_ = nullptr;
+}
+
+void TimeseriesWriter::write(const Signals& s) {
+  bool first = true;
+  for (const Column& c : columns()) {
+    if (!first) std::fputc(',', f_);
+    first = false;
+    double v = c.get(s);
+    if (v == 0) v = 0;  // no "-0" in the file
+    std::fprintf(f_, c.fmt, v);
+  }
+  std::fputc('\n', f_);
+}
+
+}  // namespace gs

@@ -1,0 +1,309 @@
+#include "sim/vehicle.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/input_error.h"
+#include "sim/scene_builder.h"
+
+namespace gs {
+
+namespace {
+
+const char* kWheelNames[kWheels] = {"fl", "fr", "rl_f", "rl_b", "rr_f", "rr_b"};
+constexpr double kRadPerSToRpm = 60.0 / (2.0 * M_PI);
+
+int need(const mjModel* m, mjtObj type, const std::string& name, const std::string& file) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw InputError(file, 0, "the machine model lacks " + name + " (a name the simulator binds to)");
+  return id;
+}
+
+void normalize3(mjtNum v[3]) {
+  const mjtNum n = mju_norm3(v);
+  if (n > 0) mju_scl3(v, v, 1.0 / n);
+}
+
+}  // namespace
+
+VehicleIds VehicleIds::resolve(const mjModel* m, const std::string& file) {
+  VehicleIds id{};
+  id.rear_frame = need(m, mjOBJ_BODY, "rear_frame", file);
+  id.root_body = id.rear_frame;
+  id.front_frame = need(m, mjOBJ_BODY, "front_frame", file);
+  id.blade_site = need(m, mjOBJ_SITE, "blade_edge", file);
+  id.tandem_site = need(m, mjOBJ_SITE, "tandem_centre", file);
+  const int root = need(m, mjOBJ_JOINT, "root", file);
+  id.root_qpos = m->jnt_qposadr[root];
+  id.root_dof = m->jnt_dofadr[root];
+  id.articulation_jnt = need(m, mjOBJ_JOINT, "articulation", file);
+  for (int w = 0; w < kWheels; ++w) {
+    const std::string n = kWheelNames[w];
+    id.wheel_body[w] = need(m, mjOBJ_BODY, "wheel_" + n, file);
+    id.wheel_jnt[w] = need(m, mjOBJ_JOINT, "wheel_" + n, file);
+    id.wheel_dof[w] = m->jnt_dofadr[id.wheel_jnt[w]];
+    id.tyre_geom[w] = need(m, mjOBJ_GEOM, "tyre_" + n, file);
+    id.act_brake[w] = need(m, mjOBJ_ACTUATOR, "brake_" + n, file);
+  }
+  id.act_drive_left = need(m, mjOBJ_ACTUATOR, "drive_left", file);
+  id.act_drive_right = need(m, mjOBJ_ACTUATOR, "drive_right", file);
+  id.act_drive_fl = need(m, mjOBJ_ACTUATOR, "drive_fl", file);
+  id.act_drive_fr = need(m, mjOBJ_ACTUATOR, "drive_fr", file);
+  id.act_articulation = need(m, mjOBJ_ACTUATOR, "articulation", file);
+  id.act_steer_fl = need(m, mjOBJ_ACTUATOR, "steer_fl", file);
+  id.act_steer_fr = need(m, mjOBJ_ACTUATOR, "steer_fr", file);
+  id.act_lean_fl = need(m, mjOBJ_ACTUATOR, "lean_fl", file);
+  id.act_lean_fr = need(m, mjOBJ_ACTUATOR, "lean_fr", file);
+  id.ten_drive_left = need(m, mjOBJ_TENDON, "drive_left", file);
+  id.ten_drive_right = need(m, mjOBJ_TENDON, "drive_right", file);
+  return id;
+}
+
+void applyVehicleParams(mjModel* m, const VehicleIds& ids, const ParamSet& p) {
+  for (int w = 0; w < kWheels; ++w) m->geom_condim[ids.tyre_geom[w]] = 1;
+
+  // Total mass: scale every body (mass and inertia) so the machine keeps its mass distribution.
+  double total = 0;
+  for (int b = 1; b < m->nbody; ++b) total += m->body_mass[b];
+  const double scale = p.get("vehicle.mass_kg") / total;
+  for (int b = 1; b < m->nbody; ++b) {
+    m->body_mass[b] *= scale;
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= scale;
+  }
+  total *= scale;
+
+  // Static front-axle share on level ground: moments about the tandem centre (each walking beam
+  // shares its pivot load between its wheels, so only the front axle and the pivot line matter).
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  const double xTandem = d->site_xpos[3 * ids.tandem_site];
+  const double xFront = 0.5 * (d->xpos[3 * ids.wheel_body[FL]] + d->xpos[3 * ids.wheel_body[FR]]);
+  double moment = 0;
+  for (int b = 1; b < m->nbody; ++b) moment += m->body_mass[b] * (d->xipos[3 * b] - xTandem);
+  const double want = p.get("vehicle.front_axle_share") * (xFront - xTandem) * total;
+  // Move the rear frame's centre of mass (engine, counterweight) to make up the difference.
+  m->body_ipos[3 * ids.rear_frame] += (want - moment) / m->body_mass[ids.rear_frame];
+  mj_setConst(m, d);
+  mj_deleteData(d);
+}
+
+Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain,
+                 const InitialState& init)
+    : ids_(VehicleIds::resolve(m, "models/grader.xml")),
+      terrain_(terrain),
+      initial_(init),
+      tyreParams_(TyreParams::from(p)) {
+  auto surf = [](const SurfaceRef& s) {
+    SurfaceParams sp;
+    sp.mu = s.mu;
+    sp.rolling_resistance = s.rolling_resistance;
+    sp.slip_peak = s.slip_peak;
+    sp.slide_ratio = s.slide_ratio;
+    return sp;
+  };
+  surfLeft_ = surf(terrain.left);
+  surfRight_ = surf(terrain.right);
+  for (int w = 0; w < kWheels; ++w) {
+    tyres_.emplace_back(tyreParams_, surfLeft_);
+    brakes_.emplace_back(BrakeParams::from(p));
+  }
+  powertrain_ = std::make_unique<Powertrain>(PowertrainParams::from(p));
+  airDensity_ = p.get("air.density_kgm3");
+  dragArea_ = p.get("vehicle.drag_coefficient") * p.get("vehicle.frontal_area_m2");
+  windSpeed_ = p.get("air.wind_speed_mps");
+  geomWheel_.assign(m->ngeom, -1);
+  for (int w = 0; w < kWheels; ++w) geomWheel_[ids_.tyre_geom[w]] = w;
+  resetStates();
+}
+
+void Vehicle::resetStates() {
+  for (auto& t : tyres_) t.reset();
+  for (auto& b : brakes_) b.reset();
+  powertrain_->reset(powertrain_->params().throttle.idle_speed_rpm);
+  normalPrev_.fill(0.0);
+  onLeftTrack_.fill(true);
+  for (int w = 0; w < kWheels; ++w) tyres_[w].setSurface(surfLeft_);
+  sig_ = Signals{};
+}
+
+void Vehicle::reset(const mjModel* m, mjData* d) const {
+  mj_resetData(m, d);
+  // Turn the level pose to the initial heading about z, then tilt it onto the terrain at x = 0
+  // about the world y axis through the origin (a slope rises along +x).
+  const double yaw = initial_.heading_deg * M_PI / 180.0;
+  const double a = terrainPitch(terrain_, 0.0);
+  mjtNum qyaw[4] = {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
+  mjtNum qtilt[4] = {std::cos(-a / 2), 0, std::sin(-a / 2), 0};
+  mjtNum rot[4], out[4], pos[3];
+  mju_mulQuat(rot, qtilt, qyaw);
+  mjtNum* q = d->qpos + ids_.root_qpos;
+  mju_rotVecQuat(pos, q, rot);
+  mju_copy3(q, pos);
+  mju_mulQuat(out, rot, q + 3);
+  mju_copy4(q + 3, out);
+  mj_forward(m, d);
+}
+
+void Vehicle::collectContacts(const mjModel* m, const mjData* d) {
+  for (auto& c : contact_) c = Contact{};
+  (void)m;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    int w = geomWheel_[con.geom1];
+    mjtNum sign = -1;  // contact normal points from geom1 to geom2: flip when the tyre is geom1
+    if (w < 0) {
+      w = geomWheel_[con.geom2];
+      sign = 1;
+    }
+    if (w < 0) continue;
+    Contact& c = contact_[w];
+    c.n++;
+    mju_addTo3(c.pos, con.pos);
+    mju_addToScl3(c.normal, con.frame, sign);
+  }
+  for (auto& c : contact_) {
+    if (c.n == 0) continue;
+    mju_scl3(c.pos, c.pos, 1.0 / c.n);
+    normalize3(c.normal);
+  }
+}
+
+void Vehicle::applyTyres(const mjModel* m, mjData* d, double dt) {
+  const double R = tyreParams_.rolling_radius_m;
+  for (int w = 0; w < kWheels; ++w) {
+    const int body = ids_.wheel_body[w];
+    mjtNum vel[6];  // [angular, linear] at the wheel centre, world frame
+    mj_objectVelocity(m, d, mjOBJ_XBODY, body, vel, 0);
+    const mjtNum* axle = d->xaxis + 3 * ids_.wheel_jnt[w];
+    const double spin = mju_dot3(vel, axle);
+    sig_.wheel_speed_rpm[w] = spin * kRadPerSToRpm;
+    const Contact& c = contact_[w];
+    if (c.n == 0) {
+      sig_.traction_N[w] = sig_.lateral_N[w] = sig_.slip[w] = 0;
+      tyres_[w].step(TyreInput{0, 0, 0, 0, spin * R, dt});
+      continue;
+    }
+    const bool left = c.pos[1] >= 0;
+    if (left != onLeftTrack_[w]) {
+      onLeftTrack_[w] = left;
+      tyres_[w].setSurface(left ? surfLeft_ : surfRight_);
+    }
+    mjtNum ex[3], ey[3];
+    mju_cross(ex, axle, c.normal);
+    normalize3(ex);
+    mju_cross(ey, c.normal, ex);
+    // Velocity of the tyre material at the contact: v_centre + omega x (-R n).
+    mjtNum r[3], wxr[3], vmat[3];
+    mju_scl3(r, c.normal, -R);
+    mju_cross(wxr, vel, r);
+    mju_add3(vmat, vel + 3, wxr);
+    TyreInput in;
+    in.normal_force_N = normalPrev_[w];
+    in.v_slip_x_mps = mju_dot3(vmat, ex);
+    in.v_slip_y_mps = mju_dot3(vmat, ey);
+    in.v_hub_x_mps = mju_dot3(vel + 3, ex);
+    in.omega_R_mps = spin * R;
+    in.dt_s = dt;
+    const TyreOutput out = tyres_[w].step(in);
+    mjtNum force[3], torque[3];
+    mju_scl3(force, ex, out.force_x_N);
+    mju_addToScl3(force, ey, out.force_y_N);
+    mju_scl3(torque, axle, out.rolling_moment_Nm);
+    mjtNum point[3];
+    mju_copy3(point, c.pos);
+    mj_applyFT(m, d, force, torque, point, body, d->qfrc_applied);
+    sig_.traction_N[w] = out.force_x_N;
+    sig_.lateral_N[w] = out.force_y_N;
+    sig_.slip[w] = out.slip_x;
+  }
+}
+
+void Vehicle::applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs& in) {
+  const mjtNum zero[3] = {0, 0, 0};
+  if (in.blade_force_N > 0) {
+    const mjtNum* R = d->xmat + 9 * ids_.front_frame;  // column 0 = the front frame's forward axis
+    const mjtNum f[3] = {-in.blade_force_N * R[0], -in.blade_force_N * R[3], -in.blade_force_N * R[6]};
+    mj_applyFT(m, d, f, zero, d->site_xpos + 3 * ids_.blade_site, m->site_bodyid[ids_.blade_site],
+               d->qfrc_applied);
+  }
+  if (dragArea_ > 0 && airDensity_ > 0) {
+    // Thesis eq. 3.6 in SI: F = 1/2 rho Cd A |v_rel| v_rel, v_rel = v - v_wind (wind along +x of
+    // the machine's heading). The thesis' extra factor 3.6 would mix km/h into an SI formula.
+    const mjtNum* v = d->qvel + ids_.root_dof;
+    const mjtNum* R = d->xmat + 9 * ids_.rear_frame;
+    const mjtNum vr[3] = {v[0] - windSpeed_ * R[0], v[1] - windSpeed_ * R[3], v[2] - windSpeed_ * R[6]};
+    const double k = -0.5 * airDensity_ * dragArea_ * mju_norm3(vr);
+    const mjtNum f[3] = {k * vr[0], k * vr[1], k * vr[2]};
+    mj_applyFT(m, d, f, zero, d->xipos + 3 * ids_.rear_frame, ids_.rear_frame, d->qfrc_applied);
+  }
+}
+
+void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, double dt,
+                         double pump_load_torque_Nm) {
+  mju_zero(d->qfrc_applied, m->nv);
+  sig_.in = in;
+  collectContacts(m, d);
+  applyTyres(m, d, dt);
+  applyBladeAndAir(m, d, in);
+
+  PowertrainInput pin;
+  pin.dt_s = dt;
+  pin.throttle_pct = in.throttle_pct;
+  pin.inching_pct = in.inching_pct;
+  pin.gear_cmd = in.gear;
+  pin.diff_lock = in.diff_lock;
+  pin.sprocket_speed_left_radps = d->ten_velocity[ids_.ten_drive_left];
+  pin.sprocket_speed_right_radps = d->ten_velocity[ids_.ten_drive_right];
+  pin.pump_load_torque_Nm = pump_load_torque_Nm;
+  const PowertrainOutput po = powertrain_->step(pin);
+  d->ctrl[ids_.act_drive_left] = po.sprocket_torque_left_Nm;
+  d->ctrl[ids_.act_drive_right] = po.sprocket_torque_right_Nm;
+
+  // Service brakes act on the four tandem wheels; park mode holds them fully applied.
+  const double brake = in.mode == Mode::Park ? 100.0 : in.brake_pct;
+  for (int w = 0; w < kWheels; ++w) {
+    const double t = isFront(w) ? 0.0 : brakes_[w].torque(d->qvel[ids_.wheel_dof[w]], brake, dt);
+    d->ctrl[ids_.act_brake[w]] = t;
+    sig_.brake_torque_Nm[w] = t;
+  }
+  d->ctrl[ids_.act_articulation] = in.steer_deg * M_PI / 180.0;
+
+  sig_.gear_engaged = po.gear_engaged;
+  sig_.shifting = po.shifting;
+  sig_.clutch_slipping = po.clutch_slipping;
+  sig_.engine_speed_rpm = po.engine_speed_rpm;
+  sig_.engine_desired_rpm = po.desired_speed_rpm;
+  sig_.engine_torque_Nm = po.engine_torque_Nm;
+  sig_.engine_friction_Nm = po.friction_torque_Nm;
+  sig_.clutch_torque_Nm = po.clutch_torque_Nm;
+  sig_.pump_load_torque_Nm = pump_load_torque_Nm;
+  sig_.sprocket_torque_left_Nm = po.sprocket_torque_left_Nm;
+  sig_.sprocket_torque_right_Nm = po.sprocket_torque_right_Nm;
+}
+
+void Vehicle::afterStep(const mjModel* m, mjData* d) {
+  normalPrev_.fill(0.0);
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    int w = geomWheel_[con.geom1];
+    if (w < 0) w = geomWheel_[con.geom2];
+    if (w < 0) continue;
+    mjtNum f[6];
+    mj_contactForce(m, d, i, f);
+    normalPrev_[w] += f[0];
+  }
+  for (int w = 0; w < kWheels; ++w) sig_.normal_N[w] = normalPrev_[w];
+  sig_.t_s = d->time;
+  const mjtNum* R = d->xmat + 9 * ids_.rear_frame;
+  const mjtNum* v = d->qvel + ids_.root_dof;
+  sig_.vehicle_speed_kmh = 3.6 * (v[0] * R[0] + v[1] * R[3] + v[2] * R[6]);
+  const mjtNum* p = d->site_xpos + 3 * ids_.tandem_site;
+  sig_.x_m = p[0];
+  sig_.y_m = p[1];
+  sig_.z_m = p[2];
+  sig_.pitch_deg = std::asin(std::max(-1.0, std::min(1.0, R[6]))) * 180.0 / M_PI;
+  sig_.heading_deg = std::atan2(R[3], R[0]) * 180.0 / M_PI;
+  sig_.articulation_deg = d->qpos[m->jnt_qposadr[ids_.articulation_jnt]] * 180.0 / M_PI;
+}
+
+}  // namespace gs

@@ -1,0 +1,115 @@
+// The command line as a user meets it: exit codes, one-line errors, no partial output,
+// byte-identical reruns (DESIGN.md section 4).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "harness.h"
+
+namespace {
+
+using gs::test::testTag;
+
+struct Result {
+  int rc;
+  std::string err;
+};
+
+Result runCli(const std::string& args) {
+  const std::string errFile = ::testing::TempDir() + testTag() + "_stderr.txt";
+  const std::string cmd = std::string(GRADER_SIM_BIN) + " " + args + " >/dev/null 2>" + errFile;
+  const int status = std::system(cmd.c_str());
+  std::ifstream f(errFile);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return {WEXITSTATUS(status), ss.str()};
+}
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return stat(p.c_str(), &st) == 0;
+}
+
+std::string readAll(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string p = ::testing::TempDir() + testTag() + "_" + name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+struct BadInput {
+  const char* name;
+  const char* xml;  // nullptr: the file does not exist
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, ExitTwoOneLineNoOutput) {
+  const BadInput& c = GetParam();
+  const std::string path = c.xml ? write(std::string(c.name) + ".xml", c.xml) : ::testing::TempDir() + "missing.xml";
+  const std::string out = ::testing::TempDir() + testTag() + "_out";
+  const Result r = runCli("run " + path + " -o " + out);
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_EQ(r.err.rfind(path + ":", 0), 0u) << r.err;      // FILE:LINE: ...
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
+  EXPECT_FALSE(exists(out)) << "output left behind";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Classes, CliBadInput,
+    ::testing::Values(
+        BadInput{"unreadable", nullptr},
+        BadInput{"malformed", "<scenario name=\"s\" duration=\"1\">\n<terrain\n</scenario>"},
+        BadInput{"unknown_element", "<scenario name=\"s\" duration=\"1\">\n<engine/>\n</scenario>"},
+        BadInput{"unknown_attribute", "<scenario name=\"s\" duration=\"1\">\n<terrain colour=\"red\"/>\n</scenario>"},
+        BadInput{"gear_9", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" gear=\"9\"/></schedule></scenario>"},
+        BadInput{"throttle_150", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" throttle=\"150\"/></schedule></scenario>"},
+        BadInput{"negative_duration", "<scenario name=\"s\" duration=\"-1\"/>"},
+        BadInput{"nan", "<scenario name=\"s\" duration=\"1\">\n<param name=\"vehicle.mass_kg\" value=\"NaN\"/></scenario>"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, UnwritableOutputIsBadInput) {
+  const std::string sc = write("ok.xml", "<scenario name=\"ok\" duration=\"0.1\"/>");
+  const Result r = runCli("run " + sc + " -o /proc/grader-sim-cannot-write");
+  EXPECT_EQ(r.rc, 2) << r.err;
+}
+
+TEST(Cli, HelpAndUnknownCommand) {
+  EXPECT_EQ(runCli("--help").rc, 0);
+  EXPECT_EQ(runCli("run --help").rc, 0);
+  EXPECT_EQ(runCli("fly").rc, 2);
+}
+
+TEST(Cli, TwoRunsGiveIdenticalBytes) {
+  const std::string sc = write("det.xml", R"(<scenario name="det" duration="4">
+    <terrain type="flat" surface="wet_clay_loam"/>
+    <schedule><at t="0" gear="2" throttle="60" steer_deg="0"/><at t="2" steer_deg="15" brake="0"/>
+    <at t="3" gear="3"/></schedule></scenario>)");
+  const std::string a = ::testing::TempDir() + testTag() + "_a", b = ::testing::TempDir() + testTag() + "_b";
+  ASSERT_EQ(runCli("run " + sc + " -q -o " + a).rc, 0);
+  ASSERT_EQ(runCli("run " + sc + " -q -o " + b).rc, 0);
+  const std::string ca = readAll(a + "/timeseries.csv");
+  EXPECT_GT(ca.size(), 1000u);
+  EXPECT_TRUE(ca == readAll(b + "/timeseries.csv"));
+}
+
+TEST(Cli, EveryShippedScenarioParses) {
+  for (const char* s : {"sim1", "sim2", "sim3", "flat_acceleration", "slope_hold", "platform", "ramp_climb"}) {
+    const Result r = runCli(std::string("params ") + GRADER_SIM_SCENARIOS_DIR + "/" + s + ".xml");
+    EXPECT_EQ(r.rc, 0) << s << ": " << r.err;
+  }
+}
