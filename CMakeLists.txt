@@ -20,16 +20,16 @@ find_package(Threads REQUIRED)
 # Where the CLI and tests find models/ (overridable at run time by GRADER_SIM_MODELS).
 add_compile_definitions(GRADER_SIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
-# Pure physics (no MuJoCo): powertrain, tyre, core utilities.
+# Pure physics (no MuJoCo): powertrain, tyre, hydrostatic circuit, core utilities.
 file(GLOB PHYSICS_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/powertrain/*.cpp src/tyre/*.cpp src/scenario/*.cpp)
+  src/core/*.cpp src/powertrain/*.cpp src/tyre/*.cpp src/scenario/*.cpp plugins/hydrostatic/*.cpp)
 add_library(gs_physics STATIC ${PHYSICS_SOURCES})
-target_include_directories(gs_physics PUBLIC src)
+target_include_directories(gs_physics PUBLIC src plugins)
 target_link_libraries(gs_physics PUBLIC tinyxml2::tinyxml2 Eigen3::Eigen)
 target_compile_options(gs_physics PRIVATE -Wall -Wextra)
 
 # MuJoCo glue: scene builder, vehicle binding, simulation loop, logging.
-file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp)
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp plugins/hydrostatic/binding/*.cpp)
 add_library(gs_sim STATIC ${SIM_SOURCES})
 target_link_libraries(gs_sim PUBLIC gs_physics mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(gs_sim PRIVATE -Wall -Wextra)

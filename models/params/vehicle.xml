@@ -10,4 +10,5 @@
   <!-- Numerics and start-up -->
   <param name="sim.settle_time_s" value="1.0" min="0" max="10" source="[est] lets the tyres take their static load before t = 0"/>
   <param name="platform.ground_drop_m" value="0.4" min="0.05" max="5" source="[est] ground below the wheels on the platform rig"/>
+  <param name="rig.front_load_smoothing_radps" value="0.5" min="0.001" max="100" source="[est] dynamometer torque reaches 76 % at 0.5 rad/s (tanh), no chatter at rest"/>
 </params>

@@ -45,6 +45,8 @@ int cmdRun(const std::string& file, std::string out, bool quiet) {
     std::printf("  distance %.1f m, max speed %.2f km/h, final speed %.2f km/h, engine %.0f rpm\n",
                 s["distance_m"].get<double>(), s["max_speed_kmh"].get<double>(),
                 s["final_speed_kmh"].get<double>(), s["final_engine_speed_rpm"].get<double>());
+    if (s.contains("front_drive_note"))
+      std::printf("  note: %s\n", s["front_drive_note"].get<std::string>().c_str());
     std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", out.c_str(), out.c_str());
   }
   return 0;

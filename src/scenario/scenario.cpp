@@ -93,7 +93,8 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
   for (const XMLElement* e = s->FirstChildElement(); e; e = e->NextSiblingElement()) {
     xml::expectName(e, "at", file);
     xml::allowOnly(e, {"t", "gear", "throttle", "brake", "inching", "awd", "mode", "steer_deg",
-                       "blade_force_N", "diff_lock"}, file);
+                       "blade_force_N", "diff_lock", "pump_cmd_pct", "motor_cmd_pct",
+                       "front_load_Nm"}, file);
     const int line = e->GetLineNum();
     const double t = xml::number(e, "t", file, 0, duration, NAN);
     if (!xml::hasAttr(e, "t")) throw InputError(file, line, "missing attribute t of <at>");
@@ -110,6 +111,9 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
     if (xml::hasAttr(e, "mode")) cur.mode = parseMode(e, file);
     cur.steer_deg = xml::number(e, "steer_deg", file, -25, 25, cur.steer_deg);
     cur.blade_force_N = xml::number(e, "blade_force_N", file, 0, 5e5, cur.blade_force_N);
+    cur.pump_cmd_pct = xml::number(e, "pump_cmd_pct", file, -100, 100, cur.pump_cmd_pct);
+    cur.motor_cmd_pct = xml::number(e, "motor_cmd_pct", file, 0, 100, cur.motor_cmd_pct);
+    cur.front_load_Nm = xml::number(e, "front_load_Nm", file, 0, 1e5, cur.front_load_Nm);
     out.add({t, cur});
     lastT = t;
     first = false;
@@ -227,7 +231,11 @@ Scenario loadScenario(const std::string& path, const std::string& modelsDir) {
   }
   else sc.terrain.left = sc.terrain.right = surfaceFromParams(sc.params, "dry_clay_loam", path, root->GetLineNum());
   if (hydraulics) {
-    xml::allowOnly(hydraulics, {"config"}, path);
+    xml::allowOnly(hydraulics, {"config", "control"}, path);
+    const std::string ctl = hydraulics->Attribute("control") ? hydraulics->Attribute("control") : "ecu";
+    if (ctl == "ecu") sc.hydraulics_control = HydraulicsControl::Ecu;
+    else if (ctl == "manual") sc.hydraulics_control = HydraulicsControl::Manual;
+    else throw InputError(path, hydraulics->GetLineNum(), "unknown hydraulics control (got \"" + ctl + "\", expected ecu or manual)");
     const std::string c = xml::required(hydraulics, "config", path);
     if (c == "none") sc.hydraulics = HydraulicsConfig::None;
     else if (c == "single_pump_divider") sc.hydraulics = HydraulicsConfig::SinglePumpDivider;

@@ -40,6 +40,9 @@ struct InitialState {
 };
 
 enum class HydraulicsConfig { None, SinglePumpDivider, DualPumpPto };
+// ecu: the AWD controller commands pump and motors; manual: the schedule does (pump_cmd_pct,
+// motor_cmd_pct), as on the thesis' platform rig.
+enum class HydraulicsControl { Ecu, Manual };
 const char* toString(HydraulicsConfig c);
 const char* toString(TerrainType t);
 
@@ -52,6 +55,7 @@ struct Scenario {
   TerrainSpec terrain;
   InitialState initial;
   HydraulicsConfig hydraulics = HydraulicsConfig::None;
+  HydraulicsControl hydraulics_control = HydraulicsControl::Ecu;
   ParamSet params;               // defaults from models/params plus the scenario's overrides
   Schedule schedule;
 };

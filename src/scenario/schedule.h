@@ -17,6 +17,10 @@ struct OperatorInputs {
   double inching_pct = 0;
   double steer_deg = 0;        // articulation angle, positive = front frame to the left
   double blade_force_N = 0;    // draft force at the blade edge, resisting forward motion
+  // Hydrostatic drive in manual control (<hydraulics control="manual">: rigs, replays):
+  double pump_cmd_pct = 0;     // swashplate command, -100..100 % of full stroke (sign = direction)
+  double motor_cmd_pct = 100;  // wheel-motor displacement command, 0..100 % from min to max
+  double front_load_Nm = 0;    // dynamometer torque on each front wheel, opposing its spin (rigs)
   int gear = 0;                // -3..-1 reverse, 0 neutral, 1..6 forward
   bool awd = false;
   bool diff_lock = false;      // rear differential lock

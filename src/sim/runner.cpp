@@ -52,7 +52,7 @@ struct Stats {
       z0 = s.z_m;
     }
     max_speed_kmh = std::max(max_speed_kmh, std::fabs(s.vehicle_speed_kmh));
-    max_pressure_bar = std::max(max_pressure_bar, s.pressure_high_bar);
+    max_pressure_bar = std::max(max_pressure_bar, s.hyd.pressure_high_bar);
     max_engine_rpm = std::max(max_engine_rpm, s.engine_speed_rpm);
     min_engine_rpm = std::min(min_engine_rpm, s.engine_speed_rpm);
     path_m += std::hypot(s.x_m - last_x, s.y_m - last_y);
@@ -94,6 +94,8 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   j["surface"] = sc.terrain.left.name;
   if (sc.terrain.split) j["surface_right"] = sc.terrain.right.name;
   j["hydraulics"] = toString(sc.hydraulics);
+  if (sc.hydraulics != HydraulicsConfig::None && !sim.hasFrontDrive())
+    j["front_drive_note"] = "no hydrostatic front-drive plugin in this build: the front wheels roll free";
 
   const auto t0 = std::chrono::steady_clock::now();
   const bool tty = opt.progress && isatty(STDERR_FILENO);

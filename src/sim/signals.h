@@ -10,12 +10,23 @@ namespace gs {
 enum Wheel { FL = 0, FR, RL_F, RL_B, RR_F, RR_B, kWheels };
 inline bool isFront(int w) { return w == FL || w == FR; }
 
+// What the hydrostatic front drive reports each step (DESIGN.md section 4 columns).
+struct HydraulicSignals {
+  bool awd_active = false;
+  double pump_displacement_cc = 0, motor_displacement_left_cc = 0, motor_displacement_right_cc = 0;
+  double pressure_high_bar = 0, pressure_low_bar = 0;
+  double front_torque_desired_Nm = 0, front_torque_actual_Nm = 0;
+  bool diff_lock = false;
+  double pump_flow_lpm = 0, relief_flow_lpm = 0, flushing_flow_lpm = 0;
+  double hydraulic_power_in_kW = 0, hydraulic_power_out_kW = 0;
+  double pump_torque_Nm = 0;  // load on the engine shaft
+};
+
 struct Signals {
   double t_s = 0;
   OperatorInputs in;
   int gear_engaged = 0;
   bool shifting = false, clutch_slipping = false;
-  bool awd_active = false;
   double engine_speed_rpm = 0, engine_desired_rpm = 0, engine_torque_Nm = 0, engine_friction_Nm = 0;
   double clutch_torque_Nm = 0, pump_load_torque_Nm = 0;
   double sprocket_torque_left_Nm = 0, sprocket_torque_right_Nm = 0;
@@ -26,13 +37,7 @@ struct Signals {
   double lateral_N[kWheels] = {};
   double slip[kWheels] = {};
   double brake_torque_Nm[kWheels] = {};
-  // Hydrostatic front drive (zero while the configuration is none).
-  double pump_displacement_cc = 0, motor_displacement_left_cc = 0, motor_displacement_right_cc = 0;
-  double pressure_high_bar = 0, pressure_low_bar = 0;
-  double front_torque_desired_Nm = 0, front_torque_actual_Nm = 0;
-  bool diff_lock_front = false;
-  double pump_flow_lpm = 0, relief_flow_lpm = 0, flushing_flow_lpm = 0;
-  double hydraulic_power_in_kW = 0, hydraulic_power_out_kW = 0;
+  HydraulicSignals hyd;  // filled by the front-drive plugin; zero when the configuration is none
   double x_m = 0, y_m = 0, z_m = 0, pitch_deg = 0, heading_deg = 0;
   double articulation_deg = 0;
 };

@@ -13,7 +13,9 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir) : sc_(s
     applyVehicleParams(model_, VehicleIds::resolve(model_, modelsDir + "/grader.xml"), sc.params);
     data_ = mj_makeData(model_);
     vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial);
+    frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params);
     vehicle_->reset(model_, data_);
+    if (frontDrive_) frontDrive_->reset(model_, data_);
   } catch (...) {
     if (data_) mj_deleteData(data_);
     mj_deleteModel(model_);
@@ -36,15 +38,29 @@ void Simulation::settle() {
   data_->time = 0;
   steps_ = 0;
   vehicle_->afterStep(model_, data_);  // signals at t = 0
+  signals_ = vehicle_->signals();
+  signals_.hyd = hyd_;
 }
 
 void Simulation::step() { step(sc_.schedule.at(data_->time, &scheduleHint_)); }
 
 void Simulation::step(const OperatorInputs& in) {
+  const double dt = model_->opt.timestep;
   mj_step1(model_, data_);
-  vehicle_->beforeStep(model_, data_, in, model_->opt.timestep, 0.0);
+  double pumpLoad = 0;
+  if (frontDrive_) {
+    FrontDriveInput fi;
+    fi.dt_s = dt;
+    fi.in = &in;
+    fi.prev = &signals_;
+    fi.engine_speed_radps = vehicle_->engineSpeedRadps();
+    pumpLoad = frontDrive_->compute(model_, data_, fi, hyd_);
+  }
+  vehicle_->beforeStep(model_, data_, in, dt, pumpLoad);
   mj_step2(model_, data_);
   vehicle_->afterStep(model_, data_);
+  signals_ = vehicle_->signals();
+  signals_.hyd = hyd_;
   ++steps_;
   checkHealth();
 }
@@ -60,7 +76,7 @@ void Simulation::checkHealth() {
   for (int i = 0; i < model_->nv; ++i)
     if (!std::isfinite(d->qvel[i]) || std::fabs(d->qvel[i]) > 1e4)
       throw SimulationError(d->time, "runaway velocity in degree of freedom " + std::to_string(i));
-  const Signals& s = vehicle_->signals();
+  const Signals& s = signals_;
   if (!std::isfinite(s.engine_speed_rpm) || std::fabs(s.engine_speed_rpm) > 1e5)
     throw SimulationError(d->time, "engine speed diverged");
 }

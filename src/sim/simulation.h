@@ -7,6 +7,7 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "sim/front_drive.h"
 #include "sim/vehicle.h"
 
 namespace gs {
@@ -26,7 +27,8 @@ class Simulation {
   void step(const OperatorInputs& in);
 
   double time() const { return data_->time; }
-  const Signals& signals() const { return vehicle_->signals(); }
+  const Signals& signals() const { return signals_; }
+  bool hasFrontDrive() const { return frontDrive_ != nullptr; }
   const mjModel* model() const { return model_; }
   mjData* data() { return data_; }
   Vehicle& vehicle() { return *vehicle_; }
@@ -39,6 +41,9 @@ class Simulation {
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   std::unique_ptr<Vehicle> vehicle_;
+  std::unique_ptr<FrontDrive> frontDrive_;
+  HydraulicSignals hyd_;
+  Signals signals_;
   std::size_t scheduleHint_ = 0;
   long steps_ = 0;
 };

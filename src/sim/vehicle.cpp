@@ -111,6 +111,7 @@ Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain
   airDensity_ = p.get("air.density_kgm3");
   dragArea_ = p.get("vehicle.drag_coefficient") * p.get("vehicle.frontal_area_m2");
   windSpeed_ = p.get("air.wind_speed_mps");
+  loadSmoothing_ = p.get("rig.front_load_smoothing_radps");
   geomWheel_.assign(m->ngeom, -1);
   for (int w = 0; w < kWheels; ++w) geomWheel_[ids_.tyre_geom[w]] = w;
   resetStates();
@@ -262,7 +263,11 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
   // Service brakes act on the four tandem wheels; park mode holds them fully applied.
   const double brake = in.mode == Mode::Park ? 100.0 : in.brake_pct;
   for (int w = 0; w < kWheels; ++w) {
-    const double t = isFront(w) ? 0.0 : brakes_[w].torque(d->qvel[ids_.wheel_dof[w]], brake, dt);
+    const double spin = d->qvel[ids_.wheel_dof[w]];
+    // Front wheels carry no service brake; on a rig their actuator is the dynamometer, a torque
+    // opposing the spin (smoothed over front_load_smoothing_radps so it does not chatter at rest).
+    const double t = isFront(w) ? -in.front_load_Nm * std::tanh(spin / loadSmoothing_)
+                                : brakes_[w].torque(spin, brake, dt);
     d->ctrl[ids_.act_brake[w]] = t;
     sig_.brake_torque_Nm[w] = t;
   }

@@ -45,6 +45,7 @@ class Vehicle {
   void afterStep(const mjModel* m, mjData* d);
   const Signals& signals() const { return sig_; }
   const VehicleIds& ids() const { return ids_; }
+  double engineSpeedRadps() const { return powertrain_->engine().speedRadps(); }
   double wheelRadius() const { return tyreParams_.rolling_radius_m; }
 
  private:
@@ -65,7 +66,7 @@ class Vehicle {
   std::vector<TyreModel> tyres_;
   std::vector<ServiceBrake> brakes_;
   std::unique_ptr<Powertrain> powertrain_;
-  double airDensity_, dragArea_, windSpeed_;
+  double airDensity_, dragArea_, windSpeed_, loadSmoothing_;
   std::vector<int> geomWheel_;  // geom id -> wheel index, -1 otherwise
   std::array<Contact, kWheels> contact_{};
   std::array<double, kWheels> normalPrev_{};
