@@ -34,7 +34,8 @@ add_library(gs_sim STATIC ${SIM_SOURCES})
 target_link_libraries(gs_sim PUBLIC gs_physics mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(gs_sim PRIVATE -Wall -Wextra)
 
-add_executable(grader-sim src/cli/main.cpp)
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(grader-sim ${CLI_SOURCES})
 target_link_libraries(grader-sim PRIVATE gs_sim CLI11::CLI11)
 
 enable_testing()

@@ -33,6 +33,10 @@ class FrontDrive {
                          HydraulicSignals& out) = 0;
 };
 
+// Number of mjtNum the plugin keeps in d->userdata (its state per mjData, so mj_copyData and
+// mj_resetData copy and clear it); the scene builder reserves it with <size nuserdata>.
+int frontDriveStateSize(HydraulicsConfig config);
+
 // Creates the plugin for the scenario's configuration; nullptr for "none". Throws InputError if
 // the model or the parameters do not fit the configuration.
 std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjModel* m,

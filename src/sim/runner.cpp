@@ -103,8 +103,10 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
     sim.settle();
     if (csv) csv->write(sim.signals());
     st.add(sim.signals(), true);
+    for (StepObserver* o : opt.observers) o->begin(sim);
     for (long k = 1; k <= nSteps; ++k) {
       sim.step();
+      for (StepObserver* o : opt.observers) o->onStep(sim);
       if (k % every == 0) {
         if (csv) csv->write(sim.signals());
         st.add(sim.signals(), false);
@@ -117,6 +119,7 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
     j["complete"] = true;
   } catch (const SimulationError& e) {
     if (csv) csv->close();
+    for (StepObserver* o : opt.observers) o->end(sim, false);
     j["complete"] = false;
     j["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
     j["steps"] = sim.steps();
@@ -126,6 +129,7 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   }
   if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
   if (csv) csv->close();
+  for (StepObserver* o : opt.observers) o->end(sim, true);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Signals& s = sim.signals();
   j["steps"] = sim.steps();

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "sim/front_drive.h"
 
 namespace gs {
 
@@ -56,6 +57,7 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
   os << "<mujoco model=\"" << sc.name << "\">\n"
      << "  <include file=\"" << modelsDir << "/grader.xml\"/>\n"
      << "  <option timestep=\"" << sc.timestep_s << "\"/>\n"
+     << "  <size nuserdata=\"" << frontDriveStateSize(sc.hydraulics) << "\"/>\n"
      << "  <visual><headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.5 0.5 0.5\"/><quality shadowsize=\"4096\"/></visual>\n"
      << "  <asset>\n"
      << "    <texture name=\"scene_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.9\" rgb2=\"0.95 0.95 1\" width=\"512\" height=\"512\"/>\n"

@@ -3,6 +3,8 @@
 
 namespace gs {
 
+int frontDriveStateSize(HydraulicsConfig) { return 0; }
+
 std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig, const mjModel*, const ParamSet&) {
   return nullptr;
 }

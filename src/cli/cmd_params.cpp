@@ -1,0 +1,56 @@
+// grader-sim params [SCENARIO.xml]: every resolved parameter as JSON (SI units in the names);
+// grader-sim scene SCENARIO.xml: the MJCF scene the scenario builds.
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "scenario/scenario.h"
+#include "sim/scene_builder.h"
+
+namespace gs::cli {
+
+namespace {
+
+nlohmann::json paramsJson(const ParamSet& p, bool sources) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, par] : p.all()) {
+    nlohmann::json v = par.value.size() == 1 ? nlohmann::json(par.value[0]) : nlohmann::json(par.value);
+    if (sources)
+      j[name] = {{"value", v}, {"source", par.source}, {"set_in", par.file + ":" + std::to_string(par.line)}};
+    else
+      j[name] = v;
+  }
+  return j;
+}
+
+}  // namespace
+
+Command addParamsCommand(CLI::App& app) {
+  struct Args {
+    std::string file;
+    bool sources = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand("params", "print every resolved parameter (after overrides) as JSON, SI units");
+  sub->add_option("scenario", a->file, "scenario XML file (defaults only when omitted)");
+  sub->add_flag("--sources", a->sources, "also print each parameter's source and where it was set");
+  return {sub, [a] {
+            const ParamSet p = a->file.empty() ? loadDefaultParams(modelsDir())
+                                               : loadScenario(a->file, modelsDir()).params;
+            std::cout << paramsJson(p, a->sources).dump(2) << "\n";
+            return 0;
+          }};
+}
+
+Command addSceneCommand(CLI::App& app) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("scene", "print the MJCF scene a scenario builds (open it in mujoco-simulate)");
+  sub->add_option("scenario", *file, "scenario XML file")->required();
+  return {sub, [file] {
+            std::cout << buildSceneXml(loadScenario(*file, modelsDir()), modelsDir());
+            return 0;
+          }};
+}
+
+}  // namespace gs::cli

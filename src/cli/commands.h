@@ -1,0 +1,23 @@
+#pragma once
+// Each grader-sim subcommand lives in its own file: add<Name>Command registers its subcommand and
+// options and returns it with the function main() calls when it was chosen. That function
+// returns the exit code (0 ok) or throws InputError (exit 2) or SimulationError (exit 3).
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace gs::cli {
+
+struct Command {
+  CLI::App* sub;
+  std::function<int()> run;
+};
+
+std::string modelsDir();  // $GRADER_SIM_MODELS or the source tree's models/
+
+Command addRunCommand(CLI::App& app);
+Command addParamsCommand(CLI::App& app);
+Command addSceneCommand(CLI::App& app);
+
+}  // namespace gs::cli
