@@ -1,5 +1,6 @@
 #include "sim/timeseries.h"
 
+#include <charconv>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -14,9 +15,17 @@ namespace {
 // header and the rows cannot drift apart.
 struct Column {
   const char* name;
-  const char* fmt;  // printf format of one double
+  const char* fmt;  // "%.Ng" (N significant digits), "%.Nf" (N decimals) or "%.0f" (integer)
   double (*get)(const Signals&);
 };
+
+// std::to_chars with a precision prints exactly what printf would ("as if by printf" in the C
+// locale), at a fraction of the cost; output files are read by people and diffed byte for byte.
+char* format(char* p, char* end, const char* fmt, double v) {
+  const int prec = fmt[2] - '0';
+  const std::chars_format f = fmt[3] == 'g' ? std::chars_format::general : std::chars_format::fixed;
+  return std::to_chars(p, end, v, f, prec).ptr;
+}
 
 double sumOf(const double* v, std::initializer_list<int> idx) {
   double s = 0;
@@ -115,15 +124,17 @@ void TimeseriesWriter::close() {
 }
 
 void TimeseriesWriter::write(const Signals& s) {
-  bool first = true;
+  char buf[4096];
+  char* p = buf;
+  char* const end = buf + sizeof(buf) - 1;
   for (const Column& c : columns()) {
-    if (!first) std::fputc(',', f_);
-    first = false;
     double v = c.get(s);
     if (v == 0) v = 0;  // no "-0" in the file
-    std::fprintf(f_, c.fmt, v);
+    p = format(p, end - 1, c.fmt, v);
+    *p++ = ',';
   }
-  std::fputc('\n', f_);
+  p[-1] = '\n';
+  std::fwrite(buf, 1, static_cast<size_t>(p - buf), f_);
 }
 
 }  // namespace gs

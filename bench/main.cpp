@@ -1,0 +1,4 @@
+// Google Benchmark entry point for every bench/*.cpp.
+#include <benchmark/benchmark.h>
+
+BENCHMARK_MAIN();
