@@ -65,3 +65,14 @@ endif()
 # Stand-alone MJCF checker (mass, static loads, deflection): build/check_model models/scene_flat.xml
 add_executable(check_model tests/tools/check_model.cpp)
 target_link_libraries(check_model PRIVATE mujoco::mujoco)
+
+# Every scene file loads and steps in MuJoCo's own tools, without our code.
+find_program(MUJOCO_TESTSPEED mujoco-testspeed)
+if(MUJOCO_TESTSPEED)
+  foreach(scene flat slope platform)
+    add_test(NAME mujoco_testspeed_scene_${scene}
+             COMMAND ${MUJOCO_TESTSPEED} ${CMAKE_SOURCE_DIR}/models/scene_${scene}.xml 500 1 0)
+    set_tests_properties(mujoco_testspeed_scene_${scene} PROPERTIES
+      PASS_REGULAR_EXPRESSION "Steps per second" FAIL_REGULAR_EXPRESSION "Error|WARNING")
+  endforeach()
+endif()
