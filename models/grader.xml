@@ -47,19 +47,25 @@
         </default>
       </default>
       <default class="tyre">
-        <!-- 14.00-24: rolling radius 0.66 m, width 0.37 m; axis turned from z onto the axle (y).
+        <!-- 14.00-24: rolling radius 0.66 m, width 0.37 m. The collision shape is a sphere of the
+             rolling radius (the visuals show the real tyre): it meets planes and boxes in exactly
+             one contact at the bottom of the wheel, so the vertical stiffness per tyre does not
+             depend on the terrain (a cylinder makes 2 rim contacts on a plane but 1 on a box,
+             halving its stiffness on ramps; its rim-edge contact also carries a leaned wheel on
+             one edge), and MuJoCo's sphere-box test is exact where the cylinder-box one (general
+             convex) loses precision on large boxes.
              group 3 = collision group (hidden by default; the tread/lug visuals show the tyre).
              contype/conaffinity 1/1 meet terrain 1/1; tyre-tyre pairs are excluded below.
              solimp 0.5 0.5: constant impedance d = 0.5, so K and B below act as a linear
              spring-damper per contact (d = 0.5 keeps the bounce at ~0.7 of the physical
              frequency for the same static deflection; d near 1 makes the machine float).
-             solref -K -B: K = 175 1/s^2 gives a static deflection of 2.3 cm front (23.5 kN) and
-             2.6-2.7 cm rear (27.5 kN), i.e. ~1.0e6 N/m per tyre; B = 20 1/s gives zeta ~0.75
-             (B / 2 sqrt(K)): the 5 mm drop settles with ~1 mm undershoot. Measured by
-             tests/tools/check_model.cpp; the deflection scales as 1/K. -->
-        <geom type="cylinder" size="0.66 0.185" zaxis="0 1 0" group="3" contype="1" conaffinity="1"
+             solref -K -B: K = 350 1/s^2 on the single contact gives a static deflection of
+             ~2.3 cm front (23.5 kN) and ~2.7 cm rear (27.5 kN), i.e. ~1.0e6 N/m per tyre;
+             B = 28 1/s gives zeta ~0.75 (B / 2 sqrt(K)). Measured by tests/tools/check_model.cpp;
+             the deflection scales as 1/K. -->
+        <geom type="sphere" size="0.66" group="3" contype="1" conaffinity="1"
               condim="3" priority="1" friction="0.6 0.005 0.0001" density="0"
-              solref="-175 -20" solimp="0.5 0.5 0.001 0.5 2" material="tyre"/>
+              solref="-350 -28" solimp="0.5 0.5 0.001 0.5 2" material="tyre"/>
       </default>
       <default class="wheel">
         <!-- wheel axle: no stiffness, bearing losses belong to the host's driveline -->

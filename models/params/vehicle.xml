@@ -9,6 +9,7 @@
   <param name="air.wind_speed_mps" value="0" min="-50" max="50" source="thesis eq. 3.6 V_wind; + = in the direction of travel"/>
   <!-- Numerics and start-up -->
   <param name="sim.settle_time_s" value="1.0" min="0" max="10" source="[est] lets the tyres take their static load before t = 0"/>
+  <param name="sim.fall_limit_m" value="3" min="0.5" max="1000" source="[est] tandem centre this far below the terrain = fell off or through it (stop, exit 3)"/>
   <param name="platform.ground_drop_m" value="0.4" min="0.05" max="5" source="[est] ground below the wheels on the platform rig"/>
   <param name="rig.front_load_smoothing_radps" value="0.5" min="0.001" max="100" source="[est] dynamometer torque reaches 76 % at 0.5 rad/s (tanh), no chatter at rest"/>
 </params>

@@ -27,7 +27,7 @@ struct TerrainSpec {
   double grade_percent = 0;      // slope and ramp; terrain rises along +x
   double flat_m = 20;            // ramp: flat run before the slope starts (from the tandem centre)
   double slope_m = 30;           // ramp: horizontal length of the slope
-  double top_m = 50;             // ramp: flat top after the slope
+  double top_m = 50;             // ramp: flat top after the slope, then down at the same grade
   SurfaceRef left;               // the surface (left wheel track when split)
   SurfaceRef right;              // right wheel track (same as left unless split-mu)
   bool split = false;

@@ -13,18 +13,25 @@ namespace {
 
 double gradeAngle(const TerrainSpec& t) { return std::atan(t.grade_percent / 100.0); }
 
-// A box whose top face runs from (x0, z0) to (x1, z1) in the x-z plane, `halfWidth` wide in y.
-void topFacedBox(std::ostringstream& os, const char* name, double x0, double z0, double x1, double z1,
-                 double halfWidth, double thickness) {
-  const double dx = x1 - x0, dz = z1 - z0;
-  const double len = std::hypot(dx, dz);
-  const double a = std::atan2(dz, dx);  // rotation about -y raises +x; MuJoCo's +y rotation lowers it
-  // Centre: midpoint of the top face, moved down along the face's inward normal.
-  const double nx = -std::sin(a), nz = std::cos(a);
-  const double cx = 0.5 * (x0 + x1) - nx * thickness / 2, cz = 0.5 * (z0 + z1) - nz * thickness / 2;
-  os << "    <geom name=\"" << name << "\" type=\"box\" class=\"terrain\" pos=\"" << cx << " 0 " << cz
-     << "\" size=\"" << len / 2 << " " << halfWidth << " " << thickness / 2 << "\" euler=\"0 "
-     << -a << " 0\"/>\n";
+// Boxes whose top faces run from (x0, z0) to (x1, z1) in the x-z plane, `halfWidth` wide in y,
+// reaching `depth` below the lower end. Split into pieces of at most `piece` metres: MuJoCo's
+// general convex collision (cylinder-box) loses precision on boxes far larger than the wheel.
+void topFacedBoxes(std::ostringstream& os, const std::string& name, double x0, double z0, double x1,
+                   double z1, double halfWidth, double depth, double piece) {
+  const int n = std::max(1, static_cast<int>(std::ceil((x1 - x0) / piece)));
+  for (int k = 0; k < n; ++k) {
+    const double xa = x0 + (x1 - x0) * k / n, xb = x0 + (x1 - x0) * (k + 1) / n;
+    const double za = z0 + (z1 - z0) * k / n, zb = z0 + (z1 - z0) * (k + 1) / n;
+    const double dx = xb - xa, dz = zb - za;
+    const double len = std::hypot(dx, dz);
+    const double a = std::atan2(dz, dx);  // MuJoCo's rotation about +y lowers +x: use -a
+    const double thickness = std::fabs(dz) + depth;
+    const double nx = -std::sin(a), nz = std::cos(a);  // the top face's normal
+    const double cx = 0.5 * (xa + xb) - nx * thickness / 2, cz = 0.5 * (za + zb) - nz * thickness / 2;
+    os << "    <geom name=\"" << name << "_" << k << "\" type=\"box\" class=\"terrain\" pos=\"" << cx
+       << " 0 " << cz << "\" size=\"" << len / 2 << " " << halfWidth << " " << thickness / 2
+       << "\" euler=\"0 " << -a << " 0\"/>\n";
+  }
 }
 
 }  // namespace
@@ -33,7 +40,10 @@ double terrainPitch(const TerrainSpec& t, double x) {
   switch (t.type) {
     case TerrainType::Slope: return gradeAngle(t);
     case TerrainType::Ramp:
-      return (x >= t.flat_m && x < t.flat_m + t.slope_m) ? gradeAngle(t) : 0.0;
+      if (x >= t.flat_m && x < t.flat_m + t.slope_m) return gradeAngle(t);
+      if (x >= t.flat_m + t.slope_m + t.top_m && x < t.flat_m + 2 * t.slope_m + t.top_m)
+        return -gradeAngle(t);
+      return 0.0;
     default: return 0.0;
   }
 }
@@ -42,10 +52,14 @@ double terrainHeight(const TerrainSpec& t, double x) {
   const double g = t.grade_percent / 100.0;
   switch (t.type) {
     case TerrainType::Slope: return g * x;
-    case TerrainType::Ramp:
-      if (x < t.flat_m) return 0.0;
-      if (x < t.flat_m + t.slope_m) return g * (x - t.flat_m);
-      return g * t.slope_m;
+    case TerrainType::Ramp: {
+      // Up the slope, along the top, down again at the same grade, then level ground.
+      const double x1 = t.flat_m + t.slope_m, x2 = x1 + t.top_m, x3 = x2 + t.slope_m;
+      if (x < t.flat_m || x >= x3) return 0.0;
+      if (x < x1) return g * (x - t.flat_m);
+      if (x < x2) return g * t.slope_m;
+      return g * (x3 - x);
+    }
     default: return 0.0;
   }
 }
@@ -67,7 +81,6 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
      << "  <default><default class=\"terrain\"><geom material=\"scene_ground\" contype=\"1\" conaffinity=\"1\" condim=\"1\"/></default></default>\n"
      << "  <worldbody>\n"
      << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 50\" dir=\"-0.3 0.2 -1\" castshadow=\"true\" diffuse=\"0.7 0.7 0.7\"/>\n";
-  const double thick = 2.0;
   switch (sc.terrain.type) {
     case TerrainType::Flat:
       os << "    <geom name=\"ground\" type=\"plane\" class=\"terrain\" size=\"" << L << " " << L << " 1\"/>\n";
@@ -80,10 +93,20 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
     }
     case TerrainType::Ramp: {
       const TerrainSpec& t = sc.terrain;
-      const double x0 = t.flat_m, x1 = t.flat_m + t.slope_m, h = terrainHeight(t, x1);
-      topFacedBox(os, "ground", -L, 0, x0, 0, L, thick);
-      topFacedBox(os, "ramp_slope", x0, 0, x1, h, L, thick);
-      topFacedBox(os, "ramp_top", x1, h, x1 + t.top_m, h, L, thick);
+      const double x0 = t.flat_m, x1 = x0 + t.slope_m, x2 = x1 + t.top_m, x3 = x2 + t.slope_m;
+      const double h = terrainHeight(t, x1);
+      const double w = sc.params.get("terrain.ramp_half_width_m");
+      const double piece = sc.params.get("terrain.box_piece_m");
+      // Level ground everywhere (a plane), the ramp built on it from boxes. A descending ramp
+      // (negative grade) is a cut: its boxes would be below the plane, so the plane drops.
+      const double base = std::min(0.0, h);
+      os << "    <geom name=\"ground\" type=\"plane\" class=\"terrain\" pos=\"0 0 " << base
+         << "\" size=\"" << L << " " << L << " 1\"/>\n";
+      if (h < 0) topFacedBoxes(os, "ramp_start", -L, 0, x0, 0, w, -h + 1, piece);
+      topFacedBoxes(os, "ramp_up", x0, 0, x1, h, w, 1, piece);
+      topFacedBoxes(os, "ramp_top", x1, h, x2, h, w, h > 0 ? h + 1 : 1, piece);
+      topFacedBoxes(os, "ramp_down", x2, h, x3, 0, w, 1, piece);
+      if (h < 0) topFacedBoxes(os, "ramp_end", x3, 0, x3 + L, 0, w, -h + 1, piece);
       break;
     }
     case TerrainType::Platform: {

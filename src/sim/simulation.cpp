@@ -77,6 +77,11 @@ void Simulation::checkHealth() {
     if (!std::isfinite(d->qvel[i]) || std::fabs(d->qvel[i]) > 1e4)
       throw SimulationError(d->time, "runaway velocity in degree of freedom " + std::to_string(i));
   const Signals& s = signals_;
+  // Below the terrain by more than a wheel diameter: it fell off the edge of the world or
+  // through the ground; nothing after that is meaningful.
+  if (s.z_m < terrainHeight(sc_.terrain, s.x_m) - sc_.params.get("sim.fall_limit_m"))
+    throw SimulationError(d->time, "the machine left the terrain (tandem centre at z = " +
+                                       std::to_string(s.z_m) + " m)");
   if (!std::isfinite(s.engine_speed_rpm) || std::fabs(s.engine_speed_rpm) > 1e5)
     throw SimulationError(d->time, "engine speed diverged");
 }

@@ -1,0 +1,41 @@
+#pragma once
+// Turns a captured scene into an RGB image: MuJoCo's renderer on a headless GL context, with the
+// quality preset's shadows, reflections and multisampling, and the HUD drawn on top.
+// Everything here runs on the thread that constructed the renderer (the GL context's thread).
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/gl_context.h"
+#include "render/hud.h"
+#include "render/video_settings.h"
+
+namespace gs::render {
+
+class FrameRenderer {
+ public:
+  // Creates the GL context (current on this thread) and uploads the model's meshes and textures.
+  FrameRenderer(const mjModel* m, int width, int height, Quality quality);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Renders `scn` (+ the HUD unless hud is null) and returns width*height*3 bytes, rows top-down.
+  const std::vector<unsigned char>& render(mjvScene* scn, const HudData* hud);
+
+  int width() const { return w_; }
+  int height() const { return h_; }
+  std::string glName() const { return gl_->name(); }
+
+ private:
+  std::unique_ptr<GlContext> gl_;
+  mjModel* model_ = nullptr;  // a copy with the offscreen size and quality set; never stepped
+  mjrContext con_;
+  int w_, h_;
+  QualityPreset preset_;
+  std::vector<unsigned char> raw_, image_;
+};
+
+}  // namespace gs::render

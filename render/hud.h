@@ -1,0 +1,31 @@
+#pragma once
+// The heads-up display burnt into each frame: the numbers a hydraulic-drive engineer watches
+// (time, speed, gear, throttle, engine rpm, AWD state, mode, high-side pressure, front and rear
+// torque, blade load) and a plan-view slip map of the six wheels.
+#include <mujoco/mujoco.h>
+
+#include <string>
+
+#include "sim/signals.h"
+
+namespace gs::render {
+
+// What one frame's HUD shows: copied from the signals when the frame is captured, so the render
+// thread never reads the live simulation.
+struct HudData {
+  double t_s = 0, speed_kmh = 0, throttle_pct = 0, engine_rpm = 0, pressure_high_bar = 0;
+  double front_torque_Nm = 0, rear_torque_Nm = 0, blade_force_N = 0;
+  int gear = 0, gear_engaged = 0, mode = 0;
+  bool shifting = false, awd_button = false, awd_active = false, diff_lock = false;
+  double slip[kWheels] = {};
+  std::string title;  // scenario name and camera
+};
+
+HudData hudData(const Signals& s, const std::string& title);
+
+// Draws the HUD over what is in the current framebuffer. Needs the GL context of `con`.
+void drawHud(const mjrContext* con, mjrRect viewport, const HudData& h);
+
+std::string gearName(int gear);  // F3, N, R1
+
+}  // namespace gs::render
