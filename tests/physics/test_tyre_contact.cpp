@@ -1,6 +1,8 @@
 // Tyre-ground contact on the whole machine (issue: trustworthy tyre contact, (a)-(f)).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "harness.h"
@@ -117,4 +119,82 @@ TEST(TyreContact, TractionSlipCurvePeaksWhereConfigured) {
   // 2 points of slip: the bin width plus the relaxation lag of the slow ramp.
   EXPECT_NEAR(best / 100.0, sc.terrain.left.slip_peak, 0.02);
   EXPECT_NEAR(bestMu, sc.terrain.left.mu, 0.03 * sc.terrain.left.mu);
+}
+
+TEST(TyreContact, SplitMuOpenDifferentialSpinsTheIceSide) {
+  // Left track on ice, right on concrete, anchored, F3 full throttle, open rear differential:
+  // the ice side spins at its sliding friction, and the open differential gives the concrete
+  // side the same torque, so it does not spin. Torque balance of each side's wheels: the ice
+  // side's torque goes into traction plus its rolling moment c_rr N R, the standing concrete
+  // side has no rolling moment, so it pulls F_R = F_L + c_rr N_L.
+  const Scenario sc = scenario("split", R"(<scenario name="split" duration="6">
+      <terrain type="flat" surface="ice" surface_right="concrete"/>
+      <schedule><at t="0" gear="3" throttle="100"/></schedule></scenario>)");
+  Simulation sim(sc, GRADER_SIM_MODELS_DIR);
+  sim.settle();
+  const double x0[2] = {sim.data()->xpos[3 * sim.vehicle().ids().rear_frame],
+                        sim.data()->xpos[3 * sim.vehicle().ids().rear_frame + 1]};
+  double tL = 0, nL = 0, tR = 0, spinL = 0, spinR = 0;
+  long n = 0;
+  while (sim.time() < 6) {
+    anchor(sim, x0);
+    sim.step();
+    if (sim.time() < 3) continue;
+    const Signals& s = sim.signals();
+    tL += s.traction_N[RL_F] + s.traction_N[RL_B];
+    nL += s.normal_N[RL_F] + s.normal_N[RL_B];
+    tR += s.traction_N[RR_F] + s.traction_N[RR_B];
+    spinL += s.wheel_speed_rpm[RL_F];
+    spinR += s.wheel_speed_rpm[RR_F];
+    ++n;
+  }
+  const double muSlide = sc.terrain.left.mu * sc.terrain.left.slide_ratio;
+  EXPECT_NEAR(tL / (muSlide * nL), 1.0, 0.03);  // the ice side slides (3 %: as for one wheel)
+  const double crr = sc.terrain.left.rolling_resistance;
+  EXPECT_NEAR(tR / (tL + crr * nL), 1.0, 0.02);  // equal torques; 2 %: spin-speed ripple
+  EXPECT_GT(spinL / n, 30.0);       // ice side spins (F3 at ~2200 rpm: ~46 rpm at the wheel)
+  EXPECT_LT(std::fabs(spinR / n), 1.0);  // concrete side stands still
+}
+
+TEST(TyreContact, LaunchDoesNotOverrunTheWheels) {
+  // F1 full throttle from rest on flat dry clay loam. During the clutch engagement the rear
+  // wheels spin (slip 40-85 %); once they grip again, a tyre may only push the machine as fast
+  // as its wheels roll: the tread can store a deflection of at most ~mu_p N / c (a few cm,
+  // README T10), so the machine cannot keep being pushed (and overrun its wheels) after the slip
+  // is gone. Bound 5 %: at 4-6 km/h a 5 % negative slip is a braking slip of 0.06-0.08 m/s,
+  // i.e. 2-3 times the tread's deflection rate at which a sliding patch is back to adhesion
+  // (README sec. 4) - above it the tyres would brake the machine with > 0.6 mu_p N, which needs
+  // stored momentum the tread cannot hold; below it lie the drive line's own wind-up
+  // oscillation after the clutch locks (about +-2 %, measured) and the 1-step lag of the signals.
+  const Scenario sc = scenario("launch", R"(<scenario name="launch" duration="3" output_dt="0.002">
+      <terrain type="flat" surface="dry_clay_loam"/>
+      <schedule><at t="0" gear="1" throttle="100"/></schedule></scenario>)");
+  Simulation sim(sc, GRADER_SIM_MODELS_DIR);
+  sim.settle();
+  const double R = sim.vehicle().wheelRadius();
+  const double sp = sc.terrain.left.slip_peak;
+  bool slipped = false, gripped = false;
+  double worst = 0, worst_t = 0, v_max = 0, t_grip = 0;
+  while (sim.time() < 3) {
+    sim.step();
+    const Signals& s = sim.signals();
+    double wR = 0, slip = 0;
+    for (int w : {RL_F, RL_B, RR_F, RR_B}) {
+      wR += s.wheel_speed_rpm[w] * 2 * M_PI / 60 * R / 4;
+      slip += s.slip[w] / 4;
+    }
+    const double v = s.vehicle_speed_kmh / 3.6;
+    if (std::getenv("GS_TRACE"))
+      std::printf("%.3f v=%.4f wR=%.4f slip=%.4f F=%.0f N=%.0f\n", sim.time(), v, wR, slip,
+                  s.traction_N[RL_F], s.normal_N[RL_F]);
+    if (slip > 2 * sp) slipped = true;
+    if (slipped && !gripped && slip < sp) gripped = true, t_grip = sim.time();
+    if (!gripped) continue;
+    v_max = std::max(v_max, v);
+    if (v - wR > worst * wR) worst = (v - wR) / wR, worst_t = sim.time();
+  }
+  ASSERT_TRUE(slipped) << "the launch did not spin the rear wheels";
+  ASSERT_TRUE(gripped) << "the rear wheels never gripped again";
+  EXPECT_LT(worst, 0.05) << "at t=" << worst_t << " s (grip at " << t_grip << " s, v_max "
+                         << 3.6 * v_max << " km/h)";
 }
