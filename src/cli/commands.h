@@ -19,5 +19,6 @@ std::string modelsDir();  // $GRADER_SIM_MODELS or the source tree's models/
 Command addRunCommand(CLI::App& app);
 Command addParamsCommand(CLI::App& app);
 Command addSceneCommand(CLI::App& app);
+Command addSizeCommand(CLI::App& app);
 
 }  // namespace gs::cli

@@ -112,6 +112,7 @@ struct Result {
   // eq 2.5, 2.3, 2.4 (theoretical, exact constants); *_thesis: with the thesis' 170 and 2.65
   double n_motor_max_rpm = 0, n_motor_max_rpm_thesis = 0;
   double V_pump_req_cc = 0, V_pump_req_cc_thesis = 0;
+  double V_pump_flow_cc = 0;          // pump the chosen motors need at v_max (eq 2.8 backwards)
   double V_motor_total_req_cc = 0, V_motor_total_req_cc_thesis = 0, V_motor_req_cc = 0;
   double engine_speed_rpm = 0;
   // chosen catalogue units

@@ -1,0 +1,214 @@
+// `grader-sim size` as a user meets it (exit codes, one-line errors, no partial output, the
+// written design loads as scenario overrides) and the round trip: size a design, simulate it on the
+// platform rig, find the sized maximum speed and traction within 3 %.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "harness.h"
+#include "sizing/report.h"
+#include "sizing/sizing.h"
+
+namespace {
+
+using gs::test::testTag;
+
+constexpr double kRoundTripTol = 0.03;  // issue: sized speed and traction within 3 %
+const std::string kSpec = std::string(GRADER_SIM_SCENARIOS_DIR) + "/sizing/hmk600.xml";
+
+struct Cli {
+  int rc;
+  std::string out, err;
+};
+
+std::string readAll(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+Cli runCli(const std::string& args) {
+  const std::string base = ::testing::TempDir() + testTag();
+  const std::string cmd = std::string(GRADER_SIM_BIN) + " " + args + " >" + base + "_stdout.txt 2>" + base + "_stderr.txt";
+  const int status = std::system(cmd.c_str());
+  return {WEXITSTATUS(status), readAll(base + "_stdout.txt"), readAll(base + "_stderr.txt")};
+}
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return stat(p.c_str(), &st) == 0;
+}
+
+std::string tmp(const std::string& name) { return ::testing::TempDir() + testTag() + "_" + name; }
+
+}  // namespace
+
+TEST(SizingCli, ReportJsonAndFiles) {
+  const std::string design = tmp("design.xml"), png = tmp("char.png");
+  std::remove(design.c_str());
+  Cli c = runCli("size " + kSpec + " -o " + design + " --plot " + png);
+  ASSERT_EQ(c.rc, 0) << c.err;
+  EXPECT_NE(c.out.find("conversion range R"), std::string::npos);
+  EXPECT_NE(c.out.find("<- corner point"), std::string::npos);
+  EXPECT_NE(c.out.find("front adhesion is BINDING"), std::string::npos);
+  EXPECT_TRUE(exists(design));
+  EXPECT_TRUE(exists(tmp("char.csv")));
+  EXPECT_TRUE(exists(tmp("char.gp")));
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) EXPECT_TRUE(exists(png));
+  // The design file is a params file of overrides: every name it sets must be declared.
+  gs::ParamSet p = gs::loadDefaultParams(GRADER_SIM_MODELS_DIR);
+  bool declared = true;
+  for (const char* n : {"pump.max_displacement_cc", "motor.min_displacement_cc", "relief.pressure_bar", "hub.ratio"})
+    declared = declared && p.has(n);
+  if (declared) {
+    p.overrideFromFile(design);
+    EXPECT_EQ(p.get("pump.max_displacement_cc"), 56);
+    EXPECT_EQ(p.get("motor.max_displacement_cc"), 55);
+    EXPECT_NEAR(p.get("motor.min_displacement_cc"), 17.44, 0.01);
+  }
+
+  c = runCli("size " + kSpec + " --json");
+  ASSERT_EQ(c.rc, 0) << c.err;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["chosen"]["pump"]["size_cc"].get<double>(), 56);
+  EXPECT_NEAR(j["configuration"]["conversion_range"].get<double>(), 10.069, 1e-3);
+  EXPECT_TRUE(j["traction"]["adhesion_binding"].get<bool>());
+  EXPECT_GT(j["characteristic"].size(), 10u);
+}
+
+TEST(SizingCli, BadSpecExit2OneLineNoOutput) {
+  const std::string spec = tmp("bad.xml");
+  std::ofstream(spec) << R"(<sizing name="bad">
+  <vehicle mass_kg="16000" front_axle_share="0.30" wheel_radius_m="0.66"/>
+  <requirements max_speed_kmh="40" traction_N="20000" mu="0.55"/>
+  <drive power_regulation_kW="25" pump_speed_rpm="2200" max_dp_bar="400" hub_ratio="100"/>
+</sizing>)";
+  const std::string design = tmp("design.xml"), png = tmp("char.png");
+  std::remove(design.c_str());
+  std::remove(png.c_str());
+  const Cli c = runCli("size " + spec + " -o " + design + " --plot " + png);
+  EXPECT_EQ(c.rc, 2);
+  EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+  EXPECT_EQ(c.err.rfind(spec + ":4: motor speed above the limit", 0), 0u) << c.err;
+  EXPECT_NE(c.err.find("(got 16076 rpm, expected <="), std::string::npos) << c.err;
+  EXPECT_FALSE(exists(design));
+  EXPECT_FALSE(exists(png));
+  EXPECT_FALSE(exists(tmp("char.csv")));
+
+  std::ofstream(spec) << R"(<sizing name="bad">
+  <vehicle mass_kg="NaN" front_axle_share="0.3" wheel_radius_m="0.66"/>
+  <requirements max_speed_kmh="27" traction_N="20000" mu="0.55"/>
+  <drive power_regulation_kW="25" pump_speed_rpm="2200" max_dp_bar="400" hub_ratio="30"/>
+</sizing>)";
+  const Cli n = runCli("size " + spec);
+  EXPECT_EQ(n.rc, 2);
+  EXPECT_NE(n.err.find(":2: mass_kg must be finite (got NaN)"), std::string::npos) << n.err;
+  EXPECT_EQ(runCli("size /nonexistent/spec.xml").rc, 2);
+}
+
+// ---- round trip: the sized design on the platform rig (thesis 4.1.6: frame on stands)
+
+namespace {
+
+struct Sized {
+  gs::sizing::Spec spec;
+  gs::sizing::Result r;
+  std::string design;
+};
+
+Sized sizeThesisDesign() {
+  Sized s;
+  s.spec = gs::sizing::loadSpec(kSpec, GRADER_SIM_MODELS_DIR);
+  s.r = gs::sizing::size(s.spec, gs::sizing::loadCatalogue(s.spec.pumps_file, "pumps"),
+                         gs::sizing::loadCatalogue(s.spec.motors_file, "motors"));
+  s.design = tmp("design.xml");
+  std::ofstream(s.design) << gs::sizing::paramsXml(s.spec, s.r);
+  return s;
+}
+
+// Empty when the design can be simulated; otherwise why not (the hydrostatic plugin is written in
+// parallel: its parameters or its binding may not be there yet).
+std::string whyNotSimulable(const Sized& s) {
+  const gs::ParamSet p = gs::loadDefaultParams(GRADER_SIM_MODELS_DIR);
+  std::string missing;
+  for (const auto& dp : gs::sizing::designParams(s.spec, s.r))
+    if (!p.has(dp.name)) missing += " " + dp.name;
+  if (!missing.empty()) return "hydraulic parameters not declared in models/params/hydraulics*.xml yet:" + missing;
+  return "";
+}
+
+// Platform rig, manual hydraulics at full engine speed; returns the means over the last 2 s.
+struct RigMeans {
+  double wheel_rpm = 0, dyno_torque_Nm = 0, dp_bar = 0, engine_rpm = 0;
+  bool front_drive = false;
+};
+
+RigMeans rig(const Sized& s, const std::string& name, double pump_pct, double motor_pct, double load_Nm) {
+  std::ostringstream xml;
+  xml << "<scenario name=\"" << name << "\" duration=\"10\" timestep=\"0.002\" output_dt=\"0.01\">\n"
+      << "  <terrain type=\"platform\"/>\n  <hydraulics config=\"single_pump_divider\" control=\"manual\"/>\n"
+      << "  <params file=\"" << s.design << "\"/>\n  <schedule>\n"
+      << "    <at t=\"0\" gear=\"0\" throttle=\"100\" awd=\"1\" pump_cmd_pct=\"0\" motor_cmd_pct=\"" << motor_pct
+      << "\" front_load_Nm=\"" << load_Nm << "\"/>\n"
+      << "    <at t=\"3\" pump_cmd_pct=\"" << pump_pct << "\"/>\n  </schedule>\n</scenario>\n";
+  const gs::Scenario sc = gs::test::scenario(name, xml.str());
+  gs::Simulation sim(sc, GRADER_SIM_MODELS_DIR);
+  RigMeans m;
+  m.front_drive = sim.hasFrontDrive();
+  if (!m.front_drive) return m;
+  sim.settle();
+  int n = 0;
+  while (sim.time() < sc.duration_s) {
+    sim.step();
+    if (sim.time() < sc.duration_s - 2) continue;
+    const gs::Signals& g = sim.signals();
+    m.wheel_rpm += 0.5 * (std::fabs(g.wheel_speed_rpm[gs::FL]) + std::fabs(g.wheel_speed_rpm[gs::FR]));
+    m.dyno_torque_Nm += std::fabs(g.brake_torque_Nm[gs::FL]) + std::fabs(g.brake_torque_Nm[gs::FR]);
+    m.dp_bar += g.hyd.pressure_high_bar - g.hyd.pressure_low_bar;
+    m.engine_rpm += g.engine_speed_rpm;
+    ++n;
+  }
+  m.wheel_rpm /= n, m.dyno_torque_Nm /= n, m.dp_bar /= n, m.engine_rpm /= n;
+  return m;
+}
+
+}  // namespace
+
+TEST(SizingRoundTrip, MaxSpeedOnPlatformRig) {
+  const Sized s = sizeThesisDesign();
+  if (const std::string why = whyNotSimulable(s); !why.empty()) GTEST_SKIP() << why;
+  // Full pump stroke, motors at Vg min, a dynamometer load that holds ~90 % of max_dp: the
+  // sizing's efficiencies are those at the nominal (maximum) pressure, where the plugin's leakage
+  // is calibrated. (Running free, the leakage vanishes and the wheels turn faster than sized.)
+  const double wheelTorqueAtVmin = gs::sizing::motorTorqueNm(s.r.V_motor_min_cc, s.spec.max_dp_bar) *
+                                   s.spec.eta_motor_hm * s.spec.hub_ratio * s.spec.eta_hub;
+  const RigMeans m = rig(s, "speed", 100, 0, 0.9 * wheelTorqueAtVmin);
+  if (!m.front_drive) GTEST_SKIP() << "hydrostatic plugin binding not built yet (makeFrontDrive gives no front drive)";
+  const double v_kmh = m.wheel_rpm * 2 * M_PI / 60 * s.spec.wheel_radius_m * 3.6;
+  std::printf("round trip speed: sized %.2f km/h, simulated %.2f km/h (%+.2f %%), engine %.0f rpm, dp %.0f bar\n",
+              s.r.v_max_kmh, v_kmh, 100 * (v_kmh / s.r.v_max_kmh - 1), m.engine_rpm, m.dp_bar);
+  EXPECT_NEAR(v_kmh, s.r.v_max_kmh, kRoundTripTol * s.r.v_max_kmh);
+}
+
+TEST(SizingRoundTrip, MaxTractionOnPlatformRig) {
+  const Sized s = sizeThesisDesign();
+  if (const std::string why = whyNotSimulable(s); !why.empty()) GTEST_SKIP() << why;
+  // Motors at Vg max, part pump stroke, a dynamometer load 30 % above what the motors can hold:
+  // the wheels slow to a crawl, the cross-port relief (set to max_dp) caps the pressure and the
+  // dynamometer reads the drive's maximum torque.
+  const RigMeans m = rig(s, "traction", 30, 100, 1.3 * s.r.wheel_torque_Nm);
+  if (!m.front_drive) GTEST_SKIP() << "hydrostatic plugin binding not built yet (makeFrontDrive gives no front drive)";
+  const double F_N = m.dyno_torque_Nm / s.spec.wheel_radius_m;
+  std::printf("round trip traction: sized %.0f N, simulated %.0f N (%+.2f %%), dp %.0f bar, wheel %.1f rpm\n",
+              s.r.F_max_N, F_N, 100 * (F_N / s.r.F_max_N - 1), m.dp_bar, m.wheel_rpm);
+  EXPECT_NEAR(F_N, s.r.F_max_N, kRoundTripTol * s.r.F_max_N);
+}
