@@ -1,0 +1,98 @@
+<?xml version="1.0"?>
+<!-- AWD controller (ECU) calibration: plugins/hydrostatic/ecu (thesis 4.1.3-4.1.4, 4.2, Fig 4.27;
+     creep mode thesis 1.2). The first block is the controller's own copy of the plant data, as on
+     a real ECU: it is NOT read from the circuit's parameters, so a calibration error can be
+     simulated by overriding only one side. Each source names the value it reproduces. -->
+<params>
+  <!-- Plant knowledge (eq. 4.3-4.19) -->
+  <param name="ecu.pump_max_displacement_cc" value="56" min="1" max="1000"
+         source="= pump.max_displacement_cc; DESIGN.md 6: A4VG 56 class, 56 cc/rev"/>
+  <param name="ecu.pump_volumetric_efficiency" value="0.96" min="0.5" max="1"
+         source="eq. 4.4 eta_p; = pump.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
+  <param name="ecu.motor_max_displacement_cc" value="75" min="1" max="1000"
+         source="= motor.max_displacement_cc; thesis sec. 2.6.3: 75 cc/rev"/>
+  <param name="ecu.motor_min_displacement_cc" value="18" min="1" max="1000"
+         source="= motor.min_displacement_cc; DESIGN.md 6: 18 cc/rev [est] so the AWD reaches ~27 km/h"/>
+  <param name="ecu.motor_volumetric_efficiency" value="0.96" min="0.5" max="1"
+         source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
+  <param name="ecu.front_torque_efficiency" value="0.88" min="0.5" max="1"
+         source="motor hydromechanical 0.92 x hub 0.96 (DESIGN.md 6, hub.efficiency): wheel torque per ideal V dp"/>
+  <param name="ecu.hub_ratio" value="30" min="1" max="200"
+         source="N_F of eq. 4.14; = hub.ratio, DESIGN.md 6: 30 [est]"/>
+  <param name="ecu.rear_ratio_forward" value="121.6 73.0 47.6 31.3 21.1 13.7" min="1" max="1000"
+         source="g of eq. 4.14 for F1..F6; = transmission.ratio_forward, DESIGN.md 6"/>
+  <param name="ecu.rear_ratio_reverse" value="121.6 47.6 21.1" min="1" max="1000"
+         source="g for R1..R3 = F1, F3, F5; = transmission.ratio_reverse, DESIGN.md 6"/>
+  <param name="ecu.driveline_efficiency" value="0.88" min="0.1" max="1"
+         source="= driveline.efficiency, DESIGN.md 6: 0.88 [est]"/>
+  <param name="ecu.wheel_radius_m" value="0.66" min="0.1" max="3"
+         source="DESIGN.md 6: rolling radius 0.66 m (14.00-24)"/>
+  <param name="ecu.bulk_modulus_Pa" value="1.0e9" min="1e7" max="3e9"
+         source="B of eq. 4.11, 4.26; = fluid.bulk_modulus_Pa, DESIGN.md 6: 1 GPa effective"/>
+  <param name="ecu.line_volume_m3" value="1.5e-3" min="1e-6" max="0.1"
+         source="V of eq. 3.20 (dp/dt = B/V sum Q); = line.volume_m3, DESIGN.md 6: 1.5 L [est]"/>
+  <param name="ecu.max_pressure_bar" value="400" min="10" max="1000"
+         source="desired-torque and creep pressure cap; DESIGN.md 6: A4VG nominal 400 bar (relief 420)"/>
+  <param name="ecu.max_hydraulic_power_kW" value="60" min="0.1" max="1000"
+         source="[est] P = dp Q / 600 cap: ~46 % of the 130 kW engine so the rear keeps the larger share; pump corner 400 bar x 118 L/min = 79 kW"/>
+  <param name="ecu.engine_reference_torque_Nm" value="838" min="1" max="10000"
+         source="J1939 reference engine torque (EC1 SPN 544) for SPN 513: peak of engine.max_torque_curve_Nm (indicated)"/>
+
+  <!-- AWD control law (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
+  <param name="ecu.front_torque_share" value="0.30" min="0" max="1"
+         source="power regulation: front share of engine torque at the wheels = front axle load share, DESIGN.md 6 (30 %)"/>
+  <param name="ecu.front_lead" value="0.015" min="0" max="0.1"
+         source="thesis 4.1.6 lead factor; DESIGN.md 6: front leads rear by 1-2 %"/>
+  <param name="ecu.torque_error_gain_per_s" value="5" min="0.01" max="1000"
+         source="[est] Fig 4.8 error coefficient k: torque error decays with 1/k = 0.2 s, slower than the 0.08 s swashplate lag"/>
+  <param name="ecu.motor_cmd_forward" value="1.0 0.70 0.35 0.12 0.0 0.0" min="0" max="1"
+         source="[est] thesis 4.1.4 motor-gear table, F1..F6: largest displacement whose flow at the gear's top speed (2200 rpm) fits 95 % of the pump's"/>
+  <param name="ecu.motor_cmd_reverse" value="1.0 0.35 0.0" min="0" max="1"
+         source="[est] R1..R3 = the F1, F3, F5 entries (same ratios)"/>
+  <param name="ecu.motor_ramp_per_s" value="1.0" min="0.01" max="100"
+         source="[est] thesis 4.1.4 activation ramp: min to max motor command in 1 s"/>
+
+  <!-- State machine (thesis 4.2, Fig 4.27; simulation 3) -->
+  <param name="ecu.min_engine_speed_rpm" value="500" min="1" max="3000"
+         source="[est] engine running (idle 800 rpm, stall 300 rpm)"/>
+  <param name="ecu.max_speed_kmh" value="25" min="1" max="100"
+         source="[est] AWD cut-out: 18 cc motors with 1.5 % lead use the full pump flow at 2200 rpm at 25.8 km/h"/>
+  <param name="ecu.speed_hysteresis_kmh" value="1" min="0" max="20"
+         source="[est] re-enable below max_speed_kmh minus this"/>
+  <param name="ecu.decel_filter_time_s" value="0.2" min="0.001" max="10"
+         source="[est] derivative filter of the CCVS1 speed (1/256 km/h quantisation: 0.005 m/s2 per count)"/>
+  <param name="ecu.decel_on_mps2" value="0.3" min="0" max="10"
+         source="[est] deceleration that sets the pump to zero (thesis simulation 3)"/>
+  <param name="ecu.decel_off_mps2" value="0.1" min="0" max="10"
+         source="[est] deceleration below which the AWD resumes (hysteresis)"/>
+  <param name="ecu.decel_max_engine_torque_pct" value="40" min="-125" max="125"
+         source="[est] deceleration counts only in overrun (engine below this % torque); a machine slowed by a load stays driven"/>
+  <param name="ecu.direction_change_time_s" value="0.5" min="0" max="10"
+         source="[est] F/R change: pump at zero and valves off this long (swashplate stroking time 0.4 s)"/>
+  <param name="ecu.reversal_speed_kmh" value="1" min="0" max="20"
+         source="[est] F/R change: the new direction is taken only below this speed (CCVS1 speed is unsigned)"/>
+  <param name="ecu.swash_zero_band" value="0.02" min="0" max="0.5"
+         source="[est] swashplate counts as at zero within 2 % of full stroke"/>
+  <param name="ecu.shift_timeout_s" value="1.5" min="0" max="10"
+         source="[est] an open gear longer than this (powershift 0.4 s) counts as neutral"/>
+
+  <!-- Skid detection -> differential-lock valve position 2 (sec. 2.3.4) -->
+  <param name="ecu.skid_on_ratio" value="0.15" min="0" max="2"
+         source="[est] |nL - nR| / mean above which a front wheel skids (kept above the inner/outer difference of ordinary steering)"/>
+  <param name="ecu.skid_off_ratio" value="0.05" min="0" max="2"
+         source="[est] release threshold (hysteresis)"/>
+  <param name="ecu.skid_release_time_s" value="1.0" min="0" max="60"
+         source="[est] difference below skid_off_ratio this long before the lock opens"/>
+  <param name="ecu.skid_speed_floor_rpm" value="100" min="1" max="10000"
+         source="[est] motor speed floor of the ratio so sensor noise at standstill is not a skid"/>
+
+  <!-- Creep mode (thesis 1.2: transmission in neutral, front wheels only) -->
+  <param name="ecu.creep_max_speed_kmh" value="6" min="0.1" max="30"
+         source="[est] fine grading; 75 cc motors at 6 km/h need 113 L/min (pump 118 L/min at 2200 rpm)"/>
+  <param name="ecu.creep_motor_cmd" value="1.0" min="0" max="1"
+         source="[est] creep: motors at maximum displacement (maximum torque)"/>
+  <param name="ecu.creep_speed_gain" value="0.5" min="0" max="100"
+         source="[est] pump stroke per relative front speed error (10 % slow -> +5 % stroke)"/>
+  <param name="ecu.pressure_cutoff_band_bar" value="20" min="0.1" max="200"
+         source="[est] creep pressure cut-off: pump destrokes fully over this band above max_pressure_bar"/>
+</params>

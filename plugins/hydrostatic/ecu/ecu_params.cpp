@@ -1,0 +1,87 @@
+#include "hydrostatic/ecu/ecu_params.h"
+
+#include <string>
+
+#include "core/input_error.h"
+
+namespace gs::ecu {
+
+namespace {
+
+[[noreturn]] void fail(const ParamSet& ps, const std::string& name, const std::string& what) {
+  const auto it = ps.all().find(name);
+  const std::string file = it != ps.all().end() ? it->second.file : "ecu parameters";
+  const int line = it != ps.all().end() ? it->second.line : 0;
+  throw InputError(file, line, "parameter " + name + " " + what);
+}
+
+template <int N>
+void table(const ParamSet& ps, const std::string& name, double (&out)[N]) {
+  const std::vector<double>& v = ps.vec(name);
+  if (static_cast<int>(v.size()) != N)
+    fail(ps, name, "needs " + std::to_string(N) + " values (got " + std::to_string(v.size()) + ")");
+  for (int i = 0; i < N; ++i) out[i] = v[i];
+}
+
+}  // namespace
+
+EcuParams loadEcuParams(const ParamSet& ps) {
+  EcuParams p;
+  auto get = [&](const char* n) { return ps.get(std::string("ecu.") + n); };
+#define GS_ECU_SCALAR(field) p.field = get(#field)
+  GS_ECU_SCALAR(pump_max_displacement_cc);
+  GS_ECU_SCALAR(pump_volumetric_efficiency);
+  GS_ECU_SCALAR(motor_max_displacement_cc);
+  GS_ECU_SCALAR(motor_min_displacement_cc);
+  GS_ECU_SCALAR(motor_volumetric_efficiency);
+  GS_ECU_SCALAR(front_torque_efficiency);
+  GS_ECU_SCALAR(hub_ratio);
+  GS_ECU_SCALAR(driveline_efficiency);
+  GS_ECU_SCALAR(wheel_radius_m);
+  GS_ECU_SCALAR(bulk_modulus_Pa);
+  GS_ECU_SCALAR(line_volume_m3);
+  GS_ECU_SCALAR(max_pressure_bar);
+  GS_ECU_SCALAR(max_hydraulic_power_kW);
+  GS_ECU_SCALAR(engine_reference_torque_Nm);
+  GS_ECU_SCALAR(front_torque_share);
+  GS_ECU_SCALAR(front_lead);
+  GS_ECU_SCALAR(torque_error_gain_per_s);
+  GS_ECU_SCALAR(motor_ramp_per_s);
+  GS_ECU_SCALAR(min_engine_speed_rpm);
+  GS_ECU_SCALAR(max_speed_kmh);
+  GS_ECU_SCALAR(speed_hysteresis_kmh);
+  GS_ECU_SCALAR(decel_filter_time_s);
+  GS_ECU_SCALAR(decel_on_mps2);
+  GS_ECU_SCALAR(decel_off_mps2);
+  GS_ECU_SCALAR(decel_max_engine_torque_pct);
+  GS_ECU_SCALAR(direction_change_time_s);
+  GS_ECU_SCALAR(reversal_speed_kmh);
+  GS_ECU_SCALAR(swash_zero_band);
+  GS_ECU_SCALAR(shift_timeout_s);
+  GS_ECU_SCALAR(skid_on_ratio);
+  GS_ECU_SCALAR(skid_off_ratio);
+  GS_ECU_SCALAR(skid_release_time_s);
+  GS_ECU_SCALAR(skid_speed_floor_rpm);
+  GS_ECU_SCALAR(creep_max_speed_kmh);
+  GS_ECU_SCALAR(creep_motor_cmd);
+  GS_ECU_SCALAR(creep_speed_gain);
+  GS_ECU_SCALAR(pressure_cutoff_band_bar);
+#undef GS_ECU_SCALAR
+  table(ps, "ecu.rear_ratio_forward", p.rear_ratio_forward);
+  table(ps, "ecu.rear_ratio_reverse", p.rear_ratio_reverse);
+  table(ps, "ecu.motor_cmd_forward", p.motor_cmd_forward);
+  table(ps, "ecu.motor_cmd_reverse", p.motor_cmd_reverse);
+
+  // Cross-checks the XML ranges cannot express.
+  if (p.motor_min_displacement_cc > p.motor_max_displacement_cc)
+    fail(ps, "ecu.motor_min_displacement_cc", "exceeds ecu.motor_max_displacement_cc");
+  if (p.skid_off_ratio > p.skid_on_ratio)
+    fail(ps, "ecu.skid_off_ratio", "exceeds ecu.skid_on_ratio (no hysteresis)");
+  if (p.decel_off_mps2 > p.decel_on_mps2)
+    fail(ps, "ecu.decel_off_mps2", "exceeds ecu.decel_on_mps2 (no hysteresis)");
+  if (p.speed_hysteresis_kmh >= p.max_speed_kmh)
+    fail(ps, "ecu.speed_hysteresis_kmh", "must be below ecu.max_speed_kmh");
+  return p;
+}
+
+}  // namespace gs::ecu

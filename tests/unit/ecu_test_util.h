@@ -1,0 +1,79 @@
+#pragma once
+// Shared helpers of the ECU tests: the default calibration from models/params/ecu.xml, and a
+// machine described in engineering units that is turned into the ECU's inputs (J1939 frames
+// through the codec, sensors as they are).
+#include <string>
+
+#include "core/params.h"
+#include "hydrostatic/ecu/ecu.h"
+#include "hydrostatic/ecu/ecu_params.h"
+#include "hydrostatic/ecu/j1939.h"
+
+namespace gs::ecu::test {
+
+inline const EcuParams& defaultParams() {
+  static const EcuParams p = [] {
+    ParamSet ps;
+    ps.loadFile(std::string(GRADER_SIM_MODELS_DIR) + "/params/ecu.xml");
+    return loadEcuParams(ps);
+  }();
+  return p;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The machine as the sensors and the other controllers see it.
+struct Machine {
+  double engine_rpm = 1800;
+  double torque_pct = 50;         // actual engine % torque (SPN 513)
+  double demand_pct = 50;         // driver's demand % torque (SPN 512)
+  int selected_gear = 3, current_gear = 3;
+  bool park = false;
+  double speed_kmh = 5;           // CCVS1 wheel-based speed
+  bool speed_available = true;
+  bool brake = false;
+  double pedal_pct = 30;          // EEC2 accelerator pedal
+  bool awd_button = true;
+  Mode mode = Mode::WorkTravel;
+  int lever = 1;
+  double nL_rpm = 0, nR_rpm = 0;  // front motor speeds
+  double p_high_bar = 0, p_low_bar = 0;
+  double swash = 0;
+  bool eec1_present = true;
+};
+
+inline EcuInput inputs(const Machine& m) {
+  using namespace j1939;
+  EcuInput in;
+  if (m.eec1_present)
+    in.eec1 = encode(Eec1{valid(m.demand_pct), valid(m.torque_pct), valid(m.engine_rpm)});
+  in.eec2 = encode(Eec2{valid(m.pedal_pct)});
+  in.etc2 = encode(Etc2{m.park ? parkGear() : gear(m.selected_gear),
+                        m.park ? parkGear() : gear(m.current_gear)});
+  Ccvs1 c;
+  c.wheel_speed_kmh = m.speed_available ? valid(m.speed_kmh) : Value{};
+  c.parking_brake = Switch::Off;
+  c.brake = m.brake ? Switch::On : Switch::Off;
+  in.ccvs1 = encode(c);
+  in.awd_button = m.awd_button;
+  in.mode = m.mode;
+  in.direction = m.lever;
+  in.motor_speed_left_rpm = m.nL_rpm;
+  in.motor_speed_right_rpm = m.nR_rpm;
+  in.pump_pressure_high_bar = m.p_high_bar;
+  in.pump_pressure_low_bar = m.p_low_bar;
+  in.swash_position = m.swash;
+  return in;
+}
+
+// Steps the ECU for `seconds` with the same machine; returns the last output.
+inline EcuOutput run(const EcuParams& p, EcuState& s, const Machine& m, double seconds,
+                     double dt = 0.002) {
+  const EcuInput in = inputs(m);
+  EcuOutput o;
+  const int n = static_cast<int>(seconds / dt + 0.5);
+  for (int i = 0; i < n; ++i) o = ecuStep(p, s, in, dt);
+  return o;
+}
+
+}  // namespace gs::ecu::test

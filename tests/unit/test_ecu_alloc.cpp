@@ -1,0 +1,106 @@
+// The ECU step allocates nothing: every global operator new/delete of this test binary is
+// replaced by a counting version (forwarding to malloc/free), and 10 000 steps through every
+// state (active, shift, direction change, skid, deceleration, creep, fault, off) must count
+// zero. The replacement is legal C++ (one per program) and harmless to the other tests in the
+// same binary; the counter only counts while `g_counting` is set.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "ecu_test_util.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void* counted(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* q = std::malloc(n ? n : 1)) return q;
+  throw std::bad_alloc();
+}
+void* countedAligned(std::size_t n, std::align_val_t a) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t al = static_cast<std::size_t>(a);
+  if (void* q = std::aligned_alloc(al, (n + al - 1) / al * al)) return q;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted(n); }
+void* operator new[](std::size_t n) { return counted(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try { return counted(n); } catch (...) { return nullptr; }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  try { return counted(n); } catch (...) { return nullptr; }
+}
+void* operator new(std::size_t n, std::align_val_t a) { return countedAligned(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return countedAligned(n, a); }
+void operator delete(void* q) noexcept { std::free(q); }
+void operator delete[](void* q) noexcept { std::free(q); }
+void operator delete(void* q, std::size_t) noexcept { std::free(q); }
+void operator delete[](void* q, std::size_t) noexcept { std::free(q); }
+void operator delete(void* q, std::align_val_t) noexcept { std::free(q); }
+void operator delete[](void* q, std::align_val_t) noexcept { std::free(q); }
+void operator delete(void* q, std::size_t, std::align_val_t) noexcept { std::free(q); }
+void operator delete[](void* q, std::size_t, std::align_val_t) noexcept { std::free(q); }
+
+namespace gs::ecu {
+namespace {
+
+using test::Machine;
+
+TEST(EcuAlloc, CounterSeesAnAllocation) {  // the hook works (a vector must count)
+  g_allocations = 0;
+  g_counting = true;
+  std::vector<double>* v = new std::vector<double>(100);
+  g_counting = false;
+  delete v;
+  EXPECT_GE(g_allocations.load(), 2);
+}
+
+TEST(EcuAlloc, TenThousandStepsAllocateNothing) {
+  const EcuParams& p = test::defaultParams();
+  // Inputs prepared beforehand (the frames are built by the host, outside the ECU).
+  std::vector<EcuInput> script;
+  Machine m;
+  m.nL_rpm = m.nR_rpm = 1000;
+  auto add = [&](int steps) { for (int i = 0; i < steps; ++i) script.push_back(test::inputs(m)); };
+  add(1000);                                       // active in F3
+  m.selected_gear = 4; m.current_gear = 0; add(200);  // shift
+  m.current_gear = 4; add(500);
+  m.nR_rpm = 1300; add(500);                       // skid -> lock
+  m.nR_rpm = 1000; add(800);                       // release
+  m.torque_pct = 5;                                // deceleration in overrun
+  for (int i = 0; i < 1000; ++i) { m.speed_kmh = 8 - 0.004 * i; script.push_back(test::inputs(m)); }
+  m.selected_gear = -1; m.current_gear = 0; m.speed_kmh = 0.2; add(500);  // direction change
+  m.current_gear = -1; m.lever = -1; m.torque_pct = 50; add(1000);
+  m.brake = true; add(300);
+  m.brake = false; m.mode = Mode::Creep; m.selected_gear = m.current_gear = 0; add(1500);
+  m.eec1_present = false; add(200);                // fault
+  m.eec1_present = true; m.mode = Mode::Park; add(500);
+  m.mode = Mode::WorkTravel; m.selected_gear = m.current_gear = 2; m.lever = 1; add(2000);
+  ASSERT_GE(script.size(), 10000u);
+
+  EcuState s{};
+  bool seen[5] = {};
+  double sum = 0;
+  g_allocations = 0;
+  g_counting = true;
+  for (const EcuInput& in : script) {
+    const EcuOutput o = ecuStep(p, s, in, 0.002);
+    seen[static_cast<int>(o.state)] = true;
+    sum += o.cmd.pump_cmd;
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0) << "allocations in " << script.size() << " steps";
+  for (int st = 0; st < 5; ++st) EXPECT_TRUE(seen[st]) << toString(static_cast<AwdState>(st));
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+}  // namespace
+}  // namespace gs::ecu
