@@ -1,4 +1,4 @@
-// Tyre-ground force model; equation numbers (T1)...(T9) refer to src/tyre/README.md.
+// Tyre-ground force model; equation numbers (T1)...(T12) refer to src/tyre/README.md.
 #include "tyre/tyre_model.h"
 
 #include <algorithm>
@@ -12,8 +12,7 @@ namespace gs {
 namespace {
 
 // Full slide: practical slip 1 by definition (locked wheel, or a wheel spinning in place). The
-// curve ends there and the deflection is clamped to sigma * kFullSlide. Not a tunable: the slip
-// definition fixes it.
+// curve ends there (mu_slide beyond). Not a tunable: the slip definition fixes it.
 constexpr double kFullSlide = 1.0;
 
 const char* const kSurfacePrefix = "surface.";
@@ -100,8 +99,8 @@ std::vector<std::string> SurfaceParams::names(const ParamSet& ps) {
 // ---------------------------------------------------------------------------------------------
 void TyreParams::validate() const {
   require(std::isfinite(rolling_radius_m) && rolling_radius_m > 0.0, "tyre radius must be > 0");
-  require(std::isfinite(relaxation_length_m) && relaxation_length_m > 0.0,
-          "tyre relaxation length must be > 0");
+  require(std::isfinite(tread_stiffness_N_per_m) && tread_stiffness_N_per_m > 0.0,
+          "tyre tread stiffness must be > 0");
   // a >= 2: no convex start (the curve is concave from s = 0); a <= 4 keeps it a curve that rises
   // over the whole [0, slip_peak] rather than a near-step.
   require(std::isfinite(initial_slope_ratio) && initial_slope_ratio >= 2.0 &&
@@ -118,7 +117,7 @@ void TyreParams::validate() const {
 TyreParams TyreParams::from(const ParamSet& ps) {
   TyreParams t;
   t.rolling_radius_m = ps.get("tyre.rolling_radius_m");
-  t.relaxation_length_m = ps.get("tyre.relaxation_length_m");
+  t.tread_stiffness_N_per_m = ps.get("tyre.tread_stiffness_N_per_m");
   t.initial_slope_ratio = ps.get("tyre.initial_slope_ratio");
   t.low_speed_damping_Ns_per_m = ps.get("tyre.low_speed_damping_Ns_per_m");
   t.static_slide_speed_mps = ps.get("tyre.static_slide_speed_mps");
@@ -145,8 +144,12 @@ double steadyTraction(const TyreParams& t, const SurfaceParams& s, double slip) 
   return sgn * mu;
 }
 
-double standstillStiffness(const TyreParams& t, const SurfaceParams& s, double normal_force_N) {
-  return normal_force_N * t.initial_slope_ratio * s.mu / (s.slip_peak * t.relaxation_length_m);
+double standstillStiffness(const TyreParams& t, const SurfaceParams&, double) {
+  return t.tread_stiffness_N_per_m;  // (T6) a tyre property: the same on every surface and load
+}
+
+double relaxationLength(const TyreParams& t, const SurfaceParams& s, double normal_force_N) {
+  return normal_force_N * t.initial_slope_ratio * s.mu / s.slip_peak / t.tread_stiffness_N_per_m;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -170,8 +173,7 @@ TyreOutput TyreModel::step(const TyreInput& in) {
 
   TyreOutput out;
   const double N = in.normal_force_N;
-  const double sigma = tyre_.relaxation_length_m;
-  // (T5) reference speed: no positive floor, so at standstill u integrates like a spring.
+  // (T5) reference speed: no positive floor, so at standstill the deflection is a spring.
   const double v_ref = std::max(std::fabs(in.v_hub_x_mps), std::fabs(in.omega_R_mps));
   if (v_ref > 0.0) {
     out.slip_x = std::clamp(-in.v_slip_x_mps / v_ref, -kFullSlide, kFullSlide);
@@ -182,60 +184,84 @@ TyreOutput TyreModel::step(const TyreInput& in) {
     return out;
   }
 
-  // (T6) backward Euler of du/dt = -V_s - (v_ref/sigma) u.
   const double dt = in.dt_s;
-  const double den = 1.0 + dt * v_ref / sigma;
-  double ux = (state_.u_x_m - dt * in.v_slip_x_mps) / den;
-  double uy = (state_.u_y_m - dt * in.v_slip_y_mps) / den;
-  // (T7) clamp |u| <= sigma * s_lim: the transient slip never passes full slide (force saturates
-  // at mu_slide, u stays bounded), and near standstill (sliding and rolling speeds below v_st)
-  // never passes slip_peak, so a wheel at rest is never on the falling branch: no negative
-  // spring stiffness, hence no spring-back walk after a slide.
+  const double mu_peak = surface_.mu;
+  const double mu_slide = surface_.slide_ratio * mu_peak;  // (T1)
+  const double c = tyre_.tread_stiffness_N_per_m;  // (T6) tread stiffness
+  const double d = tyre_.low_speed_damping_Ns_per_m;         // (T6) tread damping
+  const double D = c * dt + d;  // (T8) implicit spring + damper seen by the patch velocity
+  // (T7) Stribeck-type fade of the falling branch: full below v_st -> none (mu stays mu_peak past
+  // the peak), so a wheel at rest never sees a friction that falls with sliding.
   const double v_b = std::max(v_ref, std::hypot(in.v_slip_x_mps, in.v_slip_y_mps));
-  const double s_lim = surface_.slip_peak +
-                       (kFullSlide - surface_.slip_peak) *
-                           smoothstep01(v_b / tyre_.static_slide_speed_mps);
-  const double u_max = sigma * s_lim;
-  const double u_mag = std::hypot(ux, uy);
-  const bool sliding = u_mag > u_max;
-  if (sliding) {
-    ux *= u_max / u_mag;
-    uy *= u_max / u_mag;
+  const double phi = smoothstep01(v_b / tyre_.static_slide_speed_mps);
+  const double sp = surface_.slip_peak;
+  // g(w): friction force of the patch sliding at speed w >= 0 (T9), patch slip w / v_ref.
+  // v_ref > 0 here (the v_ref = 0 case is handled without g).
+  auto g = [&](double w) {
+    const double s = w / v_ref;
+    if (s <= sp) return N * s * muOverSlip(tyre_, surface_, s);
+    const double fall = s < kFullSlide ? smoothstep01((s - sp) / (kFullSlide - sp)) : 1.0;
+    return N * (mu_peak - (mu_peak - mu_slide) * phi * fall);
+  };
+  // (T8) trial force with the patch stuck (w = 0).
+  const double ftx = c * state_.u_x_m - D * in.v_slip_x_mps;
+  const double fty = c * state_.u_y_m - D * in.v_slip_y_mps;
+  const double ft = std::hypot(ftx, fty);
+  // Patch sliding speed w: smallest root of h(w) = D w + g(w) = |F_tr| (T10).
+  double w = 0.0;
+  if (ft > 0.0) {
+    if (v_ref <= 0.0) {  // static friction mu_peak, sliding friction mu_peak - (..) phi
+      if (ft > mu_peak * N) {
+        const double mu_se = mu_peak - (mu_peak - mu_slide) * phi;
+        w = std::max(0.0, (ft - mu_se * N) / D);
+      }
+    } else {
+      auto h = [&](double x) { return D * x + g(x) - ft; };
+      auto bisect = [&](double lo, double hi) {  // h(lo) < 0 <= h(hi)
+        for (int i = 0; i < 100 && hi - lo > 1e-15 * hi; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (h(mid) < 0.0 ? lo : hi) = mid;
+        }
+        return 0.5 * (lo + hi);
+      };
+      const double w_p = sp * v_ref;
+      if (h(w_p) >= 0.0) {
+        w = bisect(0.0, w_p);  // rising branch: h strictly increasing, unique
+      } else {
+        constexpr int kScan = 16;  // falling branch: first sign change
+        double lo = w_p;
+        bool found = false;
+        for (int k = 1; k <= kScan && !found; ++k) {
+          const double hi = w_p + (v_ref - w_p) * k / kScan;
+          if (h(hi) >= 0.0) {
+            w = bisect(lo, hi);
+            found = true;
+          }
+          lo = hi;
+        }
+        if (!found) w = (ft - N * (mu_peak - (mu_peak - mu_slide) * phi)) / D;  // beyond s = 1
+      }
+    }
   }
-  const double du_x = (ux - state_.u_x_m) / dt;
-  const double du_y = (uy - state_.u_y_m) / dt;
-  state_.u_x_m = ux;
-  state_.u_y_m = uy;
+  // Patch velocity opposite to the trial force; force F = F_tr + D w_vec = F_hat g(w).
+  const double ex = ft > 0.0 ? ftx / ft : 0.0, ey = ft > 0.0 ? fty / ft : 0.0;
+  const double wx = -w * ex, wy = -w * ey;
+  const double fx = ftx + D * wx, fy = fty + D * wy;
+  // (T6) deflection rate = patch velocity - rim velocity; backward Euler.
+  state_.u_x_m += dt * (wx - in.v_slip_x_mps);
+  state_.u_y_m += dt * (wy - in.v_slip_y_mps);
 
-  // (T4) isotropic force from the transient slip s = u / sigma.
-  const double sx = ux / sigma, sy = uy / sigma;
-  const double g = N * muOverSlip(tyre_, surface_, std::hypot(sx, sy));  // N mu(|s|)/|s|
-  double fx = g * sx, fy = g * sy;
-
-  // (T8) damping on the deflection rate: -c V_s at standstill, zero in any steady state (so it
-  // does not bend the steady curve and needs no fade with speed). It is the tread's damping in
-  // the elastic (adhesion) regime: full up to slip_peak, faded out between slip_peak and
-  // 2 slip_peak, off while the deflection is at its limit: where the patch slides, the force is
-  // the sliding friction and damping would only hold it at mu_peak.
-  const double s_mag = std::hypot(sx, sy);
-  const double w_el = 1.0 - smoothstep01((s_mag - surface_.slip_peak) / surface_.slip_peak);
-  if (!sliding) {
-    fx += tyre_.low_speed_damping_Ns_per_m * w_el * du_x;
-    fy += tyre_.low_speed_damping_Ns_per_m * w_el * du_y;
-  }
-  // Total never above the friction limit mu_peak * N.
-  const double f_max = surface_.mu * N;
-  const double f_mag = std::hypot(fx, fy);
-  if (f_mag > f_max) {
-    fx *= f_max / f_mag;
-    fy *= f_max / f_mag;
-  }
   out.force_x_N = fx;
   out.force_y_N = fy;
-  out.transient_slip_x = sx;
-  out.transient_slip_y = sy;
+  if (v_ref > 0.0) {
+    out.transient_slip_x = std::clamp(-wx / v_ref, -kFullSlide, kFullSlide);
+    out.transient_slip_y = std::clamp(-wy / v_ref, -kFullSlide, kFullSlide);
+  } else if (w > 0.0) {
+    out.transient_slip_x = -wx / w;
+    out.transient_slip_y = -wy / w;
+  }
 
-  // (T9) rolling-resistance moment, opposing spin, smoothed through zero spin.
+  // (T11) rolling-resistance moment, opposing spin, smoothed through zero spin.
   out.rolling_moment_Nm = -surface_.rolling_resistance * N * tyre_.rolling_radius_m *
                           std::tanh(in.omega_R_mps / tyre_.rolling_resistance_smoothing_mps);
   return out;

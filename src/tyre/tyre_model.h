@@ -1,5 +1,6 @@
 #pragma once
-// Tyre-ground force model: transient-slip (deflection state) model on top of a normal-only
+// Tyre-ground force model: physical tread deflection (spring c + damper d between rim and a
+// contact patch that slides on the ground with the steady friction curve) on top of a normal-only
 // contact. Pure C++17, no MuJoCo. Equations and parameter sources: src/tyre/README.md.
 //
 // Contact frame (chosen by the host): n = contact normal, e_x = normalize(axle x n) signed so
@@ -33,11 +34,12 @@ struct SurfaceParams {
 
 struct TyreParams {
   double rolling_radius_m = 0;                 // R
-  double relaxation_length_m = 0;              // sigma
+  double tread_stiffness_N_per_m = 0;          // c: longitudinal = lateral stiffness of the
+                                               //   tyre between rim and contact patch
   double initial_slope_ratio = 0;              // a = (dmu/ds at 0) * slip_peak / mu_peak
-  double low_speed_damping_Ns_per_m = 0;       // c_low, acts on the deflection rate du/dt
-  double static_slide_speed_mps = 0;           // v_st: below it the deflection limit shrinks
-                                               //   from full slide (1) to slip_peak (T7)
+  double low_speed_damping_Ns_per_m = 0;       // d: tread damping on the deflection rate
+  double static_slide_speed_mps = 0;           // v_st: below it the falling branch of the
+                                               //   patch friction fades out (T7)
   double rolling_resistance_smoothing_mps = 0; // v_rr: tanh(omega R / v_rr) smoothing
 
   static TyreParams from(const ParamSet& ps);  // tyre.* parameters
@@ -58,10 +60,12 @@ struct TyreOutput {
   double rolling_moment_Nm = 0;  // about the axle, same sign convention as spin; opposes it
   double slip_x = 0, slip_y = 0;  // steady-state practical slip -V_s/v_ref, in [-1, 1]
                                   // (0 when v_ref = 0); driving slip positive
-  double transient_slip_x = 0, transient_slip_y = 0;  // u / sigma (the state, smooth), |.| <= 1
+  double transient_slip_x = 0, transient_slip_y = 0;  // patch slip -w/v_ref (T10), |.| <= 1;
+                                  // = practical slip in steady state; at v_ref = 0: 0 stuck,
+                                  // unit direction when sliding
 };
 
-// Deflection state; kept explicit so a host can store it per mjData (copy/reset safe).
+// Physical tread deflection x_e [m] (T6), |x_e| <= mu_p N / c; kept explicit so a host can store it per mjData (copy/reset safe).
 struct TyreState {
   double u_x_m = 0, u_y_m = 0;
 };
@@ -89,8 +93,14 @@ class TyreModel {
 // +-mu_slide. Peak exactly mu_peak at |s| = slip_peak.
 double steadyTraction(const TyreParams& tyre, const SurfaceParams& surface, double slip);
 
-// Standstill spring stiffness K = N * (dmu/ds at 0) / sigma [N/m] (for stability checks).
+// Standstill spring stiffness K [N/m] (for stability checks): the tread stiffness c (T6), the
+// same on every surface and at every load (arguments kept for the callers' sake).
 double standstillStiffness(const TyreParams& tyre, const SurfaceParams& surface,
                            double normal_force_N);
+
+// Small-slip relaxation length sigma = N k0 / c [m] (T12): the rolling distance over which the
+// force builds up in the adhesive range; shorter on soft, low-slope surfaces.
+double relaxationLength(const TyreParams& tyre, const SurfaceParams& surface,
+                        double normal_force_N);
 
 }  // namespace gs

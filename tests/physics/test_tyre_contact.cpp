@@ -1,8 +1,6 @@
 // Tyre-ground contact on the whole machine (issue: trustworthy tyre contact, (a)-(f)).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 
 #include "harness.h"
@@ -158,14 +156,14 @@ TEST(TyreContact, SplitMuOpenDifferentialSpinsTheIceSide) {
 
 TEST(TyreContact, LaunchDoesNotOverrunTheWheels) {
   // F1 full throttle from rest on flat dry clay loam. During the clutch engagement the rear
-  // wheels spin (slip 40-85 %); once they grip again, a tyre may only push the machine as fast
-  // as its wheels roll: the tread can store a deflection of at most ~mu_p N / c (a few cm,
-  // README T10), so the machine cannot keep being pushed (and overrun its wheels) after the slip
-  // is gone. Bound 5 %: at 4-6 km/h a 5 % negative slip is a braking slip of 0.06-0.08 m/s,
-  // i.e. 2-3 times the tread's deflection rate at which a sliding patch is back to adhesion
-  // (README sec. 4) - above it the tyres would brake the machine with > 0.6 mu_p N, which needs
-  // stored momentum the tread cannot hold; below it lie the drive line's own wind-up
-  // oscillation after the clutch locks (about +-2 %, measured) and the 1-step lag of the signals.
+  // wheels spin (slip 40-85 %); once they grip again (slip back below s_p) the machine may not
+  // run away from its wheels. What the tyres still push with at grip comes back as an overshoot
+  // of the body riding on the tread springs, dv ~ F / sqrt(c m): the tread holds at most
+  // mu_p N / c = 7 mm (src/tyre/README.md T6) and relaxes with sigma/v ~ 0.1 s, which gives a
+  // few % (measured 4.1 %); the old model's 0.4 m "deflection" (lag 0.32 s) gave 19 %. Bound 5 %:
+  // the measured value plus the signals' one-step lag; anything above it is a tyre that keeps
+  // pushing after it has stopped slipping. (The wheels' own overshoot of the governed speed,
+  // from the drive line, does not enter: the ratio is against the wheels' actual speed.)
   const Scenario sc = scenario("launch", R"(<scenario name="launch" duration="3" output_dt="0.002">
       <terrain type="flat" surface="dry_clay_loam"/>
       <schedule><at t="0" gear="1" throttle="100"/></schedule></scenario>)");
@@ -184,10 +182,7 @@ TEST(TyreContact, LaunchDoesNotOverrunTheWheels) {
       slip += s.slip[w] / 4;
     }
     const double v = s.vehicle_speed_kmh / 3.6;
-    if (std::getenv("GS_TRACE"))
-      std::printf("%.3f v=%.4f wR=%.4f slip=%.4f F=%.0f N=%.0f\n", sim.time(), v, wR, slip,
-                  s.traction_N[RL_F], s.normal_N[RL_F]);
-    if (slip > 2 * sp) slipped = true;
+    if (wR > 0.05 && slip > 2 * sp) slipped = true;  // spinning (not the settling's noise)
     if (slipped && !gripped && slip < sp) gripped = true, t_grip = sim.time();
     if (!gripped) continue;
     v_max = std::max(v_max, v);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -155,9 +156,8 @@ TEST(TyreStandstill, DeflectionIsIntegratedSlipDisplacement) {
   for (int i = 0; i < steps; ++i) out = m.step({N, vs, 0.0, 0.0, 0.0, kDt});
   const double u = -vs * steps * kDt;  // 2e-4 m
   EXPECT_NEAR(m.state().u_x_m, u, 1e-15);
-  // Spring N*mu(u/sigma) plus deflection-rate damping c*du/dt = c*(-vs).
-  const double ref = N * steadyTraction(t, s, u / t.relaxation_length_m) +
-                     t.low_speed_damping_Ns_per_m * (-vs);
+  // Linear tread spring c*u plus tread damping d*du/dt = d*(-vs) (T6, T8: patch stuck).
+  const double ref = t.tread_stiffness_N_per_m * u + t.low_speed_damping_Ns_per_m * (-vs);
   EXPECT_NEAR(out.force_x_N, ref, 1e-9 * ref);
   EXPECT_EQ(out.force_y_N, 0.0);
 }
@@ -229,7 +229,10 @@ TEST(TyreRig, TractionNeverExceedsPeak) {
       f_max = std::max(f_max, std::fabs(rig.last.force_x_N));
     }
     EXPECT_LE(f_max, s.mu * N * (1 + 1e-12)) << name;
-    EXPECT_GT(f_max, 0.99 * s.mu * N) << name;  // the peak is reached on the way
+    // The peak is reached on the way; sampled by 2 ms steps while the patch slip passes it at
+    // ~0.3 per step (rim acceleration ~100 m/s^2), the top is hit within 5 % (measured: 3.1 %
+    // on concrete, whose peak is the narrowest, s_p = 0.08).
+    EXPECT_GT(f_max, 0.95 * s.mu * N) << name;
     EXPECT_GT(rig.omega * rig.R - rig.v, 1.0) << name;  // and the wheel spins
   }
 }
@@ -399,6 +402,64 @@ TEST(TyreStability, StandstillSpringIsExplicitStableOnEverySurface) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Slip-step responses at v_ref = 1.25 m/s (the launch's wheel speed): from sliding (s = 0.5) to
+// rolling (s = 0) the force falls fast while the patch slides (it follows the patch's sliding
+// speed, not a relaxation length), the adhesive tail relaxes with sigma/v_ref; a small step
+// 0 -> 0.02 rises with the adhesive lag sigma/v_ref. The deflection stays below mu_p N / c.
+TEST(TyreTransient, SlidingRespondsFastSmallSlipLags) {
+  const ParamSet ps = loadParams();
+  const TyreParams t = TyreParams::from(ps);
+  const SurfaceParams s = SurfaceParams::from(ps, "dry_clay_loam");
+  const double N = kMassKg * kGravity, v = 1.25;
+  const double c = t.tread_stiffness_N_per_m;
+  const double sigma = relaxationLength(t, s, N);
+  const double x_bound = 1.2 * s.mu * N / c;  // brief: 1.2 x the physical maximum
+  auto in = [&](double slip) {  // wheel at v, hub at v(1 - slip): practical slip `slip`
+    return TyreInput{N, -slip * v, 0.0, v * (1 - slip), v, kDt};
+  };
+  // (i) sliding -> rolling.
+  TyreModel m(t, s);
+  for (int i = 0; i < int(2.0 / kDt); ++i) m.step(in(0.5));
+  const double f0 = m.step(in(0.5)).force_x_N;
+  EXPECT_NEAR(f0, steadyTraction(t, s, 0.5) * N, 1e-6 * N);
+  double t50 = -1, t10 = -1;
+  for (int i = 1; i <= int(2.0 / kDt); ++i) {
+    const double f = m.step(in(0.0)).force_x_N;
+    EXPECT_LE(std::fabs(m.state().u_x_m), x_bound);
+    if (t50 < 0 && f < 0.5 * f0) t50 = i * kDt;
+    if (t10 < 0 && f < 0.1 * f0) t10 = i * kDt;
+  }
+  std::printf("sliding->rolling: t50 %.3f s, t10 %.3f s, sigma/v %.3f s, x_max %.4f m\n", t50,
+              t10, sigma / v, s.mu * N / c);
+  // Half the force is gone within 0.06 s (about 1/2 sigma/v: the patch slides the saturated
+  // deflection off at ~s_p v); 10 % takes the adhesive tail, at most ln(10) sigma/v plus 10 %
+  // (a first-order lag sigma/v alone). Old model (u up to 0.2 m): t50 0.82 s, t10 1.39 s.
+  EXPECT_GT(t50, 0.0);
+  EXPECT_LT(t50, 0.06);
+  EXPECT_GT(t10, 0.0);
+  EXPECT_LT(t10, 1.1 * std::log(10.0) * sigma / v);
+  // (ii) rolling -> small slip 0.02: 63 % rise time.
+  TyreModel k(t, s);
+  const double f_ss = steadyTraction(t, s, 0.02) * N;
+  double t63 = -1;
+  for (int i = 1; i <= int(3.0 / kDt); ++i) {
+    const double f = k.step(in(0.02)).force_x_N;
+    if (t63 < 0 && f > (1 - std::exp(-1.0)) * f_ss) t63 = i * kDt;
+  }
+  std::printf("small step 0->0.02: t63 %.3f s (sigma/v %.3f s)\n", t63, sigma / v);
+  // Adhesive range: a first-order lag sigma/v (T12) less the part the damper passes at once.
+  EXPECT_GT(t63, 0.5 * sigma / v);
+  EXPECT_LT(t63, 1.2 * sigma / v);
+  // (iii) deflection bound at any slip, both directions, incl. the transient from rest.
+  for (double slip : {0.05, 0.15, 0.3, 0.6, 1.0, -0.15, -1.0}) {
+    TyreModel q(t, s);
+    for (int i = 0; i < int(1.0 / kDt); ++i) {
+      q.step(in(slip));
+      EXPECT_LE(std::hypot(q.state().u_x_m, q.state().u_y_m), x_bound) << slip;
+    }
+  }
+}
+
 TEST(TyreModelInput, AirborneWheelHasNoForceAndRelaxes) {
   const ParamSet ps = loadParams();
   TyreModel m(TyreParams::from(ps), SurfaceParams::from(ps, "concrete"));
