@@ -39,7 +39,9 @@ int frontDriveStateSize(HydraulicsConfig config);
 
 // Creates the plugin for the scenario's configuration; nullptr for "none". Throws InputError if
 // the model or the parameters do not fit the configuration.
+// `control`: ecu (the AWD controller commands the circuit) or manual (the schedule does).
 std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjModel* m,
-                                           const ParamSet& p);
+                                           const ParamSet& p,
+                                           HydraulicsControl control = HydraulicsControl::Ecu);
 
 }  // namespace gs

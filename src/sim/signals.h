@@ -20,6 +20,21 @@ struct HydraulicSignals {
   double pump_flow_lpm = 0, relief_flow_lpm = 0, flushing_flow_lpm = 0;
   double hydraulic_power_in_kW = 0, hydraulic_power_out_kW = 0;
   double pump_torque_Nm = 0;  // load on the engine shaft
+  // Per-component detail (plugins/hydrostatic/README.md); appended to the CSV after the contract.
+  double pressure_a_bar = 0, pressure_b_bar = 0;            // pump 1 ports
+  double pressure_motor_left_bar = 0, pressure_motor_right_bar = 0;  // motor A ports
+  double pressure_charge_bar = 0, clutch_pressure_bar = 0;
+  double motor_speed_left_rpm = 0, motor_speed_right_rpm = 0;
+  double motor_torque_left_Nm = 0, motor_torque_right_Nm = 0;  // motor shaft output
+  double wheel_torque_left_Nm = 0, wheel_torque_right_Nm = 0;  // after the hub gear
+  double pump_flow_ideal_lpm = 0, leakage_flow_lpm = 0, charge_flow_lpm = 0, charge_relief_flow_lpm = 0;
+  double makeup_flow_lpm = 0, divider_flow_left_lpm = 0, divider_flow_right_lpm = 0, cavitation_flow_lpm = 0;
+  double pump_shaft_power_kW = 0, motor_shaft_power_kW = 0;
+  double loss_leakage_kW = 0, loss_relief_kW = 0, loss_charge_relief_kW = 0, loss_makeup_kW = 0;
+  double loss_flushing_kW = 0, loss_divider_kW = 0, loss_friction_kW = 0, loss_hub_kW = 0;
+  double stored_power_kW = 0;
+  int divider_position = 0;
+  int newton_iterations = 0;
 };
 
 struct Signals {

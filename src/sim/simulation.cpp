@@ -13,7 +13,7 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir) : sc_(s
     applyVehicleParams(model_, VehicleIds::resolve(model_, modelsDir + "/grader.xml"), sc.params);
     data_ = mj_makeData(model_);
     vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial);
-    frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params);
+    frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params, sc.hydraulics_control);
     vehicle_->reset(model_, data_);
     if (frontDrive_) frontDrive_->reset(model_, data_);
   } catch (...) {

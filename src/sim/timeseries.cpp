@@ -98,6 +98,42 @@ const std::vector<Column>& columns() {
       PER_WHEEL("slip", slip, "", "%.5g"),
       PER_WHEEL("wheel_speed", wheel_speed_rpm, "_rpm", "%.6g"),
 #undef PER_WHEEL
+      // Hydrostatic front drive detail (plugins/hydrostatic/README.md), appended after the contract.
+#define HYD(name, field, fmt) {name, fmt, [](const Signals& s) { return double(s.hyd.field); }}
+      HYD("pressure_a_bar", pressure_a_bar, "%.6g"),
+      HYD("pressure_b_bar", pressure_b_bar, "%.6g"),
+      HYD("pressure_motor_left_bar", pressure_motor_left_bar, "%.6g"),
+      HYD("pressure_motor_right_bar", pressure_motor_right_bar, "%.6g"),
+      HYD("pressure_charge_bar", pressure_charge_bar, "%.6g"),
+      HYD("clutch_pressure_bar", clutch_pressure_bar, "%.6g"),
+      HYD("motor_speed_left_rpm", motor_speed_left_rpm, "%.6g"),
+      HYD("motor_speed_right_rpm", motor_speed_right_rpm, "%.6g"),
+      HYD("motor_torque_left_Nm", motor_torque_left_Nm, "%.6g"),
+      HYD("motor_torque_right_Nm", motor_torque_right_Nm, "%.6g"),
+      HYD("wheel_torque_fl_Nm", wheel_torque_left_Nm, "%.6g"),
+      HYD("wheel_torque_fr_Nm", wheel_torque_right_Nm, "%.6g"),
+      HYD("pump_torque_engine_Nm", pump_torque_Nm, "%.6g"),
+      HYD("pump_flow_ideal_lpm", pump_flow_ideal_lpm, "%.6g"),
+      HYD("leakage_flow_lpm", leakage_flow_lpm, "%.6g"),
+      HYD("charge_flow_lpm", charge_flow_lpm, "%.6g"),
+      HYD("charge_relief_flow_lpm", charge_relief_flow_lpm, "%.6g"),
+      HYD("makeup_flow_lpm", makeup_flow_lpm, "%.6g"),
+      HYD("divider_flow_left_lpm", divider_flow_left_lpm, "%.6g"),
+      HYD("divider_flow_right_lpm", divider_flow_right_lpm, "%.6g"),
+      HYD("cavitation_flow_lpm", cavitation_flow_lpm, "%.6g"),
+      HYD("divider_position", divider_position, "%.0f"),
+      HYD("pump_shaft_power_kW", pump_shaft_power_kW, "%.6g"),
+      HYD("motor_shaft_power_kW", motor_shaft_power_kW, "%.6g"),
+      HYD("loss_leakage_kW", loss_leakage_kW, "%.6g"),
+      HYD("loss_relief_kW", loss_relief_kW, "%.6g"),
+      HYD("loss_charge_relief_kW", loss_charge_relief_kW, "%.6g"),
+      HYD("loss_makeup_kW", loss_makeup_kW, "%.6g"),
+      HYD("loss_flushing_kW", loss_flushing_kW, "%.6g"),
+      HYD("loss_divider_kW", loss_divider_kW, "%.6g"),
+      HYD("loss_friction_kW", loss_friction_kW, "%.6g"),
+      HYD("loss_hub_kW", loss_hub_kW, "%.6g"),
+      HYD("stored_power_kW", stored_power_kW, "%.6g"),
+#undef HYD
   };
   return cols;
 }

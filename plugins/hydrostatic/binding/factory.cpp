@@ -1,11 +1,173 @@
-// Placeholder until the hydrostatic plugin lands: no configuration builds a front drive yet.
+// MuJoCo binding of the hydrostatic front drive (the FrontDrive seam, src/sim/front_drive.h).
+// Shaped like a MuJoCo plugin: named parameters (models/params/hydraulics.xml), a declared state
+// size (frontDriveStateSize, reserved by the host as <size nuserdata>), bound to the model by the
+// names of the front wheel joints and drive actuators; reset / compute per mjData, the state in
+// d->userdata (so mj_copyData copies it and mj_resetData clears it; all-zero = start afresh).
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "core/input_error.h"
+#include "hydrostatic/circuit.h"
+#include "hydrostatic/hydro_units.h"
 #include "sim/front_drive.h"
 
 namespace gs {
 
-int frontDriveStateSize(HydraulicsConfig) { return 0; }
+namespace {
 
-std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig, const mjModel*, const ParamSet&) {
+using namespace hyd;
+
+constexpr int kStateOffset = 0;  // the drive owns d->userdata from here
+constexpr double kW = 1e-3;      // W -> kW
+
+int need(const mjModel* m, mjtObj type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw InputError("models/grader.xml", 0, std::string("the hydrostatic front drive needs ") + name + " in the model");
+  return id;
+}
+
+class HydrostaticDrive : public FrontDrive {
+ public:
+  HydrostaticDrive(Layout layout, HydraulicsControl control, const mjModel* m, const ParamSet& p)
+      : circuit_(layout, CircuitParams::from(p)), control_(control) {
+    dof_[0] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fl")];
+    dof_[1] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fr")];
+    act_[0] = need(m, mjOBJ_ACTUATOR, "drive_fl");
+    act_[1] = need(m, mjOBJ_ACTUATOR, "drive_fr");
+    if (m->nuserdata < kStateOffset + kStateDoubles)
+      throw InputError("models/grader.xml", 0,
+                       "the model reserves too little userdata for the hydrostatic drive (got " +
+                           std::to_string(m->nuserdata) + ", expected " + std::to_string(kStateDoubles) + ")");
+    const double pos = p.get("divider.position_manual");
+    if (pos != 1 && pos != 2) {
+      const Param& d = p.all().at("divider.position_manual");
+      throw InputError(d.file, d.line, "divider.position_manual must be 1 or 2 (got " + std::to_string(pos) + ")");
+    }
+  }
+
+  void reset(const mjModel*, mjData* d) override {
+    CircuitState s{};
+    circuit_.initialize(s);
+    store(d, s);
+  }
+
+  double compute(const mjModel*, mjData* d, const FrontDriveInput& fi, HydraulicSignals& out) override {
+    CircuitState s;
+    std::memcpy(&s, d->userdata + kStateOffset, sizeof s);
+    const DriveCommand cmd = command(*fi.in);
+    CircuitInput in;
+    in.dt_s = fi.dt_s;
+    in.pump_speed_radps = fi.engine_speed_radps * circuit_.params().pto_ratio;
+    for (int m = 0; m < 2; ++m) in.wheel_speed_radps[m] = d->qvel[dof_[m]];
+    CircuitReport r;
+    try {
+      r = circuit_.step(s, cmd, in);
+    } catch (const std::runtime_error& e) {
+      throw SimulationError(d->time, e.what());
+    }
+    store(d, s);
+    for (int m = 0; m < 2; ++m) d->ctrl[act_[m]] = r.wheel_torque_Nm[m];
+    fill(r, cmd, out);
+    return out.pump_torque_Nm;
+  }
+
+  const Circuit& circuit() const { return circuit_; }
+
+ private:
+  static void store(mjData* d, const CircuitState& s) { std::memcpy(d->userdata + kStateOffset, &s, sizeof s); }
+
+  // The command seam: manual control reads the schedule; ECU control (the AWD controller is a
+  // later issue) holds the pump at zero stroke with the clutches open.
+  DriveCommand command(const OperatorInputs& in) const {
+    DriveCommand c;
+    c.divider_position = circuit_.params().divider.position_manual;
+    if (control_ == HydraulicsControl::Manual) {
+      const double stroke = in.pump_cmd_pct / 100.0;
+      for (int k = 0; k < 2; ++k) {
+        c.pump_current_mA[k] = circuit_.pump().currentForStroke(stroke);
+        c.motor_cmd[k] = in.motor_cmd_pct / 100.0;
+      }
+      c.direction = stroke > 0 ? 1 : stroke < 0 ? -1 : 0;
+      c.clutch_valve = in.awd;
+    }
+    return c;
+  }
+
+  void fill(const CircuitReport& r, const DriveCommand& cmd, HydraulicSignals& o) const {
+    const double pto = circuit_.params().pto_ratio;
+    o.awd_active = r.locked[0] && r.locked[1];
+    o.pump_displacement_cc = m3PerRadToCc(r.pump_disp_m3_per_rad);
+    o.motor_displacement_left_cc = m3PerRadToCc(r.motor_disp_m3_per_rad[0]);
+    o.motor_displacement_right_cc = m3PerRadToCc(r.motor_disp_m3_per_rad[1]);
+    o.pressure_high_bar = r.p_high_Pa / kPaPerBar;
+    o.pressure_low_bar = r.p_low_Pa / kPaPerBar;
+    o.front_torque_desired_Nm = 0;  // no torque demand in manual control (ECU: later issue)
+    o.front_torque_actual_Nm = r.wheel_torque_Nm[0] + r.wheel_torque_Nm[1];
+    o.diff_lock = cmd.divider_position == 2 && circuit_.layout() == Layout::SinglePumpDivider;
+    o.divider_position = circuit_.layout() == Layout::SinglePumpDivider ? cmd.divider_position : 0;
+    o.pump_flow_lpm = r.pump_flow_m3ps * kLpmPerM3ps;
+    o.pump_flow_ideal_lpm = r.pump_flow_ideal_m3ps * kLpmPerM3ps;
+    o.relief_flow_lpm = r.relief_flow * kLpmPerM3ps;
+    o.flushing_flow_lpm = r.flushing_flow * kLpmPerM3ps;
+    o.hydraulic_power_in_kW = r.pump_hydraulic_W * kW;
+    o.hydraulic_power_out_kW = r.motor_hydraulic_W * kW;
+    o.pump_torque_Nm = r.pump_shaft_torque_Nm * pto;  // on the engine shaft (eq. 2.13 through the PTO)
+    const auto& t = circuit_.topology();
+    o.pressure_a_bar = r.p_node_Pa[t.pumpA[0]] / kPaPerBar;
+    o.pressure_b_bar = r.p_node_Pa[t.pumpB[0]] / kPaPerBar;
+    o.pressure_motor_left_bar = r.p_motor_a_Pa[0] / kPaPerBar;
+    o.pressure_motor_right_bar = r.p_motor_a_Pa[1] / kPaPerBar;
+    o.pressure_charge_bar = r.p_charge_Pa / kPaPerBar;
+    o.clutch_pressure_bar = r.clutch_Pa / kPaPerBar;
+    o.motor_speed_left_rpm = r.motor_speed_radps[0] * kRpmPerRadps;
+    o.motor_speed_right_rpm = r.motor_speed_radps[1] * kRpmPerRadps;
+    o.motor_torque_left_Nm = r.motor_torque_Nm[0];
+    o.motor_torque_right_Nm = r.motor_torque_Nm[1];
+    o.wheel_torque_left_Nm = r.wheel_torque_Nm[0];
+    o.wheel_torque_right_Nm = r.wheel_torque_Nm[1];
+    o.leakage_flow_lpm = r.leakage_flow * kLpmPerM3ps;
+    o.charge_flow_lpm = r.charge_flow * kLpmPerM3ps;
+    o.charge_relief_flow_lpm = r.charge_relief_flow * kLpmPerM3ps;
+    o.makeup_flow_lpm = r.makeup_flow * kLpmPerM3ps;
+    o.divider_flow_left_lpm = r.divider_flow[0] * kLpmPerM3ps;
+    o.divider_flow_right_lpm = r.divider_flow[1] * kLpmPerM3ps;
+    o.cavitation_flow_lpm = r.cavitation_flow * kLpmPerM3ps;
+    o.pump_shaft_power_kW = r.power_W[E_PUMP_SHAFT] * kW;
+    o.motor_shaft_power_kW = r.power_W[E_MOTOR_SHAFT] * kW;
+    o.loss_leakage_kW = r.power_W[E_LEAKAGE] * kW;
+    o.loss_relief_kW = r.power_W[E_RELIEF] * kW;
+    o.loss_charge_relief_kW = r.power_W[E_CHARGE_RELIEF] * kW;
+    o.loss_makeup_kW = r.power_W[E_MAKEUP] * kW;
+    o.loss_flushing_kW = r.power_W[E_FLUSHING] * kW;
+    o.loss_divider_kW = r.power_W[E_DIVIDER] * kW;
+    o.loss_friction_kW = r.power_W[E_FRICTION] * kW;
+    o.loss_hub_kW = r.power_W[E_HUB] * kW;
+    o.stored_power_kW = r.power_W[E_STORED] * kW;
+    o.newton_iterations = r.newton_iterations;
+  }
+
+  Circuit circuit_;
+  HydraulicsControl control_;
+  int dof_[2] = {-1, -1}, act_[2] = {-1, -1};
+};
+
+}  // namespace
+
+int frontDriveStateSize(HydraulicsConfig config) {
+  return config == HydraulicsConfig::None ? 0 : kStateOffset + kStateDoubles;
+}
+
+std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjModel* m,
+                                           const ParamSet& p, HydraulicsControl control) {
+  switch (config) {
+    case HydraulicsConfig::None:
+      return nullptr;  // front axle dead: the wheels freewheel
+    case HydraulicsConfig::SinglePumpDivider:
+      return std::make_unique<HydrostaticDrive>(Layout::SinglePumpDivider, control, m, p);
+    case HydraulicsConfig::DualPumpPto:
+      return std::make_unique<HydrostaticDrive>(Layout::DualPumpPto, control, m, p);
+  }
   return nullptr;
 }
 
