@@ -29,11 +29,22 @@ void warmUp(gs::Simulation& sim) {
 void BM_MjStepScene(benchmark::State& state) {
   gs::Simulation sim(benchScenario(), GRADER_SIM_MODELS_DIR);
   warmUp(sim);
+  const mjModel* m = sim.model();
   mjData* d = sim.data();
+  // The host's last forces and controls stay applied; without the host the machine would drift
+  // off the driving state, so it goes back to the warm snapshot every 0.2 s of simulated time.
+  mjData* warm = mj_copyData(nullptr, m, d);
+  long k = 0;
   for (auto _ : state) {
-    mj_step(sim.model(), d);  // the host's last forces and controls stay applied
+    mj_step(m, d);
     benchmark::DoNotOptimize(d->qacc);
+    if (++k % 100 == 0) {
+      state.PauseTiming();
+      mj_copyData(d, m, warm);
+      state.ResumeTiming();
+    }
   }
+  mj_deleteData(warm);
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_MjStepScene)->MinTime(2.0);

@@ -5,6 +5,7 @@
 
 #include "core/input_error.h"
 #include "sim/scene_builder.h"
+#include "sim/wrench.h"
 
 namespace gs {
 
@@ -210,9 +211,7 @@ void Vehicle::applyTyres(const mjModel* m, mjData* d, double dt) {
     mju_scl3(force, ex, out.force_x_N);
     mju_addToScl3(force, ey, out.force_y_N);
     mju_scl3(torque, axle, out.rolling_moment_Nm);
-    mjtNum point[3];
-    mju_copy3(point, c.pos);
-    mj_applyFT(m, d, force, torque, point, body, d->qfrc_applied);
+    applyWrench(m, d, body, c.pos, force, torque, d->qfrc_applied);
     sig_.traction_N[w] = out.force_x_N;
     sig_.lateral_N[w] = out.force_y_N;
     sig_.slip[w] = out.slip_x;
@@ -224,8 +223,8 @@ void Vehicle::applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs
   if (in.blade_force_N > 0) {
     const mjtNum* R = d->xmat + 9 * ids_.front_frame;  // column 0 = the front frame's forward axis
     const mjtNum f[3] = {-in.blade_force_N * R[0], -in.blade_force_N * R[3], -in.blade_force_N * R[6]};
-    mj_applyFT(m, d, f, zero, d->site_xpos + 3 * ids_.blade_site, m->site_bodyid[ids_.blade_site],
-               d->qfrc_applied);
+    applyWrench(m, d, m->site_bodyid[ids_.blade_site], d->site_xpos + 3 * ids_.blade_site, f, zero,
+                d->qfrc_applied);
   }
   if (dragArea_ > 0 && airDensity_ > 0) {
     // Thesis eq. 3.6 in SI: F = 1/2 rho Cd A |v_rel| v_rel, v_rel = v - v_wind (wind along +x of
@@ -235,7 +234,7 @@ void Vehicle::applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs
     const mjtNum vr[3] = {v[0] - windSpeed_ * R[0], v[1] - windSpeed_ * R[3], v[2] - windSpeed_ * R[6]};
     const double k = -0.5 * airDensity_ * dragArea_ * mju_norm3(vr);
     const mjtNum f[3] = {k * vr[0], k * vr[1], k * vr[2]};
-    mj_applyFT(m, d, f, zero, d->xipos + 3 * ids_.rear_frame, ids_.rear_frame, d->qfrc_applied);
+    applyWrench(m, d, ids_.rear_frame, d->xipos + 3 * ids_.rear_frame, f, zero, d->qfrc_applied);
   }
 }
 

@@ -217,10 +217,25 @@ TyreOutput TyreModel::step(const TyreInput& in) {
       }
     } else {
       auto h = [&](double x) { return D * x + g(x) - ft; };
-      auto bisect = [&](double lo, double hi) {  // h(lo) < 0 <= h(hi)
-        for (int i = 0; i < 100 && hi - lo > 1e-15 * hi; ++i) {
-          const double mid = 0.5 * (lo + hi);
-          (h(mid) < 0.0 ? lo : hi) = mid;
+      // Root in a bracket h(lo) < 0 <= h(hi): Illinois regula falsi (superlinear, never leaves
+      // the bracket; a few iterations where plain bisection took ~50 in the hot path). 1e-12 of
+      // the bracket is far below any force resolution that matters (N * 1e-12).
+      auto bisect = [&](double lo, double hi) {
+        double hlo = h(lo), hhi = h(hi);
+        int side = 0;
+        for (int i = 0; i < 100 && hi - lo > 1e-12 * hi; ++i) {
+          const double x = (hhi - hlo) > 0.0 ? hi - hhi * (hi - lo) / (hhi - hlo) : 0.5 * (lo + hi);
+          const double hx = h(x);
+          if (hx < 0.0) {
+            lo = x, hlo = hx;
+            if (side == -1) hhi *= 0.5;
+            side = -1;
+          } else {
+            hi = x, hhi = hx;
+            if (side == 1) hlo *= 0.5;
+            side = 1;
+          }
+          if (hx == 0.0) return x;
         }
         return 0.5 * (lo + hi);
       };
