@@ -43,8 +43,14 @@
          source="power regulation: front share of engine torque at the wheels = front axle load share, DESIGN.md 6 (30 %)"/>
   <param name="ecu.front_lead" value="0.015" min="0" max="0.1"
          source="thesis 4.1.6 lead factor; DESIGN.md 6: front leads rear by 1-2 %"/>
-  <param name="ecu.torque_error_gain_per_s" value="5" min="0.01" max="1000"
-         source="[est] Fig 4.8 error coefficient k: torque error decays with 1/k = 0.2 s, slower than the 0.08 s swashplate lag"/>
+  <param name="ecu.torque_error_gain_per_s" value="15" min="0.1" max="1000"
+         source="[est] Fig 4.8 error coefficient k: on the machine the tyres' slip compliance slows the torque loop well below k (k = 5 took ~0.7 s to settle after activation in simulation 1; 15 settles within 1 s; 1/k = 0.067 s on the ideal plant)"/>
+  <param name="ecu.torque_integral_gain_per_s" value="2" min="0" max="100"
+         source="[est] integral of the torque feedback (not in the thesis' law): removes the steady torque error from flow the plant model of eq. 4.20 does not know (leakage at part pressure, tyre slip), where 1 L/min of flow error is ~20 bar; zero 2/s, well below k"/>
+  <param name="ecu.torque_integral_limit" value="0.15" min="0" max="1"
+         source="[est] the integral corrects at most 15 % of full stroke (anti-windup; leakage and slip flows are a few %)"/>
+  <param name="ecu.motor_flow_margin" value="0.95" min="0.1" max="1"
+         source="[est] the motor table entry is capped to the displacement whose flow at the present speed fits 95 % of the pump's (a downshift: the machine still runs at the old gear's speed, the pump would saturate and the motors brake)"/>
   <param name="ecu.motor_cmd_forward" value="1.0 0.70 0.35 0.12 0.0 0.0" min="0" max="1"
          source="[est] thesis 4.1.4 motor-gear table, F1..F6: largest displacement whose flow at the gear's top speed (2200 rpm) fits 95 % of the pump's"/>
   <param name="ecu.motor_cmd_reverse" value="1.0 0.35 0.0" min="0" max="1"
@@ -95,4 +101,7 @@
          source="[est] pump stroke per relative front speed error (10 % slow -> +5 % stroke)"/>
   <param name="ecu.pressure_cutoff_band_bar" value="20" min="0.1" max="200"
          source="[est] creep pressure cut-off: pump destrokes fully over this band above max_pressure_bar"/>
+  <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
+  <param name="ecu_link.brake_switch_pct" value="5" min="0" max="100"
+         source="[est] service brake switch (CCVS1 SPN 597) closes above this pedal travel: pedal free play, so a resting foot does not cut the AWD"/>
 </params>

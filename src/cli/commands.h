@@ -20,5 +20,7 @@ Command addRunCommand(CLI::App& app);
 Command addParamsCommand(CLI::App& app);
 Command addSceneCommand(CLI::App& app);
 Command addSizeCommand(CLI::App& app);
+Command addEcuReplayCommand(CLI::App& app);   // cmd_replay.cpp
+Command addHydroReplayCommand(CLI::App& app);
 
 }  // namespace gs::cli

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   CLI::App app{"grader-sim: hydrostatic AWD motor grader simulator (MuJoCo)"};
   app.require_subcommand(1);
   const std::vector<Command> commands = {addRunCommand(app), addParamsCommand(app),
-                                         addSceneCommand(app), addSizeCommand(app)};
+                                         addSceneCommand(app), addSizeCommand(app),
+                                         addEcuReplayCommand(app), addHydroReplayCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -82,7 +82,8 @@ Mode parseMode(const XMLElement* e, const std::string& file) {
   if (v == "park") return Mode::Park;
   if (v == "work") return Mode::Work;
   if (v == "travel") return Mode::Travel;
-  throw InputError(file, e->GetLineNum(), "unknown mode (got \"" + v + "\", expected park, work or travel)");
+  if (v == "creep") return Mode::Creep;
+  throw InputError(file, e->GetLineNum(), "unknown mode (got \"" + v + "\", expected park, work, travel or creep)");
 }
 
 void parseSchedule(const XMLElement* s, const std::string& file, double duration, Schedule& out) {
@@ -94,7 +95,7 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
     xml::expectName(e, "at", file);
     xml::allowOnly(e, {"t", "gear", "throttle", "brake", "inching", "awd", "mode", "steer_deg",
                        "blade_force_N", "diff_lock", "pump_cmd_pct", "motor_cmd_pct",
-                       "front_load_Nm"}, file);
+                       "front_load_Nm", "direction", "divider_pos"}, file);
     const int line = e->GetLineNum();
     const double t = xml::number(e, "t", file, 0, duration, NAN);
     if (!xml::hasAttr(e, "t")) throw InputError(file, line, "missing attribute t of <at>");
@@ -109,6 +110,12 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
     if (xml::hasAttr(e, "awd")) cur.awd = integer(e, "awd", file, 0, 1) == 1;
     if (xml::hasAttr(e, "diff_lock")) cur.diff_lock = integer(e, "diff_lock", file, 0, 1) == 1;
     if (xml::hasAttr(e, "mode")) cur.mode = parseMode(e, file);
+    if (xml::hasAttr(e, "direction")) {
+      const int dir = integer(e, "direction", file, -1, 1);
+      if (dir == 0) throw InputError(file, line, "direction must be 1 or -1 (got 0)");
+      cur.direction = dir;
+    }
+    if (xml::hasAttr(e, "divider_pos")) cur.divider_pos = integer(e, "divider_pos", file, 0, 2);
     cur.steer_deg = xml::number(e, "steer_deg", file, -25, 25, cur.steer_deg);
     cur.blade_force_N = xml::number(e, "blade_force_N", file, 0, 5e5, cur.blade_force_N);
     cur.pump_cmd_pct = xml::number(e, "pump_cmd_pct", file, -100, 100, cur.pump_cmd_pct);

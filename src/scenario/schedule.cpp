@@ -7,6 +7,7 @@ const char* toString(Mode m) {
     case Mode::Park: return "park";
     case Mode::Work: return "work";
     case Mode::Travel: return "travel";
+    case Mode::Creep: return "creep";
   }
   return "?";
 }

@@ -1,14 +1,15 @@
 #pragma once
 // Operator input schedule. Every row fixes all channels at its time (an attribute a row leaves out
 // keeps the value it had at that time). Throttle, brake, inching, steering and blade force are
-// linear between consecutive rows; gear, AWD button, mode and diff lock are held until the next
+// linear between consecutive rows; gear, AWD button, mode, diff lock, direction and divider_pos are held until the next
 // row that sets them. Two rows at the same time make a step.
 #include <cstddef>
 #include <vector>
 
 namespace gs {
 
-enum class Mode { Park, Work, Travel };
+// creep (thesis 1.2): front-only hydrostatic drive with the transmission in neutral.
+enum class Mode { Park, Work, Travel, Creep };
 const char* toString(Mode m);
 
 struct OperatorInputs {
@@ -24,6 +25,8 @@ struct OperatorInputs {
   int gear = 0;                // -3..-1 reverse, 0 neutral, 1..6 forward
   bool awd = false;
   bool diff_lock = false;      // rear differential lock
+  int direction = 1;           // F/R lever for creep (+1 / -1), used while the gear is neutral
+  int divider_pos = 0;         // front differential-lock valve override: 0 = ECU decides, 1, 2
   Mode mode = Mode::Work;
 };
 

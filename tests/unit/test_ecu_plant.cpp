@@ -86,6 +86,7 @@ TEST(EcuPlant, TorqueErrorDecaysFirstOrderWithTheGain) {
     for (bool ideal : {true, false}) {
       EcuParams p = defaultParams();
       p.torque_error_gain_per_s = k;
+      p.torque_integral_gain_per_s = 0;  // the pure eq. 4.26 law (the integral: next test)
       if (ideal) p.pump_volumetric_efficiency = p.motor_volumetric_efficiency = p.front_torque_efficiency = 1;
       const double dt = 0.001;
       // 2 s at 40 % (motor ramp done, torque settled), then a step to 60 % engine torque.

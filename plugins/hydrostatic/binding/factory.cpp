@@ -8,7 +8,9 @@
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/circuit.h"
+#include "hydrostatic/ecu/ecu_params.h"
 #include "hydrostatic/hydro_units.h"
 #include "sim/front_drive.h"
 
@@ -19,6 +21,8 @@ namespace {
 using namespace hyd;
 
 constexpr int kStateOffset = 0;  // the drive owns d->userdata from here
+constexpr int kEcuOffset = kStateOffset + kStateDoubles;  // then the controller (ecu_link.h)
+constexpr int kTotalDoubles = kEcuOffset + kEcuLinkDoubles;
 constexpr double kW = 1e-3;      // W -> kW
 
 int need(const mjModel* m, mjtObj type, const char* name) {
@@ -31,14 +35,19 @@ class HydrostaticDrive : public FrontDrive {
  public:
   HydrostaticDrive(Layout layout, HydraulicsControl control, const mjModel* m, const ParamSet& p)
       : circuit_(layout, CircuitParams::from(p)), control_(control) {
+    if (control_ == HydraulicsControl::Ecu) {
+      ecuParams_ = ecu::loadEcuParams(p);
+      link_.engine_reference_torque_Nm = ecuParams_.engine_reference_torque_Nm;
+      link_.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
+    }
     dof_[0] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fl")];
     dof_[1] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fr")];
     act_[0] = need(m, mjOBJ_ACTUATOR, "drive_fl");
     act_[1] = need(m, mjOBJ_ACTUATOR, "drive_fr");
-    if (m->nuserdata < kStateOffset + kStateDoubles)
+    if (m->nuserdata < kTotalDoubles)
       throw InputError("models/grader.xml", 0,
                        "the model reserves too little userdata for the hydrostatic drive (got " +
-                           std::to_string(m->nuserdata) + ", expected " + std::to_string(kStateDoubles) + ")");
+                           std::to_string(m->nuserdata) + ", expected " + std::to_string(kTotalDoubles) + ")");
     const double pos = p.get("divider.position_manual");
     if (pos != 1 && pos != 2) {
       const Param& d = p.all().at("divider.position_manual");
@@ -50,12 +59,13 @@ class HydrostaticDrive : public FrontDrive {
     CircuitState s{};
     circuit_.initialize(s);
     store(d, s);
+    std::memset(d->userdata + kEcuOffset, 0, sizeof(mjtNum) * kEcuLinkDoubles);  // ECU power-on
   }
 
   double compute(const mjModel*, mjData* d, const FrontDriveInput& fi, HydraulicSignals& out) override {
     CircuitState s;
     std::memcpy(&s, d->userdata + kStateOffset, sizeof s);
-    const DriveCommand cmd = command(*fi.in);
+    const DriveCommand cmd = control_ == HydraulicsControl::Ecu ? ecuCommand(d, s, fi) : command(*fi.in);
     CircuitInput in;
     in.dt_s = fi.dt_s;
     in.pump_speed_radps = fi.engine_speed_radps * circuit_.params().pto_ratio;
@@ -69,6 +79,13 @@ class HydrostaticDrive : public FrontDrive {
     store(d, s);
     for (int m = 0; m < 2; ++m) d->ctrl[act_[m]] = r.wheel_torque_Nm[m];
     fill(r, cmd, out);
+    if (control_ == HydraulicsControl::Ecu) {
+      // Logged: the controller's view (README.md "Outputs").
+      EcuLinkState ls;
+      std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuOffset, sizeof ls);
+      out.awd_active = ls.output.cmd.active;
+      out.front_torque_desired_Nm = ls.output.cmd.front_torque_desired_Nm;
+    }
     return out.pump_torque_Nm;
   }
 
@@ -77,11 +94,39 @@ class HydrostaticDrive : public FrontDrive {
  private:
   static void store(mjData* d, const CircuitState& s) { std::memcpy(d->userdata + kStateOffset, &s, sizeof s); }
 
-  // The command seam: manual control reads the schedule; ECU control (the AWD controller is a
-  // later issue) holds the pump at zero stroke with the clutches open.
+  // ECU control: one controller cycle per step (ecu_link.h: its inputs), its commands mapped to
+  // the circuit's: pump stroke -> solenoid current with the pump's own calibration (the inverse
+  // of its current -> stroke map, dead band included), the same for both pumps of
+  // dual_pump_pto; motor commands, F/R valve, clutch valve, divider as they are (the schedule's
+  // divider_pos 1/2 overrides the divider for manual tests).
+  DriveCommand ecuCommand(mjData* d, const CircuitState& s, const FrontDriveInput& fi) const {
+    EcuLinkState ls;
+    std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuOffset, sizeof ls);
+    const Signals& prev = *fi.prev;
+    EcuSensors sn;
+    sn.motor_speed_left_rpm = prev.hyd.motor_speed_left_rpm;
+    sn.motor_speed_right_rpm = prev.hyd.motor_speed_right_rpm;
+    sn.port_a_bar = prev.hyd.pressure_a_bar;
+    sn.port_b_bar = prev.hyd.pressure_b_bar;
+    sn.swash_position = s.stroke[0];
+    ls.input = makeEcuInput(link_, *fi.in, prev, fi.engine_speed_radps * kRpmPerRadps, sn, ls.ecu.direction);
+    ls.output = ecu::ecuStep(ecuParams_, ls.ecu, ls.input, fi.dt_s);
+    std::memcpy(d->userdata + kEcuOffset, &ls, sizeof ls);
+    const ecu::AwdCommand& a = ls.output.cmd;
+    DriveCommand c;
+    for (int k = 0; k < 2; ++k) c.pump_current_mA[k] = circuit_.pump().currentForStroke(a.pump_cmd);
+    c.motor_cmd[0] = a.motor_cmd_left;
+    c.motor_cmd[1] = a.motor_cmd_right;
+    c.clutch_valve = a.clutch_valve;
+    c.direction = a.fr_valve;
+    c.divider_position = fi.in->divider_pos != 0 ? fi.in->divider_pos : a.divider_position;
+    return c;
+  }
+
+  // The command seam in manual control: the schedule.
   DriveCommand command(const OperatorInputs& in) const {
     DriveCommand c;
-    c.divider_position = circuit_.params().divider.position_manual;
+    c.divider_position = in.divider_pos != 0 ? in.divider_pos : circuit_.params().divider.position_manual;
     if (control_ == HydraulicsControl::Manual) {
       const double stroke = in.pump_cmd_pct / 100.0;
       for (int k = 0; k < 2; ++k) {
@@ -102,7 +147,7 @@ class HydrostaticDrive : public FrontDrive {
     o.motor_displacement_right_cc = m3PerRadToCc(r.motor_disp_m3_per_rad[1]);
     o.pressure_high_bar = r.p_high_Pa / kPaPerBar;
     o.pressure_low_bar = r.p_low_Pa / kPaPerBar;
-    o.front_torque_desired_Nm = 0;  // no torque demand in manual control (ECU: later issue)
+    o.front_torque_desired_Nm = 0;  // no torque demand in manual control (ECU: set by compute)
     o.front_torque_actual_Nm = r.wheel_torque_Nm[0] + r.wheel_torque_Nm[1];
     o.diff_lock = cmd.divider_position == 2 && circuit_.layout() == Layout::SinglePumpDivider;
     o.divider_position = circuit_.layout() == Layout::SinglePumpDivider ? cmd.divider_position : 0;
@@ -149,13 +194,15 @@ class HydrostaticDrive : public FrontDrive {
 
   Circuit circuit_;
   HydraulicsControl control_;
+  ecu::EcuParams ecuParams_{};
+  EcuLinkParams link_{};
   int dof_[2] = {-1, -1}, act_[2] = {-1, -1};
 };
 
 }  // namespace
 
 int frontDriveStateSize(HydraulicsConfig config) {
-  return config == HydraulicsConfig::None ? 0 : kStateOffset + kStateDoubles;
+  return config == HydraulicsConfig::None ? 0 : kTotalDoubles;
 }
 
 std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjModel* m,

@@ -197,16 +197,27 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
 
   // ---- 7. Motor displacement: per-gear table, ramped (thesis 4.1.4) ------------------------
   double motor_target = 0;  // at rest the motors go to minimum displacement
-  if (next == AwdState::Active) motor_target = motorTable(p, sel);
+  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
+  const double eta_p = p.pump_volumetric_efficiency;
+  const double eta_M = p.motor_volumetric_efficiency;
+  if (next == AwdState::Active) {
+    motor_target = motorTable(p, sel);
+    // Cap: the motors' flow at the present speed must fit the pump (after a downshift the
+    // machine still runs at the old gear's speed); V_M <= margin eta_p eta_M Vp_max w_e / w_M*.
+    const double wM = (1.0 + p.front_lead) * v / p.wheel_radius_m * p.hub_ratio;
+    if (wM > 0) {
+      const double Vm_fit = 0.5 * p.motor_flow_margin * eta_p * eta_M * Vp_max * we / wM / kM3PerRadPerCc;
+      const double m_fit = (Vm_fit - p.motor_min_displacement_cc) /
+                           (p.motor_max_displacement_cc - p.motor_min_displacement_cc);
+      if (m_fit < motor_target) motor_target = m_fit;
+    }
+  }
   if (next == AwdState::Creep) motor_target = p.creep_motor_cmd;
   s.motor_cmd = rampToward(s.motor_cmd, clamp(motor_target, 0, 1), p.motor_ramp_per_s * dt);
   const double Vm_each = (p.motor_min_displacement_cc +
                           s.motor_cmd * (p.motor_max_displacement_cc - p.motor_min_displacement_cc)) *
                          kM3PerRadPerCc;
   const double VM = 2.0 * Vm_each;  // eq. 4.9
-  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
-  const double eta_p = p.pump_volumetric_efficiency;
-  const double eta_M = p.motor_volumetric_efficiency;
 
   // Front wheel torque from the measured pressure difference: T = N_F eta_f V_M dp (eq. 4.3, 4.13
   // without the divider loss, which the thesis neglects before eq. 4.22).
@@ -243,9 +254,19 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     const double u_ff = Q_ff / (eta_p * we);  // = K / eta_p when v = w_e r / g (eq. 4.18)
     const double pdot_cmd = p.torque_error_gain_per_s * (T_des - T_est) / (c * VM);
     const double u_fb = p.line_volume_m3 / p.bulk_modulus_Pa * pdot_cmd / (eta_p * we);
-    u = clamp(u_ff + u_fb, 0, Vp_max);
+    // Integral of the feedback (torque_integral_gain_per_s; 0 = the thesis' law): the plant's
+    // flow differs from eq. 4.20's by leakage and slip, which a proportional law leaves as a
+    // steady torque error. Frozen while the gear is open and while u saturates (anti-windup).
+    const double u_pi = u_ff + u_fb + s.pump_int;
+    const bool saturated = (u_pi >= Vp_max && u_fb > 0) || (u_pi <= 0 && u_fb < 0);
+    if (!shifting && !saturated) {
+      const double lim = p.torque_integral_limit * Vp_max;
+      s.pump_int = clamp(s.pump_int + dt * p.torque_integral_gain_per_s * u_fb, -lim, lim);
+    }
+    u = clamp(u_ff + u_fb + s.pump_int, 0, Vp_max);
     o.pump_ff = u_ff / Vp_max;
     o.pump_fb = u_fb / Vp_max;
+    o.pump_int = s.pump_int / Vp_max;
   } else if (next == AwdState::Creep) {
     // Creep (thesis 1.2): front-only drive, front speed proportional to the throttle; flow
     // feedforward at the motors' displacement plus a proportional trim on the measured speed,
@@ -263,6 +284,8 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     o.pump_ff = u_ff / Vp_max;
     o.pump_fb = u_fb / Vp_max;
   }
+
+  if (next != AwdState::Active) s.pump_int = 0;
 
   // ---- 9. Skid: left/right front speed difference -> divider position 2, with hysteresis ----
   const double nL = std::fabs(in.motor_speed_left_rpm), nR = std::fabs(in.motor_speed_right_rpm);

@@ -77,6 +77,9 @@ struct EcuParams {
   double front_torque_share = 0;
   double front_lead = 0;
   double torque_error_gain_per_s = 0;
+  double torque_integral_gain_per_s = 0;  // integral of the feedback (0 = the pure eq. 4.26 law)
+  double torque_integral_limit = 0;       // |integral| <= this fraction of full stroke
+  double motor_flow_margin = 0;           // motor displacement capped so the flow fits this x pump
   double motor_cmd_forward[kForwardGears] = {};
   double motor_cmd_reverse[kReverseGears] = {};
   double motor_ramp_per_s = 0;
@@ -143,7 +146,8 @@ struct EcuOutput {
   double accel_mps2 = 0;         // filtered derivative of the reference speed
   double motor_speed_ref_rpm = 0;  // w_M* (with lead in AWD)
   double front_torque_estimate_Nm = 0;  // c V_M dp from the measured pressures
-  double pump_ff = 0, pump_fb = 0;      // the two parts of u, fractions of full stroke (unsigned)
+  double pump_ff = 0, pump_fb = 0;      // the parts of u, fractions of full stroke (unsigned)
+  double pump_int = 0;                  //   integral part (torque_integral_gain_per_s)
 };
 
 // Persistent state; value-initialised = power-on.
@@ -161,6 +165,7 @@ struct EcuState {
   bool overspeed = false;
   double shift_s = 0;
   double held_torque_Nm = 0;    // desired torque frozen during a shift
+  double pump_int = 0;          // integral part of the pump displacement [m^3/rad]
 };
 
 inline void ecuReset(EcuState& s) { s = EcuState{}; }

@@ -46,6 +46,9 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(front_torque_share);
   GS_ECU_SCALAR(front_lead);
   GS_ECU_SCALAR(torque_error_gain_per_s);
+  GS_ECU_SCALAR(torque_integral_gain_per_s);
+  GS_ECU_SCALAR(torque_integral_limit);
+  GS_ECU_SCALAR(motor_flow_margin);
   GS_ECU_SCALAR(motor_ramp_per_s);
   GS_ECU_SCALAR(min_engine_speed_rpm);
   GS_ECU_SCALAR(max_speed_kmh);

@@ -1,0 +1,67 @@
+#pragma once
+// The AWD controller (plugins/hydrostatic/ecu) on the machine: what the other controllers would
+// put on the CAN bus for it (J1939 EEC1, EEC2, ETC2, CCVS1), its own sensors on the circuit, and
+// the state it keeps per mjData (in d->userdata after the circuit's state, so mj_copyData copies
+// it and mj_resetData powers it on again: all-zero bytes = EcuState{} = power-on).
+//
+// Signal mapping (one control cycle per simulation step, dt = the step):
+//   EEC1  engine speed        = engine speed at the start of this step
+//         actual % torque     = engine (indicated, governor) torque of the previous step /
+//                               ecu.engine_reference_torque_Nm x 100; driver's demand % = the same
+//   EEC2  accelerator pedal   = throttle of this step
+//   ETC2  selected gear       = gear lever of this step; current gear = the gear engaged after
+//                               the previous step (0 while shifting); both park in mode park
+//   CCVS1 wheel-based speed   = |vehicle speed| of the previous step (km/h, no sign);
+//         brake switch        = on while brake_pct > ecu_link.brake_switch_pct; parking brake
+//                               switch = on in mode park
+//   lever direction           = sign of the selected gear, or the schedule's `direction` while
+//                               the gear is neutral (creep)
+//   motor speed sensors       = circuit motor shaft speeds of the previous step (rpm, magnitude)
+//   pump pressures            = port A / B of pump 1 of the previous step, swapped while the
+//                               latched direction is reverse (high = the driving port)
+//   swash position            = pump 1's actual stroke of the previous step (-1..1)
+#include <mujoco/mujoco.h>
+
+#include <type_traits>
+
+#include "hydrostatic/ecu/ecu.h"
+#include "sim/signals.h"
+
+namespace gs {
+
+// What the link keeps per mjData: the controller's state and, for logs and replays, the inputs
+// and outputs of its last cycle.
+struct EcuLinkState {
+  ecu::EcuState ecu;
+  ecu::EcuInput input;
+  ecu::EcuOutput output;
+};
+static_assert(std::is_trivially_copyable_v<EcuLinkState>, "kept in d->userdata by memcpy");
+constexpr int kEcuLinkDoubles = static_cast<int>((sizeof(EcuLinkState) + sizeof(mjtNum) - 1) / sizeof(mjtNum));
+
+struct EcuLinkParams {
+  double engine_reference_torque_Nm = 0;  // = ecu.engine_reference_torque_Nm (the engine's EC1)
+  double brake_switch_pct = 0;            // ecu_link.brake_switch_pct
+};
+
+// The circuit's sensors as the controller reads them (previous step).
+struct EcuSensors {
+  double motor_speed_left_rpm = 0, motor_speed_right_rpm = 0;
+  double port_a_bar = 0, port_b_bar = 0;
+  double swash_position = 0;
+};
+
+ecu::Mode ecuMode(Mode m);
+// The lever direction the controller sees: sign of the gear, else the schedule's direction in
+// creep, else 0.
+int leverDirection(const OperatorInputs& in);
+// One cycle's inputs. `latched_direction` (the controller's, before the cycle) decides which port
+// is "high".
+ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, const Signals& prev,
+                           double engine_speed_rpm, const EcuSensors& sensors, int latched_direction);
+
+// The link's state in d->userdata of a model with an ECU-controlled hydrostatic drive; false
+// when the model has none (configuration none, or too little userdata).
+bool readEcuLinkState(const mjModel* m, const mjData* d, EcuLinkState* out);
+
+}  // namespace gs
