@@ -17,6 +17,12 @@
          source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
   <param name="ecu.front_torque_efficiency" value="0.88" min="0.5" max="1"
          source="motor hydromechanical 0.92 x hub 0.96 (DESIGN.md 6, hub.efficiency): wheel torque per ideal V dp"/>
+  <param name="ecu.divider_loss_a_bar" value="0" min="0" max="50"
+         source="eq. 4.12 a; = divider.loss_a_bar (the ECU's copy of the valve curve; zeroed by the binding for dual_pump_pto)"/>
+  <param name="ecu.divider_loss_b_bar_per_lpm" value="0.03" min="0" max="10"
+         source="eq. 4.12 b; = divider.loss_b_bar_per_lpm"/>
+  <param name="ecu.divider_loss_c_bar_per_lpm2" value="6e-4" min="0" max="1"
+         source="eq. 4.12 c; = divider.loss_c_bar_per_lpm2"/>
   <param name="ecu.hub_ratio" value="30" min="1" max="200"
          source="N_F of eq. 4.14; = hub.ratio, DESIGN.md 6: 30 [est]"/>
   <param name="ecu.rear_ratio_forward" value="121.6 73.0 47.6 31.3 21.1 13.7" min="1" max="1000"

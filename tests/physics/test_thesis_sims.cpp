@@ -95,12 +95,10 @@ void checkTracking(const char* sim, const std::vector<Sample>& v, double a, doub
   std::printf("%s %5.1f-%5.1f s: torque RMS error: ECU estimate %.1f %%, wheel torque %.1f %%; lead %.2f %%\n",
               sim, a, b, est * 100, act * 100, meanLead(v, a, b) * 100);
   EXPECT_LT(est, 0.10) << sim << " " << a << "-" << b;
-  // KNOWN GAP (reported, not met): the plant's wheel torque runs 8-12 % below the ECU's
-  // estimate at these part pressures (90-150 bar): the ECU calibrates the motor x hub torque
-  // efficiency at the nominal point (ecu.front_torque_efficiency 0.88 at 400 bar), while the
-  // motor's no-load friction makes it ~0.77 at 100 bar. The ECU tracks what it measures (first
-  // check); the wheel torque is held to 15 % here.
-  EXPECT_LT(act, 0.15) << sim << " " << a << "-" << b << " (wheel torque)";
+  // The wheel torque of the plant: the ECU corrects the pump-side pressure by the divider
+  // valve's loss (eq. 4.12) and the motor x hub efficiency; what is left (motor no-load friction,
+  // leakage at part pressure) must stay inside the 10 %.
+  EXPECT_LT(act, 0.10) << sim << " " << a << "-" << b << " (wheel torque)";
   // Lead: front wheel speed = (1 + lead) x rear, +- 1 % (absolute, of the ratio).
   EXPECT_NEAR(meanLead(v, a, b), kLead, 0.01) << sim << " " << a << "-" << b;
 }

@@ -20,6 +20,14 @@
 namespace gs::ecu {
 namespace {
 
+// The ideal plant below has the pump feeding the motors directly (no divider valve), so the
+// ECU's copy of the valve loss (eq. 4.12) is zero here.
+EcuParams plantParams() {
+  EcuParams p = test::defaultParams();
+  p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;
+  return p;
+}
+
 using test::defaultParams;
 using test::kPi;
 using test::Machine;
@@ -84,7 +92,7 @@ double timeConstant(const Trace& tr) {
 TEST(EcuPlant, TorqueErrorDecaysFirstOrderWithTheGain) {
   for (double k : {2.0, 5.0, 20.0}) {
     for (bool ideal : {true, false}) {
-      EcuParams p = defaultParams();
+      EcuParams p = plantParams();
       p.torque_error_gain_per_s = k;
       p.torque_integral_gain_per_s = 0;  // the pure eq. 4.26 law (the integral: next test)
       if (ideal) p.pump_volumetric_efficiency = p.motor_volumetric_efficiency = p.front_torque_efficiency = 1;
@@ -112,7 +120,7 @@ TEST(EcuPlant, TorqueErrorDecaysFirstOrderWithTheGain) {
 TEST(EcuPlant, SettlesOnTheDesiredTorqueFromRest) {
   // From zero pressure, motors ramping from minimum: the loop ends on the desired torque and the
   // pressure stays below the cap throughout.
-  const EcuParams& p = defaultParams();
+  const EcuParams p = plantParams();
   const Trace tr = closedLoop(p, 0.002, 50, 50, 0, 3.0);
   EXPECT_GT(tr.T_des, 0);
   EXPECT_NEAR(tr.T_final, tr.T_des, 1e-3 * tr.T_des);

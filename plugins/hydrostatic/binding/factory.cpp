@@ -37,6 +37,9 @@ class HydrostaticDrive : public FrontDrive {
       : circuit_(layout, CircuitParams::from(p)), control_(control) {
     if (control_ == HydraulicsControl::Ecu) {
       ecuParams_ = ecu::loadEcuParams(p);
+      if (layout == Layout::DualPumpPto)  // no divider valve between the pumps and the motors
+        ecuParams_.divider_loss_a_bar = ecuParams_.divider_loss_b_bar_per_lpm =
+            ecuParams_.divider_loss_c_bar_per_lpm2 = 0;
       link_.engine_reference_torque_Nm = ecuParams_.engine_reference_torque_Nm;
       link_.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
     }

@@ -14,6 +14,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadpsPerRpm = 2.0 * kPi / 60.0;
 constexpr double kRpmPerRadps = 60.0 / (2.0 * kPi);
 constexpr double kPaPerBar = 1e5;
+constexpr double kLpmPerM3ps = 60000.0;  // m^3/s -> L/min
 constexpr double kM3PerRadPerCc = 1e-6 / (2.0 * kPi);  // cc/rev -> m^3/rad
 constexpr double kMpsPerKmh = 1.0 / 3.6;
 constexpr double kWPerKw = 1e3;
@@ -221,7 +222,17 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
 
   // Front wheel torque from the measured pressure difference: T = N_F eta_f V_M dp (eq. 4.3, 4.13
   // without the divider loss, which the thesis neglects before eq. 4.22).
-  const double dp = (in.pump_pressure_high_bar - in.pump_pressure_low_bar) * kPaPerBar;
+  // The pressure sensor sits at the pump, upstream of the divider valve: the motors see the
+  // pump's pressure difference less the valve's loss at the pump flow (eq. 4.12; the flow from
+  // the swashplate position and engine speed, eq. 2.12 with the volumetric efficiency).
+  const double q_lpm = std::fabs(in.swash_position) * Vp_max * we * eta_p * kLpmPerM3ps;
+  const double dp_valve = q_lpm > 0 ? p.divider_loss_a_bar + p.divider_loss_b_bar_per_lpm * q_lpm +
+                                          p.divider_loss_c_bar_per_lpm2 * q_lpm * q_lpm
+                                    : 0.0;
+  const double dp_pump_bar = in.pump_pressure_high_bar - in.pump_pressure_low_bar;
+  const double dp_motor_bar = dp_pump_bar >= 0 ? std::max(0.0, dp_pump_bar - dp_valve)
+                                               : std::min(0.0, dp_pump_bar + dp_valve);
+  const double dp = dp_motor_bar * kPaPerBar;
   const double c = p.hub_ratio * p.front_torque_efficiency;
   const double T_est = c * VM * dp;
   o.front_torque_estimate_Nm = T_est;

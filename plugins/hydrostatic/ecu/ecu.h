@@ -63,6 +63,9 @@ struct EcuParams {
   double motor_min_displacement_cc = 0;
   double motor_volumetric_efficiency = 0;
   double front_torque_efficiency = 0;  // motor hydromechanical x hub efficiency
+  // Divider valve loss between the pump's pressure sensor and the motors, eq. 4.12
+  // dp = a + b Q + c Q^2 [bar, L/min]; all zero where there is no divider (dual pumps).
+  double divider_loss_a_bar = 0, divider_loss_b_bar_per_lpm = 0, divider_loss_c_bar_per_lpm2 = 0;
   double hub_ratio = 0;
   double rear_ratio_forward[kForwardGears] = {};
   double rear_ratio_reverse[kReverseGears] = {};

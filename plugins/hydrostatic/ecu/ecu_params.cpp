@@ -35,6 +35,9 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(motor_min_displacement_cc);
   GS_ECU_SCALAR(motor_volumetric_efficiency);
   GS_ECU_SCALAR(front_torque_efficiency);
+  GS_ECU_SCALAR(divider_loss_a_bar);
+  GS_ECU_SCALAR(divider_loss_b_bar_per_lpm);
+  GS_ECU_SCALAR(divider_loss_c_bar_per_lpm2);
   GS_ECU_SCALAR(hub_ratio);
   GS_ECU_SCALAR(driveline_efficiency);
   GS_ECU_SCALAR(wheel_radius_m);
