@@ -25,6 +25,7 @@ double wrapPi(double a) { return std::remainder(a, 2 * M_PI); }
 
 CameraRig::CameraRig(const mjModel* m, const std::string& mode) : ids_(m) {
   if (mode == "chase") mode_ = Mode::Chase;
+  else if (mode == "front") mode_ = Mode::Front;
   else if (mode == "side") mode_ = Mode::Side;
   else if (mode == "top") mode_ = Mode::Top;
   else if (mode == "wheel") mode_ = Mode::Wheel;
@@ -34,7 +35,7 @@ CameraRig::CameraRig(const mjModel* m, const std::string& mode) : ids_(m) {
     if (fixedId_ < 0) {
       std::string names;
       for (int i = 0; i < m->ncam; ++i) names += std::string(", ") + mj_id2name(m, mjOBJ_CAMERA, i);
-      throw FlagError("--camera", "unknown camera (got " + mode + ", expected chase, side, top, wheel" + names + ")");
+      throw FlagError("--camera", "unknown camera (got " + mode + ", expected chase, front, side, top, wheel" + names + ")");
     }
   }
 }
@@ -64,12 +65,12 @@ void CameraRig::update(const mjModel* m, const mjData* d, double dt, mjvCamera* 
   double az = 0, elev = 0, dist = 0;  // MuJoCo: azimuth = view direction about +z, elevation < 0 looks down
   switch (mode_) {
     case Mode::Chase: az = heading_ + 40 * kDeg, elev = -15 * kDeg, dist = 14; break;
-    case Mode::Side: az = heading_ + 90 * kDeg, elev = -6 * kDeg, dist = 16; break;
-    case Mode::Top: az = 90 * kDeg, elev = -89.5 * kDeg, dist = 30; break;
+    case Mode::Front: az = heading_ + (180 + 35) * kDeg, elev = -16 * kDeg, dist = 11.5; break;
+    case Mode::Side: az = heading_ + 90 * kDeg, elev = -6 * kDeg, dist = 13; break;
+    case Mode::Top: az = 90 * kDeg, elev = -89.5 * kDeg, dist = 16; break;
     case Mode::Wheel:
       az = heading_ - 125 * kDeg, elev = -10 * kDeg, dist = 4.8;
       for (int i = 0; i < 3; ++i) cam->lookat[i] = d->xpos[3 * ids_.wheel[0] + i];
-      cam->lookat[2] = d->xpos[3 * ids_.wheel[0] + 2];
       break;
     case Mode::Fixed: break;
   }

@@ -1,10 +1,11 @@
 #pragma once
 // Visible cues drawn into the 3-D scene: tyres glow from black to red as they slip, and the
-// blade load shows as an arrow pushing back on the moldboard, its length and colour rising with
-// the draft force.
+// blade load turns the moldboard orange and shows as an arrow pushing back on it, its length and
+// colour rising with the draft force.
 #include <mujoco/mujoco.h>
 
 #include "render/machine_pose.h"
+#include "sim/signals.h"
 
 namespace gs::render {
 
@@ -12,8 +13,14 @@ struct Rgb {
   float r, g, b;
 };
 
-// HUD colour of a slip value: green (rolling) -> yellow (15 %) -> red (30 % and more).
+// HUD colour of a slip value: green (rolling) -> yellow (15 %) -> red (30 % and more); grey
+// for NaN (no meaningful slip).
 Rgb slipColour(double slip);
+
+// The slip to show per wheel: the tyre model's slip, or NaN near standstill (both the wheel's
+// surface speed and the vehicle speed under 0.3 m/s), where the slip ratio is a ratio of two
+// creeping speeds and flickers between -100 % and +100 % without meaning.
+void displaySlip(const Signals& s, double tyre_radius_m, double out[kWheels]);
 // 0 (no slip worth showing, below 5 %) .. 1 (30 % and more): how far the tyre is tinted red.
 double slipTint(double slip);
 

@@ -1,16 +1,22 @@
 #include "render/frame_renderer.h"
 
+#include <GL/gl.h>
+#include <GL/glext.h>
+
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+
+#include "render/render_model.h"
 
 namespace gs::render {
 
 namespace {
 
-// MuJoCo's font scales come in steps of 50 %; 150 % reads well at 720p.
+// MuJoCo's font scales come in steps of 50 %; 100 % at 720p keeps the HUD to a third of the
+// frame height, and it grows with the frame so the layout is the same at every size.
 int fontScaleFor(int height) {
-  const int s = int(150.0 * height / 720.0 / 50.0 + 0.5) * 50;
+  const int s = int(100.0 * height / 720.0 / 50.0 + 0.5) * 50;
   return std::clamp(s, 50, 300);
 }
 
@@ -19,13 +25,9 @@ int fontScaleFor(int height) {
 FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, Quality quality)
     : gl_(makeOsMesaContext()), w_(width), h_(height), preset_(presetFor(quality)),
       raw_(size_t(width) * height * 3), image_(raw_.size()) {
-  // The offscreen buffer size, multisampling and shadow-map size are read from the model when
+  // The offscreen buffer size, multisampling and shadow settings are read from the model when
   // the context is made; a private copy keeps the simulation's model untouched.
-  model_ = mj_copyModel(nullptr, m);
-  model_->vis.global.offwidth = width;
-  model_->vis.global.offheight = height;
-  model_->vis.quality.offsamples = preset_.samples;
-  model_->vis.quality.shadowsize = preset_.shadow_size;
+  model_ = makeRenderModel(m, width, height, quality);
   mjr_defaultContext(&con_);
   mjr_makeContext(model_, &con_, fontScaleFor(height));
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
@@ -33,6 +35,11 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, Quality qu
     mjr_freeContext(&con_);
     mj_deleteModel(model_);
     throw std::runtime_error("render: the offscreen framebuffer is not available");
+  }
+  if (con_.offSamples > 0 && con_.offFBO_r) {
+    bindFramebuffer_ = reinterpret_cast<decltype(bindFramebuffer_)>(gl_->procAddress("glBindFramebuffer"));
+    blitFramebuffer_ = reinterpret_cast<decltype(blitFramebuffer_)>(gl_->procAddress("glBlitFramebuffer"));
+    if (!bindFramebuffer_ || !blitFramebuffer_) bindFramebuffer_ = nullptr, blitFramebuffer_ = nullptr;
   }
 }
 
@@ -48,8 +55,22 @@ const std::vector<unsigned char>& FrameRenderer::render(mjvScene* scn, const Hud
   scn->flags[mjRND_SKYBOX] = 1;
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   mjr_render(vp, scn, &con_);
-  if (hud) drawHud(&con_, vp, *hud);
-  mjr_readPixels(raw_.data(), nullptr, vp, &con_);
+  if (bindFramebuffer_) {
+    // Resolve the multisampled scene first and draw the HUD on the resolved image: text and
+    // panels need no anti-aliasing, and drawing them per sample cost a third of a high frame.
+    bindFramebuffer_(GL_READ_FRAMEBUFFER, con_.offFBO);
+    bindFramebuffer_(GL_DRAW_FRAMEBUFFER, con_.offFBO_r);
+    blitFramebuffer_(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    bindFramebuffer_(GL_FRAMEBUFFER, con_.offFBO_r);
+    if (hud) drawHud(&con_, vp, *hud);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w_, h_, GL_RGB, GL_UNSIGNED_BYTE, raw_.data());
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);  // back to MuJoCo's multisampled buffer
+  } else {
+    if (hud) drawHud(&con_, vp, *hud);
+    mjr_readPixels(raw_.data(), nullptr, vp, &con_);
+  }
   // OpenGL rows come out bottom-up; images and video want them top-down.
   const size_t row = size_t(w_) * 3;
   for (int y = 0; y < h_; ++y) std::memcpy(&image_[y * row], &raw_[(h_ - 1 - y) * row], row);

@@ -25,17 +25,22 @@ class FrameRenderer {
   // Renders `scn` (+ the HUD unless hud is null) and returns width*height*3 bytes, rows top-down.
   const std::vector<unsigned char>& render(mjvScene* scn, const HudData* hud);
 
+  // The renderer's model copy: fill scenes for render() with mjv_updateScene on this model.
+  const mjModel* model() const { return model_; }
   int width() const { return w_; }
   int height() const { return h_; }
   std::string glName() const { return gl_->name(); }
 
  private:
   std::unique_ptr<GlContext> gl_;
-  mjModel* model_ = nullptr;  // a copy with the offscreen size and quality set; never stepped
+  mjModel* model_ = nullptr;  // makeRenderModel() copy; never stepped
   mjrContext con_;
   int w_, h_;
   QualityPreset preset_;
   std::vector<unsigned char> raw_, image_;
+  // GL 3.0 framebuffer calls for drawing the HUD after the multisample resolve (null: no MSAA).
+  void (*bindFramebuffer_)(unsigned, unsigned) = nullptr;
+  void (*blitFramebuffer_)(int, int, int, int, int, int, int, int, unsigned, unsigned) = nullptr;
 };
 
 }  // namespace gs::render

@@ -13,7 +13,7 @@ std::string gearName(int gear) {
   return (gear > 0 ? "F" : "R") + std::to_string(std::abs(gear));
 }
 
-HudData hudData(const Signals& s, const std::string& title) {
+HudData hudData(const Signals& s, const double slip[kWheels], const std::string& title) {
   HudData h;
   h.t_s = s.t_s;
   h.speed_kmh = s.vehicle_speed_kmh;
@@ -30,7 +30,7 @@ HudData hudData(const Signals& s, const std::string& title) {
   h.awd_button = s.in.awd;
   h.awd_active = s.hyd.awd_active;
   h.diff_lock = s.hyd.diff_lock;
-  for (int w = 0; w < kWheels; ++w) h.slip[w] = s.slip[w];
+  for (int w = 0; w < kWheels; ++w) h.slip[w] = slip[w];
   h.title = title;
   return h;
 }
@@ -42,29 +42,31 @@ const char* modeName(int m) {
   return (m >= 0 && m < 3) ? names[m] : "?";
 }
 
-// Plan view of the machine, front to the right: the two front wheels, then the four tandem
-// wheels; each box shows its slip in % and its slip colour.
-void drawSlipMap(const mjrContext* con, mjrRect vp, const HudData& h, int unit) {
-  const int bw = 4 * unit, bh = 2 * unit, gap = unit / 2;
-  const int x0 = vp.left + unit, y0 = vp.bottom + unit;
-  const int panelW = 3 * bw + 2 * gap + 8 * unit, panelH = 2 * bh + gap + 3 * unit;
+// Plan view of the machine, front to the right: the four tandem wheels, then the two front
+// wheels; each box shows its slip in % on its slip colour. Sizes follow the font, because
+// mjr_label draws nothing when its text does not fit the box.
+void drawSlipMap(const mjrContext* con, mjrRect vp, const HudData& h) {
+  const int ch = con->charHeight, gap = std::max(2, ch / 4);
+  const int bw = 3 * ch, bh = ch + ch / 2;
+  const int x0 = vp.left + gap, y0 = vp.bottom + gap;
+  const int panelW = 5 * bw + 2 * gap, panelH = 3 * bh + 3 * gap;
   mjr_rectangle({x0, y0, panelW, panelH}, 0, 0, 0, 0.45f);
-  mjr_label({x0, y0 + panelH - 2 * unit + unit / 3, panelW, 2 * unit}, mjFONT_NORMAL, "wheel slip",
-            0, 0, 0, 0, 1, 1, 1, con);
-  // columns: rear-back, rear-front, (gap for the frame), front; rows: right (bottom), left (top)
-  const int colX[3] = {x0 + unit, x0 + unit + bw + gap, x0 + panelW - unit - bw};
+  mjr_label({x0, y0 + 2 * bh + 2 * gap, panelW, bh}, mjFONT_NORMAL, "wheel slip", 0, 0, 0, 0, 1, 1, 1, con);
+  // columns: rear-back, rear-front, (frame), front; rows: right side (bottom), left side (top)
+  const int colX[3] = {x0 + gap, x0 + gap + bw + gap / 2, x0 + panelW - gap - bw};
   const struct {
     int w, col, row;
   } boxes[6] = {{FL, 2, 1}, {FR, 2, 0}, {RL_F, 1, 1}, {RL_B, 0, 1}, {RR_F, 1, 0}, {RR_B, 0, 0}};
-  // frame line between the tandems and the front axle
-  mjr_rectangle({colX[1] + bw, y0 + unit + bh - unit / 6, colX[2] - colX[1] - bw, unit / 3}, 0.9f, 0.75f,
+  const int lineH = std::max(2, ch / 6);
+  mjr_rectangle({colX[1] + bw, y0 + gap + bh + gap / 2 - lineH / 2, colX[2] - colX[1] - bw, lineH}, 0.9f, 0.75f,
                 0.1f, 1);
   for (const auto& b : boxes) {
     const Rgb c = slipColour(h.slip[b.w]);
     char txt[16];
-    std::snprintf(txt, sizeof txt, "%.0f%%", 100 * h.slip[b.w]);
-    mjr_label({colX[b.col], y0 + unit + b.row * (bh + gap), bw, bh}, mjFONT_NORMAL, txt, c.r, c.g, c.b,
-              0.9f, 0, 0, 0, con);
+    if (std::isfinite(h.slip[b.w])) std::snprintf(txt, sizeof txt, "%.0f%%", std::round(100 * h.slip[b.w]) + 0.0);
+    else std::snprintf(txt, sizeof txt, "--");
+    mjr_label({colX[b.col], y0 + gap + b.row * (bh + gap / 2 + gap / 2), bw, bh}, mjFONT_NORMAL, txt, c.r, c.g,
+              c.b, 0.9f, 0, 0, 0, con);
   }
 }
 
@@ -73,7 +75,7 @@ void drawBar(const mjrContext* con, mjrRect r, double frac, Rgb c, const char* c
   mjr_rectangle(r, 0, 0, 0, 0.45f);
   const int pad = std::max(1, r.height / 8);
   const int w = int(std::clamp(frac, 0.0, 1.0) * (r.width - 2 * pad));
-  if (w > 0) mjr_rectangle({r.left + pad, r.bottom + pad, w, r.height - 2 * pad}, c.r, c.g, c.b, 0.9f);
+  if (w > 0) mjr_rectangle({r.left + pad, r.bottom + pad, w, r.height - 2 * pad}, c.r, c.g, c.b, 0.8f);
   mjr_label(r, mjFONT_NORMAL, caption, 0, 0, 0, 0, 1, 1, 1, con);
 }
 
@@ -92,16 +94,15 @@ void drawHud(const mjrContext* con, mjrRect vp, const HudData& h) {
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp,
               "time\nspeed\ngear\nthrottle\nengine\nAWD\nmode\np high\nT front\nT rear\nblade load", values, con);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, vp, h.title.c_str(), nullptr, con);
-  // Sizes follow the frame height so the layout is the same at 160x90 and at 1920x1080.
-  const int unit = std::max(3, vp.height / 60);
-  drawSlipMap(con, vp, h, unit);
-  const int barW = 16 * unit, barH = 2 * unit;
-  const int bx = vp.left + vp.width - barW - unit;
+  drawSlipMap(con, vp, h);
+  const int ch = con->charHeight, gap = std::max(2, ch / 4);
+  const int barW = 10 * ch, barH = ch + ch / 2;
+  const int bx = vp.left + vp.width - barW - gap;
   char cap[64];
   std::snprintf(cap, sizeof cap, "blade %.0f kN", h.blade_force_N / 1e3);
-  drawBar(con, {bx, vp.bottom + unit, barW, barH}, h.blade_force_N / 80e3, {1.0f, 0.45f, 0.1f}, cap);
+  drawBar(con, {bx, vp.bottom + gap, barW, barH}, h.blade_force_N / 80e3, {1.0f, 0.45f, 0.1f}, cap);
   std::snprintf(cap, sizeof cap, "throttle %.0f %%", h.throttle_pct);
-  drawBar(con, {bx, vp.bottom + 2 * unit + barH, barW, barH}, h.throttle_pct / 100, {0.3f, 0.7f, 1.0f}, cap);
+  drawBar(con, {bx, vp.bottom + 2 * gap + barH, barW, barH}, h.throttle_pct / 100, {0.3f, 0.7f, 1.0f}, cap);
 }
 
 }  // namespace gs::render

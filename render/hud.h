@@ -17,11 +17,11 @@ struct HudData {
   double front_torque_Nm = 0, rear_torque_Nm = 0, blade_force_N = 0;
   int gear = 0, gear_engaged = 0, mode = 0;
   bool shifting = false, awd_button = false, awd_active = false, diff_lock = false;
-  double slip[kWheels] = {};
+  double slip[kWheels] = {};  // displaySlip(): NaN near standstill
   std::string title;  // scenario name and camera
 };
 
-HudData hudData(const Signals& s, const std::string& title);
+HudData hudData(const Signals& s, const double slip[kWheels], const std::string& title);
 
 // Draws the HUD over what is in the current framebuffer. Needs the GL context of `con`.
 void drawHud(const mjrContext* con, mjrRect viewport, const HudData& h);

@@ -23,6 +23,7 @@ MachineIds::MachineIds(const mjModel* m) {
   blade_site = need(m, mjOBJ_SITE, "blade_edge");
   const char* names[6] = {"wheel_fl", "wheel_fr", "wheel_rl_f", "wheel_rl_b", "wheel_rr_f", "wheel_rr_b"};
   for (int w = 0; w < 6; ++w) wheel[w] = need(m, mjOBJ_BODY, names[w]);
+  tyre_radius_m = m->geom_size[3 * need(m, mjOBJ_GEOM, "tyre_fl")];
 }
 
 MachinePose machinePose(const MachineIds& ids, const mjData* d) {

@@ -8,6 +8,7 @@ namespace gs::render {
 struct MachineIds {
   int rear_frame = -1, front_frame = -1, moldboard = -1, blade_site = -1;
   int wheel[6] = {-1, -1, -1, -1, -1, -1};  // FL, FR, RL_F, RL_B, RR_F, RR_B (sim/signals.h order)
+  double tyre_radius_m = 0;                  // of the front-left tyre's contact cylinder
   explicit MachineIds(const mjModel* m);     // throws std::runtime_error if a name is missing
 };
 

@@ -23,6 +23,7 @@ class OsMesaContext : public GlContext {
     }
   }
   ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
+  void* procAddress(const char* fn) const override { return reinterpret_cast<void*>(OSMesaGetProcAddress(fn)); }
   std::string name() const override {
     const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     return std::string("osmesa (") + (r ? r : "?") + ")";

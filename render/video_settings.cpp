@@ -8,10 +8,11 @@
 namespace gs::render {
 
 QualityPreset presetFor(Quality q) {
-  // Measured on llvmpipe at 1280x720 (bench/bench_render.cpp): shadows and multisampling are the
-  // two big costs, so draft drops both. x264 "veryfast" keeps encoding well under the render time.
-  if (q == Quality::Draft) return {false, false, 0, 1024, "veryfast", 26};
-  return {true, true, 4, 2048, "veryfast", 20};
+  // Measured on llvmpipe at 1280x720 (bench/bench_render.cpp, README.md): a shadow pass doubles
+  // the frame time and multisampling doubles it again, so draft drops both; it also uses fewer
+  // facets and x264 "superfast" (8 instead of 12 ms of CPU per frame, files twice the size).
+  if (q == Quality::Draft) return {false, false, 0, 1024, 20, "superfast", 26};
+  return {true, true, 4, 2048, 28, "veryfast", 20};
 }
 
 namespace {
@@ -56,7 +57,7 @@ Quality parseQuality(const std::string& text) {
 const char* toString(Quality q) { return q == Quality::Draft ? "draft" : "high"; }
 
 bool isBuiltinCamera(const std::string& name) {
-  return name == "chase" || name == "side" || name == "top" || name == "wheel";
+  return name == "chase" || name == "front" || name == "side" || name == "top" || name == "wheel";
 }
 
 }  // namespace gs::render

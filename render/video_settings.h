@@ -11,7 +11,7 @@ struct VideoSettings {
   int width = 1280, height = 720;
   double fps = 30;
   Quality quality = Quality::High;
-  std::string camera = "chase";  // chase | side | top | wheel | a camera named in the model
+  std::string camera = "chase";  // chase | front | side | top | wheel | a camera named in the model
 };
 
 // Render options a preset stands for. draft: no shadows, no anti-aliasing, no reflections, fast
@@ -20,6 +20,7 @@ struct QualityPreset {
   bool shadows, reflections;
   int samples;            // multisample anti-aliasing (0 = off)
   int shadow_size;        // shadow-map texture side [px]
+  int slices;             // facets around a cylinder / sphere (MuJoCo default 28)
   const char* x264_preset;
   int crf;
 };

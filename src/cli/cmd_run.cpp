@@ -1,9 +1,15 @@
-// grader-sim run SCENARIO.xml [-o DIR]: simulate; write DIR/timeseries.csv and DIR/summary.json.
+// grader-sim run SCENARIO.xml [-o DIR] [--video FILE.mp4 [--camera C] [--size WxH] [--fps N]
+// [--quality draft|high]] [--plots]: simulate; write DIR/timeseries.csv and DIR/summary.json,
+// and optionally an MP4 rendered off-screen and PNG plots of the run.
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.h"
+#include "render/camera.h"
+#include "render/plots.h"
+#include "render/video_recorder.h"
 #include "sim/runner.h"
+#include "sim/scene_builder.h"
 
 namespace gs::cli {
 
@@ -12,14 +18,48 @@ namespace {
 struct RunArgs {
   std::string file, out;
   bool quiet = false;
+  std::string video, camera = "chase", size = "1280x720", fps = "30", quality = "high";
+  bool plots = false;
 };
 
+// Checks the camera name against the compiled scene before anything is written, so a typo is a
+// clean exit 2 rather than a failure after the first frames.
+void checkCamera(const Scenario& sc, const std::string& camera) {
+  if (render::isBuiltinCamera(camera)) return;
+  mjModel* m = compileScene(sc, modelsDir());
+  try {
+    render::CameraRig rig(m, camera);
+  } catch (...) {
+    mj_deleteModel(m);
+    throw;
+  }
+  mj_deleteModel(m);
+}
+
 int run(const RunArgs& a) {
+  render::RecorderOptions ro;
+  if (!a.video.empty()) {
+    render::parseSize(a.size, ro.video.width, ro.video.height);
+    ro.video.fps = render::parseFps(a.fps);
+    ro.video.quality = render::parseQuality(a.quality);
+    ro.video.camera = a.camera;
+  }
   const Scenario sc = loadScenario(a.file, modelsDir());
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "out/" + sc.name : a.out;
   opt.progress = !a.quiet;
+  std::unique_ptr<render::VideoRecorder> rec;
+  if (!a.video.empty()) {
+    checkCamera(sc, a.camera);
+    ro.title = sc.name + "  |  " + a.camera + " camera";
+    ro.progress = !a.quiet;
+    rec = std::make_unique<render::VideoRecorder>(a.video, ro);  // checks the path, starts ffmpeg
+    opt.observers.push_back(rec.get());
+    opt.progress = false;  // the recorder's bar (frames, fps) replaces the runner's
+  }
   const nlohmann::json s = runScenario(sc, modelsDir(), opt);
+  std::vector<std::string> plots;
+  if (a.plots) plots = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, sc.name);
   if (!a.quiet) {
     std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), %ld steps\n",
                 sc.name.c_str(), s["duration_s"].get<double>(), s["wall_time_s"].get<double>(),
@@ -31,6 +71,11 @@ int run(const RunArgs& a) {
       std::printf("  note: %s\n", s["front_drive_note"].get<std::string>().c_str());
     std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", opt.out_dir.c_str(),
                 opt.out_dir.c_str());
+    if (rec)
+      std::printf("  wrote %s (%ld frames, %dx%d at %g fps, %s, %s camera; %s)\n", a.video.c_str(),
+                  rec->framesWritten(), ro.video.width, ro.video.height, ro.video.fps,
+                  render::toString(ro.video.quality), a.camera.c_str(), rec->glName().c_str());
+    if (!plots.empty()) std::printf("  wrote %zu plots in %s/plots/\n", plots.size(), opt.out_dir.c_str());
   }
   return 0;
 }
@@ -43,6 +88,14 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("scenario", a->file, "scenario XML file")->required();
   sub->add_option("-o,--out", a->out, "output directory (default out/<scenario name>)");
   sub->add_flag("-q,--quiet", a->quiet, "no progress bar or summary");
+  CLI::Option* video = sub->add_option("--video", a->video, "render an H.264 MP4 of the run (off-screen, OSMesa)");
+  sub->add_option("--camera", a->camera,
+                  "chase (default), front, side, top, wheel, or a camera of the model (track_side, track_iso, track_front)")
+      ->needs(video);
+  sub->add_option("--size", a->size, "frame size WxH (default 1280x720)")->needs(video);
+  sub->add_option("--fps", a->fps, "video frame rate (default 30)")->needs(video);
+  sub->add_option("--quality", a->quality, "high (default: shadows, anti-aliasing) or draft (fast)")->needs(video);
+  sub->add_flag("--plots", a->plots, "write PNG plots of the run to DIR/plots/ (gnuplot)");
   return {sub, [a] { return run(*a); }};
 }
 
