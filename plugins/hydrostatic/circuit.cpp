@@ -369,7 +369,11 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
       resid = newResid;
       double dmax = 0;
       for (int k = 0; k < kMaxNodes; ++k) dmax = std::max(dmax, std::fabs(step * dx[k]));
-      if (dmax < p_.newton_tolerance_Pa && resid < 1e3 * p_.newton_tolerance_Pa) {
+      // Converged when the update is below the tolerance (and the residual small), or when the
+      // residual itself is below it: near a valve knee the update can dither at ~1e-2 Pa while
+      // the equations already hold to 1e-6 Pa (seen in gradeability sweeps at 30-56 % grades).
+      if ((dmax < p_.newton_tolerance_Pa && resid < 1e3 * p_.newton_tolerance_Pa) ||
+          resid < p_.newton_tolerance_Pa) {
         converged = true;
         ++iter;
         break;

@@ -22,5 +22,7 @@ Command addSceneCommand(CLI::App& app);
 Command addSizeCommand(CLI::App& app);
 Command addEcuReplayCommand(CLI::App& app);   // cmd_replay.cpp
 Command addHydroReplayCommand(CLI::App& app);
+Command addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
+Command addMergeCommand(CLI::App& app);
 
 }  // namespace gs::cli

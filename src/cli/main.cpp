@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Command> commands = {addRunCommand(app), addParamsCommand(app),
                                          addSceneCommand(app), addSizeCommand(app),
-                                         addEcuReplayCommand(app), addHydroReplayCommand(app)};
+                                         addEcuReplayCommand(app), addHydroReplayCommand(app),
+                                         addSweepCommand(app), addMergeCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,14 @@
+<!-- single_pump_divider vs dual_pump_pto (and none) on thesis simulation 1 (scenarios/sim1.xml). -->
+<sweep name="configs_sim1" base="../sim1.xml" timeseries="1">
+  <vary name="hydraulics.config" values="none single_pump_divider dual_pump_pto"/>
+  <output column="distance_m"/>
+  <output column="mean_speed_kmh"/>
+  <output column="mean_traction_front_N"/>
+  <output column="mean_traction_rear_N"/>
+  <output column="mean_traction_total_N"/>
+  <output column="sync_error"/>
+  <output column="hydraulic_efficiency"/>
+  <output column="heat_kJ"/>
+  <output column="mean_engine_power_kW"/>
+  <output column="max_pressure_bar"/>
+</sweep>

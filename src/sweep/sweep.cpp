@@ -1,0 +1,637 @@
+#include "sweep/sweep.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <tinyxml2.h>
+
+#include "core/input_error.h"
+#include "core/xml_util.h"
+#include "sim/runner.h"
+#include "sim/simulation.h"
+
+namespace gs {
+
+namespace {
+
+using tinyxml2::XMLElement;
+
+std::string dirOf(const std::string& path) {
+  const auto pos = path.find_last_of('/');
+  return pos == std::string::npos ? "." : path.substr(0, pos);
+}
+
+std::vector<std::string> splitWords(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream is(s);
+  std::string w;
+  while (is >> w) out.push_back(w);
+  return out;
+}
+
+std::string fmtNum(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+double rangedNumber(const std::string& name, const std::string& v, const std::string& file, int line,
+                    double lo, double hi) {
+  const double x = parseNumber(v, file, line, name);
+  if (x < lo || x > hi) {
+    std::ostringstream os;
+    os << name << " out of range (got " << v << ", expected " << lo << " .. " << hi << ")";
+    throw InputError(file, line, os.str());
+  }
+  return x;
+}
+
+int rangedInt(const std::string& name, const std::string& v, const std::string& file, int line, int lo,
+              int hi) {
+  const double x = parseNumber(v, file, line, name);
+  if (x != std::floor(x) || x < lo || x > hi) {
+    std::ostringstream os;
+    os << name << " out of range (got " << v << ", expected an integer " << lo << " .. " << hi << ")";
+    throw InputError(file, line, os.str());
+  }
+  return static_cast<int>(x);
+}
+
+Mode parseModeValue(const std::string& v, const std::string& file, int line) {
+  if (v == "park") return Mode::Park;
+  if (v == "work") return Mode::Work;
+  if (v == "travel") return Mode::Travel;
+  if (v == "creep") return Mode::Creep;
+  throw InputError(file, line, "unknown mode (got \"" + v + "\", expected park, work, travel or creep)");
+}
+
+// Makes a surface custom (keeping its other numbers) before one of its numbers is replaced.
+void makeCustom(SurfaceRef& s) { s.name = "custom"; }
+
+// Checks that hold across fields (the parser checks them per element).
+void checkConsistency(const Scenario& sc, const std::string& file, int line) {
+  const TerrainSpec& t = sc.terrain;
+  if ((t.type == TerrainType::Flat || t.type == TerrainType::Platform) && t.grade_percent != 0)
+    throw InputError(file, line, std::string("grade_percent needs type slope or ramp (got type ") +
+                                     toString(t.type) + ")");
+  if (sc.output_dt_s < sc.timestep_s)
+    throw InputError(file, line, "output_dt shorter than the timestep (got " + fmtNum(sc.output_dt_s) +
+                                     ", expected >= " + fmtNum(sc.timestep_s) + ")");
+  for (const ScheduleRow& r : sc.schedule.rows())
+    if (r.t_s > sc.duration_s)
+      throw InputError(file, line, "a schedule row lies past the duration (got t=" + fmtNum(r.t_s) +
+                                       ", expected <= " + fmtNum(sc.duration_s) + ")");
+}
+
+const char* kScheduleChannels =
+    "throttle, brake, inching, steer_deg, blade_force_N, gear, awd, mode, direction, diff_lock, "
+    "divider_pos, pump_cmd_pct, motor_cmd_pct, front_load_Nm";
+
+void applySchedule(Scenario& sc, const std::string& ch, const std::string& v, const std::string& file,
+                   int line) {
+  const std::string full = "schedule." + ch;
+  std::function<void(OperatorInputs&)> f;
+  auto num = [&](double lo, double hi) { return rangedNumber(full, v, file, line, lo, hi); };
+  auto in = [&](int lo, int hi) { return rangedInt(full, v, file, line, lo, hi); };
+  if (ch == "throttle") { const double x = num(0, 100); f = [x](OperatorInputs& o) { o.throttle_pct = x; }; }
+  else if (ch == "brake") { const double x = num(0, 100); f = [x](OperatorInputs& o) { o.brake_pct = x; }; }
+  else if (ch == "inching") { const double x = num(0, 100); f = [x](OperatorInputs& o) { o.inching_pct = x; }; }
+  else if (ch == "steer_deg") { const double x = num(-25, 25); f = [x](OperatorInputs& o) { o.steer_deg = x; }; }
+  else if (ch == "blade_force_N") { const double x = num(0, 5e5); f = [x](OperatorInputs& o) { o.blade_force_N = x; }; }
+  else if (ch == "pump_cmd_pct") { const double x = num(-100, 100); f = [x](OperatorInputs& o) { o.pump_cmd_pct = x; }; }
+  else if (ch == "motor_cmd_pct") { const double x = num(0, 100); f = [x](OperatorInputs& o) { o.motor_cmd_pct = x; }; }
+  else if (ch == "front_load_Nm") { const double x = num(0, 1e5); f = [x](OperatorInputs& o) { o.front_load_Nm = x; }; }
+  else if (ch == "gear") { const int x = in(-3, 6); f = [x](OperatorInputs& o) { o.gear = x; }; }
+  else if (ch == "awd") { const bool x = in(0, 1) == 1; f = [x](OperatorInputs& o) { o.awd = x; }; }
+  else if (ch == "diff_lock") { const bool x = in(0, 1) == 1; f = [x](OperatorInputs& o) { o.diff_lock = x; }; }
+  else if (ch == "divider_pos") { const int x = in(0, 2); f = [x](OperatorInputs& o) { o.divider_pos = x; }; }
+  else if (ch == "direction") {
+    const int x = in(-1, 1);
+    if (x == 0) throw InputError(file, line, "direction must be 1 or -1 (got 0)");
+    f = [x](OperatorInputs& o) { o.direction = x; };
+  } else if (ch == "mode") { const Mode m = parseModeValue(v, file, line); f = [m](OperatorInputs& o) { o.mode = m; }; }
+  else
+    throw InputError(file, line, "unknown schedule channel (got \"" + full + "\", expected schedule. + one of " +
+                                     kScheduleChannels + ")");
+  Schedule out;
+  for (ScheduleRow r : sc.schedule.rows()) {
+    f(r.in);
+    out.add(r);
+  }
+  sc.schedule = out;
+}
+
+const std::vector<std::string> kSummaryColumns = {
+    "grade_percent", "surface", "surface_right", "hydraulics", "terrain", "duration_s", "steps",
+    "distance_m", "displacement_x_m", "height_gained_m", "max_speed_kmh", "final_speed_kmh",
+    "max_pressure_bar", "max_engine_speed_rpm", "min_engine_speed_rpm", "final_engine_speed_rpm",
+    "final_x_m", "final_z_m", "final_front_share", "climbed"};
+const std::vector<std::string> kMetricColumns = {
+    "mean_speed_kmh", "mean_traction_front_N", "mean_traction_rear_N", "mean_traction_total_N",
+    "mean_slip_front", "mean_slip_rear", "max_slip_front", "max_slip_rear", "sync_error",
+    "hydraulic_energy_in_kJ", "hydraulic_energy_out_kJ", "hydraulic_efficiency", "heat_kJ",
+    "engine_energy_kJ", "mean_engine_power_kW", "max_blade_force_N", "pull_moving_N"};
+
+std::string cell(const nlohmann::json& j, const std::string& key) {
+  if (!j.contains(key)) return "";
+  const auto& v = j[key];
+  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return fmtNum(v.get<double>());
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+std::vector<std::string> readLines(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError(path, 0, "cannot read file");
+  std::vector<std::string> out;
+  std::string l;
+  while (std::getline(f, l)) out.push_back(l);
+  return out;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw InputError(path, 0, "cannot write the output file");
+    f << text;
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+std::size_t rowIndex(const std::string& row, const std::string& file, int line) {
+  const auto c = row.find(',');
+  const std::string s = row.substr(0, c);
+  char* end = nullptr;
+  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
+  if (s.empty() || *end) throw InputError(file, line, "bad sweep row (got \"" + s + "\", expected a run index)");
+  return v;
+}
+
+class MetricsObserver : public StepObserver {
+ public:
+  void onStep(const Simulation& sim) override { m.add(sim); }
+  RunMetrics m;
+};
+
+}  // namespace
+
+void RunMetrics::add(const Simulation& sim) {
+  const Signals& s = sim.signals();
+  dt = sim.model()->opt.timestep;
+  if (n == 0) t_first = s.t_s;
+  t_last = s.t_s;
+  n += 1;
+  sum_speed += s.vehicle_speed_kmh;
+  const double tf = s.traction_N[FL] + s.traction_N[FR];
+  const double tr = s.traction_N[RL_F] + s.traction_N[RL_B] + s.traction_N[RR_F] + s.traction_N[RR_B];
+  sum_trac_f += tf;
+  sum_trac_r += tr;
+  const double sf = 0.5 * (s.slip[FL] + s.slip[FR]);
+  const double sr = 0.25 * (s.slip[RL_F] + s.slip[RL_B] + s.slip[RR_F] + s.slip[RR_B]);
+  sum_slip_f += sf;
+  sum_slip_r += sr;
+  max_slip_f = std::max(max_slip_f, std::fabs(sf));
+  max_slip_r = std::max(max_slip_r, std::fabs(sr));
+  // Front/rear synchronisation: mean front wheel speed against mean tandem wheel speed (same
+  // rolling radius), relative to the rear, while the rear turns at all.
+  const double wf = 0.5 * (s.wheel_speed_rpm[FL] + s.wheel_speed_rpm[FR]);
+  const double wr = 0.25 * (s.wheel_speed_rpm[RL_F] + s.wheel_speed_rpm[RL_B] + s.wheel_speed_rpm[RR_F] +
+                            s.wheel_speed_rpm[RR_B]);
+  if (std::fabs(wr) > 2.0) {
+    sum_sync_err += std::fabs(wf - wr) / std::fabs(wr);
+    n_sync += 1;
+  }
+  e_hyd_in += s.hyd.hydraulic_power_in_kW * dt;
+  e_hyd_out += s.hyd.hydraulic_power_out_kW * dt;
+  e_heat += (s.hyd.loss_relief_kW + s.hyd.loss_flushing_kW + s.hyd.loss_leakage_kW) * dt;
+  e_engine += (s.engine_torque_Nm - s.engine_friction_Nm) * s.engine_speed_rpm * (2 * M_PI / 60) / 1000 * dt;
+  max_blade = std::max(max_blade, s.in.blade_force_N);
+  if (s.vehicle_speed_kmh > 0.3) pull_moving = std::max(pull_moving, s.in.blade_force_N);
+}
+
+nlohmann::json RunMetrics::json() const {
+  nlohmann::json j;
+  const double k = n > 0 ? 1.0 / n : 0.0;
+  const double T = n * dt;
+  j["mean_speed_kmh"] = sum_speed * k;
+  j["mean_traction_front_N"] = sum_trac_f * k;
+  j["mean_traction_rear_N"] = sum_trac_r * k;
+  j["mean_traction_total_N"] = (sum_trac_f + sum_trac_r) * k;
+  j["mean_slip_front"] = sum_slip_f * k;
+  j["mean_slip_rear"] = sum_slip_r * k;
+  j["max_slip_front"] = max_slip_f;
+  j["max_slip_rear"] = max_slip_r;
+  j["sync_error"] = n_sync > 0 ? sum_sync_err / n_sync : 0.0;
+  j["hydraulic_energy_in_kJ"] = e_hyd_in;
+  j["hydraulic_energy_out_kJ"] = e_hyd_out;
+  j["hydraulic_efficiency"] = e_hyd_in > 1e-9 ? e_hyd_out / e_hyd_in : 0.0;
+  j["heat_kJ"] = e_heat;
+  j["engine_energy_kJ"] = e_engine;
+  j["mean_engine_power_kW"] = T > 0 ? e_engine / T : 0.0;
+  j["max_blade_force_N"] = max_blade;
+  j["pull_moving_N"] = pull_moving;
+  return j;
+}
+
+const std::vector<std::string>& knownOutputColumns() {
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> v = kSummaryColumns;
+    v.insert(v.end(), kMetricColumns.begin(), kMetricColumns.end());
+    return v;
+  }();
+  return all;
+}
+
+const std::vector<std::string>& defaultOutputColumns() {
+  static const std::vector<std::string> d = {"climbed", "displacement_x_m", "max_speed_kmh",
+                                             "final_speed_kmh", "mean_traction_front_N",
+                                             "mean_traction_rear_N", "hydraulic_efficiency"};
+  return d;
+}
+
+void applySubstitution(Scenario& sc, const std::string& name, const std::string& v,
+                       const std::string& file, int line) {
+  auto num = [&](double lo, double hi) { return rangedNumber(name, v, file, line, lo, hi); };
+  TerrainSpec& t = sc.terrain;
+  if (name.rfind("param:", 0) == 0) {
+    sc.params.set(name.substr(6), v, file, line);
+  } else if (name.rfind("schedule.", 0) == 0) {
+    applySchedule(sc, name.substr(9), v, file, line);
+  } else if (name == "terrain.type") {
+    if (v == "flat") t.type = TerrainType::Flat;
+    else if (v == "slope") t.type = TerrainType::Slope;
+    else if (v == "ramp") t.type = TerrainType::Ramp;
+    else if (v == "platform") t.type = TerrainType::Platform;
+    else throw InputError(file, line, "unknown terrain type (got \"" + v + "\", expected flat, slope, ramp or platform)");
+  } else if (name == "terrain.grade_percent") {
+    t.grade_percent = num(-100, 100);
+  } else if (name == "terrain.flat_m") {
+    t.flat_m = num(0, 1e4);
+  } else if (name == "terrain.slope_m") {
+    t.slope_m = num(1, 1e4);
+  } else if (name == "terrain.top_m") {
+    t.top_m = num(1, 1e4);
+  } else if (name == "terrain.surface") {
+    t.left = surfaceFromParams(sc.params, v, file, line);
+    if (!t.split) t.right = t.left;
+  } else if (name == "terrain.surface_right") {
+    t.right = surfaceFromParams(sc.params, v, file, line);
+    t.split = true;
+  } else if (name == "terrain.friction" || name == "terrain.rolling_resistance") {
+    const bool mu = name == "terrain.friction";
+    const double x = mu ? num(0.01, 2.0) : num(0, 0.5);
+    makeCustom(t.left);
+    (mu ? t.left.mu : t.left.rolling_resistance) = x;
+    if (!t.split) t.right = t.left;
+  } else if (name == "terrain.friction_right" || name == "terrain.rolling_resistance_right") {
+    const bool mu = name == "terrain.friction_right";
+    const double x = mu ? num(0.01, 2.0) : num(0, 0.5);
+    makeCustom(t.right);
+    (mu ? t.right.mu : t.right.rolling_resistance) = x;
+    t.split = true;
+  } else if (name == "initial.heading_deg") {
+    sc.initial.heading_deg = num(-180, 180);
+  } else if (name == "duration") {
+    sc.duration_s = num(1e-3, 1e6);
+  } else if (name == "timestep") {
+    sc.timestep_s = num(1e-4, 0.005);
+  } else if (name == "output_dt") {
+    sc.output_dt_s = num(1e-4, 10.0);
+  } else if (name == "hydraulics.config") {
+    if (v == "none") sc.hydraulics = HydraulicsConfig::None;
+    else if (v == "single_pump_divider") sc.hydraulics = HydraulicsConfig::SinglePumpDivider;
+    else if (v == "dual_pump_pto") sc.hydraulics = HydraulicsConfig::DualPumpPto;
+    else throw InputError(file, line, "unknown hydraulics config (got \"" + v + "\", expected single_pump_divider, dual_pump_pto or none)");
+  } else if (name == "hydraulics.control") {
+    if (v == "ecu") sc.hydraulics_control = HydraulicsControl::Ecu;
+    else if (v == "manual") sc.hydraulics_control = HydraulicsControl::Manual;
+    else throw InputError(file, line, "unknown hydraulics control (got \"" + v + "\", expected ecu or manual)");
+  } else {
+    throw InputError(file, line, "unknown sweep field (got \"" + name +
+                                     "\", expected param:NAME, schedule.CHANNEL, terrain.{type, grade_percent, "
+                                     "flat_m, slope_m, top_m, surface, surface_right, friction, rolling_resistance, "
+                                     "friction_right, rolling_resistance_right}, initial.heading_deg, duration, "
+                                     "timestep, output_dt, hydraulics.config or hydraulics.control)");
+  }
+}
+
+SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
+  SweepSpec sp;
+  sp.file = path;
+  tinyxml2::XMLDocument doc;
+  const XMLElement* root = xml::loadRoot(doc, path, "sweep");
+  xml::allowOnly(root, {"name", "base", "timeseries"}, path);
+  sp.name = xml::required(root, "name", path);
+  if (sp.name.empty() || sp.name.find_first_of("/\\ \t\",") != std::string::npos)
+    throw InputError(path, root->GetLineNum(), "name must be a non-empty word without spaces, quotes, commas or slashes (got \"" + sp.name + "\")");
+  const std::string base = xml::required(root, "base", path);
+  sp.base_path = !base.empty() && base[0] == '/' ? base : dirOf(path) + "/" + base;
+  if (xml::hasAttr(root, "timeseries"))
+    sp.timeseries = rangedInt("timeseries", root->Attribute("timeseries"), path, root->GetLineNum(), 0, 1) == 1;
+  if (FILE* fp = std::fopen(sp.base_path.c_str(), "rb")) std::fclose(fp);
+  else throw InputError(path, root->GetLineNum(), "cannot read the base scenario (got \"" + base + "\")");
+  sp.base = loadScenario(sp.base_path, modelsDir);
+
+  std::set<std::string> seenVary, seenOut;
+  for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string n = e->Name();
+    const int line = e->GetLineNum();
+    if (n == "vary") {
+      xml::allowOnly(e, {"name", "values", "from", "to", "step"}, path);
+      SweepVary v;
+      v.name = xml::required(e, "name", path);
+      v.line = line;
+      if (!seenVary.insert(v.name).second) throw InputError(path, line, "duplicate <vary> (got \"" + v.name + "\" twice)");
+      const bool list = xml::hasAttr(e, "values");
+      const bool range = xml::hasAttr(e, "from") || xml::hasAttr(e, "to") || xml::hasAttr(e, "step");
+      if (list == range) throw InputError(path, line, "give either values or from/to/step on <vary>");
+      if (list) {
+        v.values = splitWords(e->Attribute("values"));
+        if (v.values.empty()) throw InputError(path, line, "empty values (expected at least one value)");
+      } else {
+        const double a = parseNumber(xml::required(e, "from", path), path, line, "from");
+        const double b = parseNumber(xml::required(e, "to", path), path, line, "to");
+        const double s = parseNumber(xml::required(e, "step", path), path, line, "step");
+        if (!(s > 0) || b < a) throw InputError(path, line, "bad range (got from=" + fmtNum(a) + " to=" + fmtNum(b) + " step=" + fmtNum(s) + ", expected from <= to and step > 0)");
+        const long cnt = static_cast<long>(std::floor((b - a) / s + 1e-9)) + 1;
+        if (cnt > 100000) throw InputError(path, line, "range too long (got " + std::to_string(cnt) + " values, expected <= 100000)");
+        for (long i = 0; i < cnt; ++i) v.values.push_back(fmtNum(a + i * s));
+      }
+      std::set<std::string> uniq;
+      for (const std::string& x : v.values) {
+        if (x.find_first_of(",\"") != std::string::npos) throw InputError(path, line, "values may not contain commas or quotes (got \"" + x + "\")");
+        if (!uniq.insert(x).second) throw InputError(path, line, "duplicate value (got \"" + x + "\" twice)");
+        // Every value is checked on its own here; combinations are checked by expandSweep.
+        Scenario probe = sp.base;
+        applySubstitution(probe, v.name, x, path, line);
+      }
+      sp.vary.push_back(std::move(v));
+    } else if (n == "output") {
+      xml::allowOnly(e, {"column"}, path);
+      const std::string c = xml::required(e, "column", path);
+      const auto& k = knownOutputColumns();
+      if (c == "wall_time_s" || c == "real_time_factor")
+        throw InputError(path, line, "wall-time columns go to timing.csv, not sweep.csv (got \"" + c + "\")");
+      if (std::find(k.begin(), k.end(), c) == k.end()) {
+        std::string l;
+        for (const auto& s : k) l += (l.empty() ? "" : ", ") + s;
+        throw InputError(path, line, "unknown output column (got \"" + c + "\", expected one of " + l + ")");
+      }
+      if (!seenOut.insert(c).second) throw InputError(path, line, "duplicate output column (got \"" + c + "\" twice)");
+      sp.outputs.push_back(c);
+    } else {
+      throw InputError(path, line, "unknown element (got <" + n + ">, expected vary or output)");
+    }
+  }
+  if (sp.outputs.empty()) sp.outputs = defaultOutputColumns();
+  return sp;
+}
+
+std::vector<SweepRun> expandSweep(const SweepSpec& sp) {
+  std::size_t total = 1;
+  for (const SweepVary& v : sp.vary) {
+    total *= v.values.size();
+    if (total > 10000000) throw InputError(sp.file, v.line, "sweep too large (expected <= 10 000 000 runs)");
+  }
+  const int width = std::max<int>(4, static_cast<int>(std::to_string(total - 1).size()));
+  std::vector<SweepRun> runs;
+  runs.reserve(total);
+  std::vector<std::size_t> idx(sp.vary.size(), 0);
+  for (std::size_t r = 0; r < total; ++r) {
+    // Grid order: the last <vary> changes fastest.
+    std::size_t rem = r;
+    for (std::size_t k = sp.vary.size(); k-- > 0;) {
+      idx[k] = rem % sp.vary[k].values.size();
+      rem /= sp.vary[k].values.size();
+    }
+    SweepRun run;
+    run.index = r;
+    std::string nb = std::to_string(r);
+    if (static_cast<int>(nb.size()) < width) nb.insert(0, width - nb.size(), '0');
+    run.name = sp.name + "_" + nb;
+    run.sc = sp.base;
+    run.sc.name = run.name;
+    // Parameters first (a surface preset or the mass may depend on them), then re-resolve the
+    // base's preset surfaces against the new parameters, then the other fields in listed order.
+    bool anyParam = false;
+    for (std::size_t k = 0; k < sp.vary.size(); ++k) {
+      run.values.push_back(sp.vary[k].values[idx[k]]);
+      if (sp.vary[k].name.rfind("param:", 0) == 0) {
+        applySubstitution(run.sc, sp.vary[k].name, sp.vary[k].values[idx[k]], sp.file, sp.vary[k].line);
+        anyParam = true;
+      }
+    }
+    if (anyParam) {
+      TerrainSpec& t = run.sc.terrain;
+      if (t.left.name != "custom") t.left = surfaceFromParams(run.sc.params, t.left.name, sp.file, 1);
+      if (t.right.name != "custom") t.right = surfaceFromParams(run.sc.params, t.right.name, sp.file, 1);
+    }
+    int lastLine = 1;
+    for (std::size_t k = 0; k < sp.vary.size(); ++k) {
+      lastLine = sp.vary[k].line;
+      if (sp.vary[k].name.rfind("param:", 0) != 0)
+        applySubstitution(run.sc, sp.vary[k].name, sp.vary[k].values[idx[k]], sp.file, sp.vary[k].line);
+    }
+    checkConsistency(run.sc, sp.file, lastLine);
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+namespace {
+
+std::string headerLine(const SweepSpec& sp) {
+  std::string h = "run,name";
+  for (const SweepVary& v : sp.vary) h += "," + v.name;
+  h += ",complete";
+  for (const std::string& c : sp.outputs) h += "," + c;
+  return h;
+}
+
+void progressBar(std::size_t done, std::size_t total, double elapsed) {
+  const int width = 40;
+  const double frac = total ? double(done) / total : 1.0;
+  const int filled = static_cast<int>(frac * width);
+  const double eta = done ? elapsed * (total - done) / done : 0.0;
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs  ETA %6.1f s", filled,
+               "########################################", width - filled, "", done, total, eta);
+  std::fflush(stderr);
+}
+
+struct RowResult {
+  std::string row;
+  double wall_s = 0, rtf = 0;
+  bool failed = false;
+  std::string error;
+};
+
+}  // namespace
+
+SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, const SweepOptions& opt) {
+  if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
+    throw InputError("--shard", 0, "bad shard (got " + std::to_string(opt.shard) + "/" + std::to_string(opt.shards) + ", expected I/N with 0 <= I < N)");
+  std::vector<const SweepRun*> mine;
+  for (const SweepRun& r : all)
+    if (static_cast<int>(r.index % opt.shards) == opt.shard) mine.push_back(&r);
+  makeDirs(opt.out_dir);
+  makeDirs(opt.out_dir + "/runs");
+
+  std::vector<RowResult> res(mine.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex errMu;
+  const char* env = std::getenv("GRADER_SIM_MODELS");
+  const std::string modelsDir = !opt.models_dir.empty() ? opt.models_dir : env && *env ? env : GRADER_SIM_MODELS_DIR;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= mine.size()) return;
+      const SweepRun& run = *mine[i];
+      RowResult& rr = res[i];
+      std::string row = std::to_string(run.index) + "," + run.name;
+      for (const std::string& v : run.values) row += "," + v;
+      const auto t0 = std::chrono::steady_clock::now();
+      nlohmann::json j;
+      try {
+        MetricsObserver mo;
+        RunOptions ro;
+        ro.out_dir = opt.out_dir + "/runs/" + run.name;
+        ro.write_csv = sp.timeseries;
+        ro.observers.push_back(&mo);
+        j = runScenario(run.sc, modelsDir, ro);
+        j.update(mo.m.json());
+      } catch (const std::exception& e) {
+        rr.failed = true;
+        rr.error = e.what();
+        std::lock_guard<std::mutex> lk(errMu);
+        std::fprintf(stderr, "%s%s: %s\n", opt.progress && isatty(STDERR_FILENO) ? "\n" : "", run.name.c_str(), e.what());
+      }
+      rr.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rr.rtf = rr.wall_s > 0 ? run.sc.duration_s / rr.wall_s : 0;
+      row += rr.failed ? ",0" : ",1";
+      for (const std::string& c : sp.outputs) row += "," + (rr.failed ? std::string() : cell(j, c));
+      rr.row = row;
+      done.fetch_add(1);
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const int nThreads = std::max(1, std::min<int>(opt.jobs, static_cast<int>(std::max<std::size_t>(1, mine.size()))));
+  std::vector<std::thread> threads;
+  for (int k = 0; k < nThreads; ++k) threads.emplace_back(worker);
+  const bool tty = opt.progress && !opt.quiet && isatty(STDERR_FILENO);
+  if (tty) {
+    while (done.load() < mine.size()) {
+      progressBar(done.load(), mine.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    progressBar(mine.size(), mine.size(), 0);
+    std::fprintf(stderr, "\n");
+  }
+  for (std::thread& t : threads) t.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::string header = headerLine(sp);
+  std::string csv = header + "\n", timing = "run,name,wall_time_s,real_time_factor\n";
+  SweepOutcome out;
+  out.runs_total = all.size();
+  out.runs_done = mine.size();
+  out.wall_s = wall;
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    csv += res[i].row + "\n";
+    char b[128];
+    std::snprintf(b, sizeof b, "%zu,%s,%.4f,%.3f\n", mine[i]->index, mine[i]->name.c_str(), res[i].wall_s, res[i].rtf);
+    timing += b;
+    out.runs_failed += res[i].failed;
+    out.run_wall_sum_s += res[i].wall_s;
+  }
+  writeText(opt.out_dir + "/sweep.csv", csv);
+  writeText(opt.out_dir + "/timing.csv", timing);
+  nlohmann::json meta = {{"sweep", sp.name}, {"file", sp.file}, {"runs", all.size()},
+                         {"shard", opt.shard}, {"shards", opt.shards}, {"header", header}};
+  writeText(opt.out_dir + "/shard.json", meta.dump(2) + "\n");
+  nlohmann::json tj = {{"jobs", nThreads}, {"runs", mine.size()}, {"wall_s", wall},
+                       {"runs_per_min", wall > 0 ? 60.0 * mine.size() / wall : 0.0},
+                       {"failed", out.runs_failed}};
+  writeText(opt.out_dir + "/timing.json", tj.dump(2) + "\n");
+  return out;
+}
+
+void mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir) {
+  if (dirs.empty()) throw InputError("merge", 0, "no shard directories given");
+  std::string name, header;
+  long total = -1, shards = -1;
+  std::set<long> seenShards;
+  std::map<std::size_t, std::string> rows, timingRows;
+  for (const std::string& d : dirs) {
+    const std::string mp = d + "/shard.json";
+    std::ifstream f(mp);
+    if (!f) throw InputError(mp, 0, "cannot read file (is " + d + " a sweep output directory?)");
+    nlohmann::json m;
+    try {
+      f >> m;
+    } catch (const std::exception& e) {
+      throw InputError(mp, 1, std::string("malformed shard.json (") + e.what() + ")");
+    }
+    if (!m.contains("sweep") || !m.contains("runs") || !m.contains("shard") || !m.contains("shards") || !m.contains("header"))
+      throw InputError(mp, 1, "malformed shard.json (expected sweep, runs, shard, shards, header)");
+    if (total < 0) {
+      name = m["sweep"];
+      header = m["header"];
+      total = m["runs"];
+      shards = m["shards"];
+    } else if (m["sweep"] != name || m["header"] != header || m["runs"] != total || m["shards"] != shards) {
+      throw InputError(mp, 1, "shard of a different sweep (got " + m["sweep"].get<std::string>() + " with " +
+                                  std::to_string(m["runs"].get<long>()) + " runs in " + std::to_string(m["shards"].get<long>()) +
+                                  " shards, expected " + name + " with " + std::to_string(total) + " runs in " + std::to_string(shards) + ")");
+    }
+    const long sh = m["shard"];
+    if (!seenShards.insert(sh).second) throw InputError(mp, 1, "shard given twice (got shard " + std::to_string(sh) + " again)");
+    const auto lines = readLines(d + "/sweep.csv");
+    if (lines.empty() || lines[0] != header) throw InputError(d + "/sweep.csv", 1, "header differs from shard.json");
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      const std::size_t k = rowIndex(lines[i], d + "/sweep.csv", int(i + 1));
+      if (long(k) >= total || long(k % shards) != sh || !rows.emplace(k, lines[i]).second)
+        throw InputError(d + "/sweep.csv", int(i + 1), "run index not in this shard (got " + std::to_string(k) + ")");
+    }
+    std::ifstream tf(d + "/timing.csv");
+    if (tf) {
+      std::string l;
+      std::getline(tf, l);
+      while (std::getline(tf, l))
+        if (!l.empty()) timingRows.emplace(rowIndex(l, d + "/timing.csv", 0), l);
+    }
+  }
+  if (long(rows.size()) != total) {
+    std::string missing;
+    for (long s = 0; s < shards; ++s)
+      if (!seenShards.count(s)) missing += (missing.empty() ? "" : " ") + std::to_string(s);
+    throw InputError(dirs[0], 0, "incomplete merge (got " + std::to_string(rows.size()) + " runs, expected " +
+                                     std::to_string(total) + (missing.empty() ? "" : "; missing shards " + missing) + ")");
+  }
+  makeDirs(outDir);
+  std::string csv = header + "\n", timing = "run,name,wall_time_s,real_time_factor\n";
+  for (const auto& kv : rows) csv += kv.second + "\n";
+  for (const auto& kv : timingRows) timing += kv.second + "\n";
+  writeText(outDir + "/sweep.csv", csv);
+  writeText(outDir + "/timing.csv", timing);
+  nlohmann::json meta = {{"sweep", name}, {"runs", total}, {"shard", 0}, {"shards", 1}, {"header", header},
+                         {"merged_from", dirs}};
+  writeText(outDir + "/shard.json", meta.dump(2) + "\n");
+}
+
+}  // namespace gs

@@ -1,0 +1,95 @@
+#pragma once
+// Parameter sweeps (grader-sim sweep): the cartesian product of listed values of scenario fields,
+// schedule channels and parameters, applied to one parsed base scenario, run in parallel threads.
+//
+//   <sweep name="grade" base="../slope_base.xml" timeseries="0">
+//     <vary name="terrain.grade_percent" values="5 10 15"/>      (or from="2" to="40" step="1")
+//     <vary name="param:vehicle.mass_kg" values="16000 18000"/>
+//     <vary name="schedule.awd" values="0 1"/>
+//     <output column="climbed"/>
+//   </sweep>
+//
+// The first <vary> is the outermost loop (rows in grid order, the last <vary> changes fastest).
+// Each run's scenario is the base with the substitutions applied and is validated exactly like a
+// scenario (same ranges, same messages, naming the sweep file and the <vary> line).
+//
+// Threads: every run builds its own Simulation (own mjModel and mjData). The host writes
+// geom_condim and body masses into the mjModel at load, so models are never shared.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace gs {
+
+struct SweepVary {
+  std::string name;                 // e.g. terrain.grade_percent, param:vehicle.mass_kg, schedule.awd
+  std::vector<std::string> values;  // as written (they go into sweep.csv unchanged)
+  int line = 0;
+};
+
+struct SweepSpec {
+  std::string file;                 // path of the sweep file
+  std::string name;
+  std::string base_path;            // resolved relative to the sweep file
+  bool timeseries = false;          // keep each run's timeseries.csv under DIR/runs/<run>/
+  std::vector<SweepVary> vary;
+  std::vector<std::string> outputs; // summary/metric columns, in order
+  Scenario base;
+};
+
+struct SweepRun {
+  std::size_t index = 0;
+  std::string name;                 // <sweep name>_<index, zero padded>
+  std::vector<std::string> values;  // one per <vary>
+  Scenario sc;
+};
+
+// Reads and validates the sweep file and its base scenario (InputError on anything wrong).
+SweepSpec loadSweep(const std::string& path, const std::string& modelsDir);
+// Every run of the grid, each substituted and validated (InputError on a bad combination).
+std::vector<SweepRun> expandSweep(const SweepSpec& spec);
+// Applies one substitution to a scenario; `file`/`line` name where it was asked for.
+void applySubstitution(Scenario& sc, const std::string& name, const std::string& value,
+                       const std::string& file, int line);
+// The columns <output> may name (summary.json keys and the sweep's per-run metrics).
+const std::vector<std::string>& knownOutputColumns();
+const std::vector<std::string>& defaultOutputColumns();
+
+struct SweepOptions {
+  std::string out_dir;
+  int jobs = 1;
+  int shard = 0, shards = 1;        // this process runs runs with index % shards == shard
+  bool progress = false;            // progress bar with ETA on stderr (only when it is a tty)
+  bool quiet = false;
+  std::string models_dir;           // empty: $GRADER_SIM_MODELS or the source tree's models/
+};
+
+struct SweepOutcome {
+  std::size_t runs_total = 0, runs_done = 0, runs_failed = 0;
+  double wall_s = 0;
+  double run_wall_sum_s = 0;        // sum of the runs' own wall times
+};
+
+// Runs this shard of the sweep; writes DIR/sweep.csv (deterministic, whatever `jobs`),
+// DIR/timing.csv (wall times) and DIR/shard.json (what merge needs).
+SweepOutcome runSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs, const SweepOptions& opt);
+// Joins shard directories into one (sweep.csv: the same bytes as the unsharded sweep).
+void mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir);
+
+// Per-run metrics beyond summary.json, computed step by step (means over the run).
+// Returned keys are in knownOutputColumns().
+class Simulation;
+struct RunMetrics {
+  double n = 0, t_first = 0, t_last = 0;
+  double sum_speed = 0, sum_trac_f = 0, sum_trac_r = 0, sum_slip_f = 0, sum_slip_r = 0;
+  double sum_sync_err = 0, n_sync = 0;
+  double e_hyd_in = 0, e_hyd_out = 0, e_heat = 0, e_engine = 0, dt = 0;
+  double max_blade = 0, max_slip_r = 0, max_slip_f = 0, pull_moving = 0;
+  void add(const Simulation& sim);
+  nlohmann::json json() const;
+};
+
+}  // namespace gs

@@ -1,0 +1,150 @@
+// Parameter sweeps (src/sweep): strict parsing, substitution on the parsed scenario, grid order,
+// results byte-identical whatever the thread count, shards that merge to the same bytes, CLI.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/input_error.h"
+#include "harness.h"
+#include "sweep/sweep.h"
+
+using namespace gs;
+using namespace gs::test;
+
+namespace {
+
+const char* kBase = R"(<scenario name="base" duration="1.5" output_dt="0.05">
+  <terrain type="slope" grade_percent="5" surface="dry_clay_loam"/>
+  <hydraulics config="none"/>
+  <schedule><at t="0" gear="1" throttle="100" awd="0"/><at t="1" throttle="80"/></schedule>
+</scenario>)";
+
+std::string dir() { return ::testing::TempDir() + testTag(); }
+
+std::string writeSweep(const std::string& body) {
+  const std::string base = dir() + "_base.xml";
+  std::ofstream(base) << kBase;
+  const std::string p = dir() + "_sweep.xml";
+  std::ofstream(p) << "<sweep name=\"s\" base=\"" << base << "\">\n" << body << "</sweep>\n";
+  return p;
+}
+
+std::string readAll(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string errorOf(const std::string& body) {
+  const std::string p = writeSweep(body);
+  try {
+    expandSweep(loadSweep(p, GRADER_SIM_MODELS_DIR));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Sweep, StrictParsingNamesFileAndLine) {
+  const std::string f = dir() + "_sweep.xml";
+  EXPECT_EQ(errorOf("<vary name=\"terrain.grade\" values=\"1\"/>\n").rfind(f + ":2: unknown sweep field (got \"terrain.grade\"", 0), 0u);
+  EXPECT_EQ(errorOf("<vary name=\"terrain.grade_percent\" values=\"5 150\"/>\n"),
+            f + ":2: terrain.grade_percent out of range (got 150, expected -100 .. 100)");
+  EXPECT_NE(errorOf("<vary name=\"terrain.surface\" values=\"dry_clay_loam mud\"/>\n").find(":2: unknown surface (got \"mud\""), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"param:vehicle.mass_kg\" values=\"1\"/>\n").find(f + ":2:"), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"param:no.such_param\" values=\"1\"/>\n").find(f + ":2:"), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"schedule.gear\" values=\"1 7\"/>\n").find(":2: schedule.gear out of range (got 7"), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"schedule.mode\" values=\"fly\"/>\n").find(":2: unknown mode"), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"hydraulics.config\" values=\"triple\"/>\n").find(":2: unknown hydraulics config"), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"schedule.awd\" values=\"0 0\"/>\n").find(":2: duplicate value"), std::string::npos);
+  EXPECT_NE(errorOf("<output column=\"wall_time_s\"/>\n").find(":2: wall-time columns go to timing.csv"), std::string::npos);
+  EXPECT_NE(errorOf("<output column=\"speed\"/>\n").find(":2: unknown output column (got \"speed\""), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"x\" values=\"1\" step=\"2\"/>\n").find(":2: give either values or from/to/step"), std::string::npos);
+  EXPECT_NE(errorOf("<bogus/>\n").find(":2: unknown element (got <bogus>"), std::string::npos);
+  // A combination that only fails together: a grade on flat terrain.
+  EXPECT_NE(errorOf("<vary name=\"terrain.type\" values=\"slope flat\"/>\n").find("grade_percent needs type slope or ramp"), std::string::npos);
+  EXPECT_EQ(errorOf("<vary name=\"terrain.type\" values=\"slope flat\"/>\n<vary name=\"terrain.grade_percent\" values=\"0\"/>\n"), "");
+}
+
+TEST(Sweep, GridOrderAndSubstitutions) {
+  const SweepSpec sp = loadSweep(writeSweep(
+      "<vary name=\"param:vehicle.mass_kg\" values=\"16000 18000\"/>\n"
+      "<vary name=\"terrain.surface\" values=\"ice wet_sand\"/>\n"
+      "<vary name=\"schedule.awd\" values=\"0 1\"/>\n"
+      "<vary name=\"terrain.grade_percent\" from=\"2\" to=\"3\" step=\"0.5\"/>\n"), GRADER_SIM_MODELS_DIR);
+  const auto runs = expandSweep(sp);
+  ASSERT_EQ(runs.size(), 2u * 2 * 2 * 3);
+  EXPECT_EQ(runs[0].name, "s_0000");
+  EXPECT_EQ(runs[23].name, "s_0023");
+  // Last <vary> fastest.
+  EXPECT_EQ(runs[1].values, (std::vector<std::string>{"16000", "ice", "0", "2.5"}));
+  EXPECT_EQ(runs[3].values, (std::vector<std::string>{"16000", "ice", "1", "2"}));
+  EXPECT_EQ(runs[12].values[0], "18000");
+  EXPECT_DOUBLE_EQ(runs[12].sc.params.get("vehicle.mass_kg"), 18000);
+  EXPECT_DOUBLE_EQ(runs[1].sc.terrain.grade_percent, 2.5);
+  EXPECT_EQ(runs[6].sc.terrain.left.name, "wet_sand");
+  EXPECT_EQ(runs[6].sc.terrain.right.name, "wet_sand");
+  EXPECT_DOUBLE_EQ(runs[6].sc.terrain.left.mu, runs[6].sc.params.get("surface.wet_sand.mu"));
+  // Schedule channels apply to every row; the others keep their schedule.
+  for (const ScheduleRow& r : runs[3].sc.schedule.rows()) EXPECT_TRUE(r.in.awd);
+  EXPECT_DOUBLE_EQ(runs[3].sc.schedule.rows().back().in.throttle_pct, 80);
+  // A parameter override of a surface preset reaches the base's surface.
+  const SweepSpec sp2 = loadSweep(writeSweep("<vary name=\"param:surface.dry_clay_loam.mu\" values=\"0.4\"/>\n"), GRADER_SIM_MODELS_DIR);
+  EXPECT_DOUBLE_EQ(expandSweep(sp2)[0].sc.terrain.left.mu, 0.4);
+}
+
+TEST(Sweep, SameBytesWhateverThreadsAndShards) {
+  const SweepSpec sp = loadSweep(writeSweep(
+      "<vary name=\"hydraulics.config\" values=\"none single_pump_divider\"/>\n"
+      "<vary name=\"schedule.awd\" values=\"0 1\"/>\n"
+      "<output column=\"displacement_x_m\"/><output column=\"max_speed_kmh\"/>"
+      "<output column=\"mean_traction_front_N\"/><output column=\"hydraulic_efficiency\"/>\n"), GRADER_SIM_MODELS_DIR);
+  const auto runs = expandSweep(sp);
+  SweepOptions o;
+  o.quiet = true;
+  o.jobs = 1;
+  o.out_dir = dir() + "_j1";
+  runSweep(sp, runs, o);
+  o.jobs = 2;
+  o.out_dir = dir() + "_j2";
+  runSweep(sp, runs, o);
+  const std::string a = readAll(dir() + "_j1/sweep.csv");
+  EXPECT_EQ(a, readAll(dir() + "_j2/sweep.csv"));
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 5);
+  EXPECT_EQ(a.find("run,name,hydraulics.config,schedule.awd,complete,displacement_x_m"), 0u);
+  o.shards = 3;
+  std::vector<std::string> dirs;
+  for (int s = 2; s >= 0; --s) {
+    o.shard = s;
+    o.jobs = 1;
+    o.out_dir = dir() + "_shard" + std::to_string(s);
+    runSweep(sp, runs, o);
+    dirs.push_back(o.out_dir);
+  }
+  mergeSweeps(dirs, dir() + "_merged");
+  EXPECT_EQ(a, readAll(dir() + "_merged/sweep.csv"));
+  dirs.pop_back();
+  EXPECT_THROW(mergeSweeps(dirs, dir() + "_merged2"), InputError);  // a shard missing
+}
+
+TEST(Sweep, CliExitCodes) {
+  const std::string bad = writeSweep("<vary name=\"terrain.grade_percent\" values=\"5 150\"/>\n");
+  const std::string out = dir() + "_cli";
+  ASSERT_EQ(std::system(("rm -rf " + out + " " + out + "_m " + out + "_full").c_str()), 0);  // no stale shards
+  auto rc = [](const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())); };
+  EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " sweep " + bad + " -o " + out + " 2>/dev/null"), 2);
+  const std::string good = writeSweep("<vary name=\"schedule.throttle\" values=\"50 100\"/>\n");
+  EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " sweep " + good + " -q -j 2 --shard 1/2 -o " + out), 0);
+  EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " sweep " + good + " -q --shard 2/2 -o " + out + " 2>/dev/null"), 2);
+  EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " merge " + out + " -o " + out + "_m 2>/dev/null"), 2);  // shard 0 missing
+  EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " sweep " + good + " -q --shard 0/2 -o " + out), 0);
+  EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " merge " + out + " -o " + out + "_m >/dev/null"), 0);
+  EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " sweep " + good + " -q -o " + out + "_full"), 0);
+  EXPECT_EQ(readAll(out + "_m/sweep.csv"), readAll(out + "_full/sweep.csv"));
+}
