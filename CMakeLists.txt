@@ -8,6 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# -DGS_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer on all our code (CI runs the
+# suite this way too). MuJoCo, OSMesa and the system libraries are not instrumented.
+option(GS_SANITIZE "build with ASan + UBSan" OFF)
+if(GS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(tinyxml2 REQUIRED)

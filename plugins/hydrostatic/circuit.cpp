@@ -369,16 +369,16 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
       resid = newResid;
       double dmax = 0;
       for (int k = 0; k < kMaxNodes; ++k) dmax = std::max(dmax, std::fabs(step * dx[k]));
-      // Converged when the update is below the tolerance (and the residual small), or when the
-      // residual itself is below it: near a valve knee the update can dither at ~1e-2 Pa while
-      // the equations already hold to 1e-6 Pa (seen in gradeability sweeps at 30-56 % grades).
-      if ((dmax < p_.newton_tolerance_Pa && resid < 1e3 * p_.newton_tolerance_Pa) ||
-          resid < p_.newton_tolerance_Pa) {
+      if (dmax < p_.newton_tolerance_Pa && resid < 1e3 * p_.newton_tolerance_Pa) {
         converged = true;
         ++iter;
         break;
       }
     }
+    // At the iteration cap with the equations already holding to the tolerance: near a valve
+    // knee the update can dither above it (seen in gradeability sweeps at 30-56 % grades with
+    // residuals of 3e-6 Pa); that is a solution, not a divergence.
+    if (!converged && resid < p_.newton_tolerance_Pa) converged = true;
     if (!converged)
       throw std::runtime_error("hydraulic Newton solve did not converge (residual " + std::to_string(resid) + " Pa)");
     // Cavitation floor: pin any node below it and solve again.
