@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "../common/temp_files.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 
@@ -13,14 +14,6 @@ namespace gs::test {
 
 constexpr double kG = 9.81;  // MuJoCo's default gravity, as in the scene
 
-// Unique per test (ctest runs tests in parallel).
-inline std::string testTag() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string tag = std::string(info->test_suite_name()) + "_" + info->name();
-  for (char& c : tag)
-    if (c == '/') c = '_';
-  return tag;
-}
 
 inline std::string writeScenario(const std::string& name, const std::string& xml) {
   const std::string path = ::testing::TempDir() + testTag() + "_" + name + ".xml";

@@ -13,17 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "../common/temp_files.h"
 #include "scenario/scenario.h"
 
 namespace gs::test {
 
-inline std::string testTag() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string tag = std::string(info->test_suite_name()) + "_" + info->name();
-  for (char& c : tag)
-    if (c == '/') c = '_';
-  return tag;
-}
+
 
 // A fresh directory for this test.
 inline std::string scratchDir() {

@@ -4,21 +4,13 @@
 #include <cstdio>
 #include <fstream>
 
+#include "../common/temp_files.h"
 #include "core/input_error.h"
 #include "scenario/scenario.h"
 
 namespace {
 
-// Unique per test: ctest runs tests in parallel.
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string tag = std::string(info->test_suite_name()) + "_" + info->name();
-  for (char& c : tag)
-    if (c == '/') c = '_';
-  const std::string path = ::testing::TempDir() + tag + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using gs::test::writeTemp;
 
 gs::Scenario load(const std::string& body) {
   return gs::loadScenario(writeTemp("scenario_test.xml", body), GRADER_SIM_MODELS_DIR);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 
+#include "../common/temp_files.h"
 #include "core/input_error.h"
 #include "sizing/report.h"
 #include "sizing/sizing.h"
@@ -22,15 +23,7 @@ constexpr double kHandRel = 1e-3;      // against the rounded shop constants (0.
 const std::string kModels = GRADER_SIM_MODELS_DIR;
 const std::string kSpecs = std::string(GRADER_SIM_MODELS_DIR) + "/../scenarios/sizing/";
 
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string tag = std::string(info->test_suite_name()) + "_" + info->name();
-  for (char& c : tag)
-    if (c == '/') c = '_';
-  const std::string path = ::testing::TempDir() + tag + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using gs::test::writeTemp;
 
 struct Sized {
   Spec spec;

@@ -1,0 +1,25 @@
+#pragma once
+// Per-test temporary files: ctest runs tests in parallel, so every name carries the test's own.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+namespace gs::test {
+
+inline std::string testTag() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string tag = std::string(info->test_suite_name()) + "_" + info->name();
+  for (char& c : tag)
+    if (c == '/') c = '_';
+  return tag;
+}
+
+// Writes `text` to a file in the test temp dir named after the current test; returns its path.
+inline std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + testTag() + "_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace gs::test
