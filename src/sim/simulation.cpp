@@ -7,7 +7,8 @@
 
 namespace gs {
 
-Simulation::Simulation(const Scenario& sc, const std::string& modelsDir) : sc_(sc) {
+Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
+    : sc_(sc), fallLimit_(sc.params.get("sim.fall_limit_m")) {
   model_ = compileScene(sc, modelsDir);
   try {
     applyVehicleParams(model_, VehicleIds::resolve(model_, modelsDir + "/grader.xml"), sc.params);
@@ -79,7 +80,7 @@ void Simulation::checkHealth() {
   const Signals& s = signals_;
   // Below the terrain by more than a wheel diameter: it fell off the edge of the world or
   // through the ground; nothing after that is meaningful.
-  if (s.z_m < terrainHeight(sc_.terrain, s.x_m) - sc_.params.get("sim.fall_limit_m"))
+  if (s.z_m < terrainHeight(sc_.terrain, s.x_m) - fallLimit_)
     throw SimulationError(d->time, "the machine left the terrain (tandem centre at z = " +
                                        std::to_string(s.z_m) + " m)");
   if (!std::isfinite(s.engine_speed_rpm) || std::fabs(s.engine_speed_rpm) > 1e5)

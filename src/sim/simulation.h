@@ -38,6 +38,7 @@ class Simulation {
  private:
   void checkHealth();
   Scenario sc_;
+  double fallLimit_;  // sim.fall_limit_m, read once (not a map lookup per step)
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   std::unique_ptr<Vehicle> vehicle_;
