@@ -37,9 +37,14 @@ class HydrostaticDrive : public FrontDrive {
       : circuit_(layout, CircuitParams::from(p)), control_(control) {
     if (control_ == HydraulicsControl::Ecu) {
       ecuParams_ = ecu::loadEcuParams(p);
-      if (layout == Layout::DualPumpPto)  // no divider valve between the pumps and the motors
+      if (layout == Layout::DualPumpPto) {
+        // No divider valve between the pumps and the motors, and the ECU commands both pumps as
+        // one: its displacement per engine revolution is both pumps' through the PTO gear
+        // (ecu.pump_max_displacement_cc is one pump, as pump.max_displacement_cc is).
         ecuParams_.divider_loss_a_bar = ecuParams_.divider_loss_b_bar_per_lpm =
             ecuParams_.divider_loss_c_bar_per_lpm2 = 0;
+        ecuParams_.pump_max_displacement_cc *= 2.0 * p.get("pump.pto_ratio");
+      }
       link_.engine_reference_torque_Nm = ecuParams_.engine_reference_torque_Nm;
       link_.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
     }
