@@ -3,7 +3,7 @@
 set -euo pipefail
 PKGS=(build-essential cmake libmujoco-dev libmujoco-samples libeigen3-dev libosmesa6-dev
       libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
-      libqhull-dev ffmpeg gnuplot-nox python3)
+      libqhull-dev pkg-config ffmpeg gnuplot-nox python3)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
