@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/progress.h"
 #include "core/input_error.h"
 #include "render/frame_renderer.h"
 #include "render/render_model.h"
@@ -210,18 +211,16 @@ void VideoRecorder::end(const Simulation& sim, bool complete) {
 void VideoRecorder::progressBar(bool final) {
   if (!isatty(STDERR_FILENO)) return;
   if (final) {
-    std::fprintf(stderr, "\r%*s\r", 78, "");
+    clearProgress();
     return;
   }
   const long done = written_;
   const double el = wallNow() - wallStart_;
   const double fps = el > 0 ? done / el : 0;
   const double frac = double(done) / totalFrames_;
-  const int width = 30, filled = int(frac * width);
-  std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  frame %ld/%ld  %5.1f fps  ETA %5.1f s", filled,
-               "##############################", width - filled, "", 100 * frac, done, totalFrames_, fps,
-               fps > 0 ? (totalFrames_ - done) / fps : 0.0);
-  std::fflush(stderr);
+  char detail[64];
+  std::snprintf(detail, sizeof detail, "frame %ld/%ld  %5.1f fps", done, totalFrames_, fps);
+  drawProgress(frac, fps > 0 ? (totalFrames_ - done) / fps : 0.0, detail);
 }
 
 }  // namespace gs::render

@@ -10,6 +10,8 @@
   <!-- Numerics and start-up -->
   <param name="sim.settle_time_s" value="1.0" min="0" max="10" source="[est] lets the tyres take their static load before t = 0"/>
   <param name="sim.fall_limit_m" value="3" min="0.5" max="1000" source="[est] tandem centre this far below the terrain = fell off or through it (stop, exit 3)"/>
+  <param name="sim.max_dof_speed" value="1e4" min="10" max="1e9" source="[est] any joint or body speed above this (m/s or rad/s) is a diverged state, stop with exit 3"/>
+  <param name="sim.max_engine_speed_rpm" value="1e5" min="3000" max="1e9" source="[est] engine speed far above any governor (2350 rpm cut-off) = diverged, stop with exit 3"/>
   <param name="platform.ground_drop_m" value="0.4" min="0.05" max="5" source="[est] ground below the wheels on the platform rig"/>
   <param name="rig.front_load_smoothing_radps" value="0.5" min="0.001" max="100" source="[est] dynamometer torque reaches 76 % at 0.5 rad/s (tanh), no chatter at rest"/>
 </params>

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "core/input_error.h"
+#include "core/progress.h"
 #include "sim/simulation.h"
 #include "sim/timeseries.h"
 
@@ -63,14 +64,6 @@ struct Stats {
   }
 };
 
-void progressBar(double frac, double eta_s) {
-  const int width = 40;
-  const int filled = static_cast<int>(frac * width);
-  std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  ETA %5.1f s", filled,
-               "########################################", width - filled, "", 100 * frac, eta_s);
-  std::fflush(stderr);
-}
-
 }  // namespace
 
 nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt) {
@@ -113,7 +106,9 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
       }
       if (tty && k % 2500 == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        progressBar(double(k) / nSteps, el * (nSteps - k) / k);
+        char detail[48];
+        std::snprintf(detail, sizeof detail, "%.1f / %.1f s", k * dt, sc.duration_s);
+        drawProgress(double(k) / nSteps, el * (nSteps - k) / k, detail);
       }
     }
     j["complete"] = true;
@@ -127,7 +122,7 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
     if (tty) std::fprintf(stderr, "\n");
     throw;
   }
-  if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
+  if (tty) clearProgress();
   if (csv) csv->close();
   for (StepObserver* o : opt.observers) o->end(sim, true);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

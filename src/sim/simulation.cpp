@@ -8,12 +8,15 @@
 namespace gs {
 
 Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
-    : sc_(sc), fallLimit_(sc.params.get("sim.fall_limit_m")) {
+    : sc_(sc),
+      fallLimit_(sc.params.get("sim.fall_limit_m")),
+      maxDofSpeed_(sc.params.get("sim.max_dof_speed")),
+      maxEngineRpm_(sc.params.get("sim.max_engine_speed_rpm")) {
   model_ = compileScene(sc, modelsDir);
   try {
-    applyVehicleParams(model_, VehicleIds::resolve(model_, modelsDir + "/grader.xml"), sc.params);
-    data_ = mj_makeData(model_);
     vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial);
+    applyVehicleParams(model_, vehicle_->ids(), sc.params);
+    data_ = mj_makeData(model_);
     frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params, sc.hydraulics_control);
     vehicle_->reset(model_, data_);
     if (frontDrive_) frontDrive_->reset(model_, data_);
@@ -75,7 +78,7 @@ void Simulation::checkHealth() {
   for (int i = 0; i < model_->nq; ++i)
     if (!std::isfinite(d->qpos[i])) throw SimulationError(d->time, "NaN or Inf in the position state");
   for (int i = 0; i < model_->nv; ++i)
-    if (!std::isfinite(d->qvel[i]) || std::fabs(d->qvel[i]) > 1e4)
+    if (!std::isfinite(d->qvel[i]) || std::fabs(d->qvel[i]) > maxDofSpeed_)
       throw SimulationError(d->time, "runaway velocity in degree of freedom " + std::to_string(i));
   const Signals& s = signals_;
   // Below the terrain by more than a wheel diameter: it fell off the edge of the world or
@@ -83,7 +86,7 @@ void Simulation::checkHealth() {
   if (s.z_m < terrainHeight(sc_.terrain, s.x_m) - fallLimit_)
     throw SimulationError(d->time, "the machine left the terrain (tandem centre at z = " +
                                        std::to_string(s.z_m) + " m)");
-  if (!std::isfinite(s.engine_speed_rpm) || std::fabs(s.engine_speed_rpm) > 1e5)
+  if (!std::isfinite(s.engine_speed_rpm) || std::fabs(s.engine_speed_rpm) > maxEngineRpm_)
     throw SimulationError(d->time, "engine speed diverged");
 }
 

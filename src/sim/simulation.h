@@ -38,7 +38,8 @@ class Simulation {
  private:
   void checkHealth();
   Scenario sc_;
-  double fallLimit_;  // sim.fall_limit_m, read once (not a map lookup per step)
+  // Divergence limits (sim.*), read once rather than looked up every step.
+  double fallLimit_, maxDofSpeed_, maxEngineRpm_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   std::unique_ptr<Vehicle> vehicle_;

@@ -146,17 +146,22 @@ void Vehicle::reset(const mjModel* m, mjData* d) const {
   mj_forward(m, d);
 }
 
-void Vehicle::collectContacts(const mjModel* m, const mjData* d) {
+int Vehicle::wheelOf(const mjContact& con, mjtNum* sign) const {
+  // The contact normal points from geom1 to geom2: -1 flips it when the tyre is geom1.
+  if (geomWheel_[con.geom1] >= 0) {
+    if (sign) *sign = -1;
+    return geomWheel_[con.geom1];
+  }
+  if (sign) *sign = 1;
+  return geomWheel_[con.geom2];
+}
+
+void Vehicle::collectContacts(const mjData* d) {
   for (auto& c : contact_) c = Contact{};
-  (void)m;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& con = d->contact[i];
-    int w = geomWheel_[con.geom1];
-    mjtNum sign = -1;  // contact normal points from geom1 to geom2: flip when the tyre is geom1
-    if (w < 0) {
-      w = geomWheel_[con.geom2];
-      sign = 1;
-    }
+    mjtNum sign;
+    const int w = wheelOf(con, &sign);
     if (w < 0) continue;
     Contact& c = contact_[w];
     c.n++;
@@ -242,7 +247,7 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
                          double pump_load_torque_Nm) {
   mju_zero(d->qfrc_applied, m->nv);
   sig_.in = in;
-  collectContacts(m, d);
+  collectContacts(d);
   applyTyres(m, d, dt);
   applyBladeAndAir(m, d, in);
 
@@ -288,9 +293,7 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
 void Vehicle::afterStep(const mjModel* m, mjData* d) {
   normalPrev_.fill(0.0);
   for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& con = d->contact[i];
-    int w = geomWheel_[con.geom1];
-    if (w < 0) w = geomWheel_[con.geom2];
+    const int w = wheelOf(d->contact[i], nullptr);
     if (w < 0) continue;
     mjtNum f[6];
     mj_contactForce(m, d, i, f);

@@ -35,9 +35,9 @@ void applyVehicleParams(mjModel* m, const VehicleIds& ids, const ParamSet& p);
 class Vehicle {
  public:
   Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain, const InitialState& init);
-  // Puts the machine at the start of the terrain and resets every state.
+  // Puts the machine at the start of the terrain (mjData only; the vehicle's own states start
+  // fresh when it is constructed).
   void reset(const mjModel* m, mjData* d) const;
-  void resetStates();
   // After mj_step1: computes and applies every force and actuator command for this step.
   void beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, double dt,
                   double pump_load_torque_Nm);
@@ -49,12 +49,14 @@ class Vehicle {
   double wheelRadius() const { return tyreParams_.rolling_radius_m; }
 
  private:
+  void resetStates();
   struct Contact {
     int n = 0;
     mjtNum pos[3] = {0, 0, 0};
     mjtNum normal[3] = {0, 0, 0};  // from terrain into the tyre
   };
-  void collectContacts(const mjModel* m, const mjData* d);
+  int wheelOf(const mjContact& con, mjtNum* sign) const;  // wheel index of a contact, -1 if none
+  void collectContacts(const mjData* d);
   void applyTyres(const mjModel* m, mjData* d, double dt);
   void applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs& in);
 

@@ -18,6 +18,7 @@
 
 #include <tinyxml2.h>
 
+#include "core/progress.h"
 #include "core/input_error.h"
 #include "core/xml_util.h"
 #include "sim/runner.h"
@@ -465,13 +466,9 @@ std::string headerLine(const SweepSpec& sp) {
 }
 
 void progressBar(std::size_t done, std::size_t total, double elapsed) {
-  const int width = 40;
-  const double frac = total ? double(done) / total : 1.0;
-  const int filled = static_cast<int>(frac * width);
-  const double eta = done ? elapsed * (total - done) / done : 0.0;
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs  ETA %6.1f s", filled,
-               "########################################", width - filled, "", done, total, eta);
-  std::fflush(stderr);
+  char detail[48];
+  std::snprintf(detail, sizeof detail, "%zu/%zu runs", done, total);
+  drawProgress(total ? double(done) / total : 1.0, done ? elapsed * (total - done) / done : 0.0, detail);
 }
 
 struct RowResult {

@@ -1,0 +1,24 @@
+#pragma once
+// The one terminal progress bar (stderr, redrawn in place): `frac` done in [0, 1], estimated
+// seconds left, and a short detail ("12/40 runs", "frame 300/750  31.0 fps"). Callers draw it
+// only when stderr is a terminal; clearProgress() wipes the line when the job is done.
+#include <algorithm>
+#include <cstdio>
+
+namespace gs {
+
+inline void drawProgress(double frac, double eta_s, const char* detail) {
+  constexpr int kWidth = 40;
+  const int filled = static_cast<int>(std::clamp(frac, 0.0, 1.0) * kWidth);
+  std::fprintf(stderr, "\r[%.*s%*s] %3.0f%%  %s  ETA %6.1f s", filled,
+               "########################################", kWidth - filled, "", 100 * frac, detail,
+               eta_s);
+  std::fflush(stderr);
+}
+
+inline void clearProgress() {
+  std::fprintf(stderr, "\r%*s\r", 100, "");
+  std::fflush(stderr);
+}
+
+}  // namespace gs
