@@ -16,6 +16,18 @@ if(GS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# -DGS_FUZZ=ON (clang only): the libFuzzer targets of fuzz/ and the libraries they need, all
+# with ASan + UBSan; nothing else is built. scripts/fuzz.sh drives it (fuzz/README.md).
+option(GS_FUZZ "build the libFuzzer targets (clang)" OFF)
+if(GS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GS_FUZZ needs clang (CXX=clang++); got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(tinyxml2 REQUIRED)
@@ -30,7 +42,7 @@ add_compile_definitions(GRADER_SIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
 # Pure physics (no MuJoCo): powertrain, tyre, hydrostatic circuit, core utilities.
 file(GLOB PHYSICS_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/powertrain/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp
+  src/core/*.cpp src/powertrain/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp src/replay/*.cpp
   plugins/hydrostatic/*.cpp plugins/hydrostatic/ecu/*.cpp)
 add_library(gs_physics STATIC ${PHYSICS_SOURCES})
 target_include_directories(gs_physics PUBLIC src plugins)
@@ -42,6 +54,11 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp src/sweep/*.cpp plugins/hy
 add_library(gs_sim STATIC ${SIM_SOURCES})
 target_link_libraries(gs_sim PUBLIC gs_physics mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(gs_sim PRIVATE -Wall -Wextra)
+
+if(GS_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(grader-sim ${CLI_SOURCES})

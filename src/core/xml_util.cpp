@@ -10,6 +10,7 @@ namespace gs::xml {
 
 const tinyxml2::XMLElement* loadRoot(tinyxml2::XMLDocument& doc, const std::string& path,
                                      const char* rootName) {
+  requireRegularFile(path);
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path, 0, "cannot read file");
   const tinyxml2::XMLError err = doc.LoadFile(f);

@@ -179,6 +179,10 @@ void parseTerrain(const XMLElement* e, const std::string& file, const ParamSet& 
 }  // namespace
 
 Scenario loadScenario(const std::string& path, const std::string& modelsDir) {
+  return loadScenario(path, loadDefaultParams(modelsDir));
+}
+
+Scenario loadScenario(const std::string& path, const ParamSet& defaults) {
   Scenario sc;
   sc.file = path;
   tinyxml2::XMLDocument doc;
@@ -192,7 +196,7 @@ Scenario loadScenario(const std::string& path, const std::string& modelsDir) {
   sc.timestep_s = xml::number(root, "timestep", path, 1e-4, 0.005, 0.002);
   sc.output_dt_s = xml::number(root, "output_dt", path, sc.timestep_s, 10.0, std::max(0.01, sc.timestep_s));
 
-  sc.params = loadDefaultParams(modelsDir);
+  sc.params = defaults;
   const XMLElement* terrain = nullptr;
   const XMLElement* schedule = nullptr;
   const XMLElement* hydraulics = nullptr;
@@ -224,8 +228,7 @@ Scenario loadScenario(const std::string& path, const std::string& modelsDir) {
       xml::allowOnly(e, {"file"}, path);
       const std::string f = xml::required(e, "file", path);
       const std::string full = f.size() && f[0] == '/' ? f : dirOf(path) + "/" + f;
-      if (FILE* fp = std::fopen(full.c_str(), "rb")) std::fclose(fp);
-      else throw InputError(path, e->GetLineNum(), "cannot read params file (got \"" + f + "\")");
+      if (!isRegularFile(full)) throw InputError(path, e->GetLineNum(), "cannot read params file (got \"" + f + "\")");
       sc.params.overrideFromFile(full);
     } else {
       throw InputError(path, e->GetLineNum(), "unknown element (got <" + n + ">, expected terrain, obstacle, initial, hydraulics, param, params or schedule)");

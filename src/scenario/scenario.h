@@ -62,6 +62,8 @@ struct Scenario {
 
 // Reads and validates a scenario. `modelsDir` holds params/*.xml (defaults) and grader.xml.
 Scenario loadScenario(const std::string& path, const std::string& modelsDir);
+// The same on already loaded defaults (loadDefaultParams).
+Scenario loadScenario(const std::string& path, const ParamSet& defaults);
 // The defaults alone (for `grader-sim params` without a scenario).
 ParamSet loadDefaultParams(const std::string& modelsDir);
 // Resolves a surface preset by name from the parameter set; InputError if unknown.

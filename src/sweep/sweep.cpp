@@ -345,8 +345,8 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
   sp.base_path = !base.empty() && base[0] == '/' ? base : dirOf(path) + "/" + base;
   if (xml::hasAttr(root, "timeseries"))
     sp.timeseries = rangedInt("timeseries", root->Attribute("timeseries"), path, root->GetLineNum(), 0, 1) == 1;
-  if (FILE* fp = std::fopen(sp.base_path.c_str(), "rb")) std::fclose(fp);
-  else throw InputError(path, root->GetLineNum(), "cannot read the base scenario (got \"" + base + "\")");
+  if (!isRegularFile(sp.base_path))
+    throw InputError(path, root->GetLineNum(), "cannot read the base scenario (got \"" + base + "\")");
   sp.base = loadScenario(sp.base_path, modelsDir);
 
   std::set<std::string> seenVary, seenOut;
@@ -404,11 +404,39 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
   return sp;
 }
 
+Scenario sweepScenario(const SweepSpec& sp, const SweepRun& run) {
+  Scenario sc = sp.base;
+  sc.name = run.name;
+  // Parameters first (a surface preset or the mass may depend on them), then re-resolve the
+  // base's preset surfaces against the new parameters, then the other fields in listed order.
+  bool anyParam = false;
+  for (std::size_t k = 0; k < sp.vary.size(); ++k) {
+    if (sp.vary[k].name.rfind("param:", 0) == 0) {
+      applySubstitution(sc, sp.vary[k].name, run.values[k], sp.file, sp.vary[k].line);
+      anyParam = true;
+    }
+  }
+  if (anyParam) {
+    TerrainSpec& t = sc.terrain;
+    if (t.left.name != "custom") t.left = surfaceFromParams(sc.params, t.left.name, sp.file, 1);
+    if (t.right.name != "custom") t.right = surfaceFromParams(sc.params, t.right.name, sp.file, 1);
+  }
+  int lastLine = 1;
+  for (std::size_t k = 0; k < sp.vary.size(); ++k) {
+    lastLine = sp.vary[k].line;
+    if (sp.vary[k].name.rfind("param:", 0) != 0)
+      applySubstitution(sc, sp.vary[k].name, run.values[k], sp.file, sp.vary[k].line);
+  }
+  checkConsistency(sc, sp.file, lastLine);
+  return sc;
+}
+
 std::vector<SweepRun> expandSweep(const SweepSpec& sp) {
   std::size_t total = 1;
   for (const SweepVary& v : sp.vary) {
     total *= v.values.size();
-    if (total > 10000000) throw InputError(sp.file, v.line, "sweep too large (expected <= 10 000 000 runs)");
+    if (total > kMaxSweepRuns)
+      throw InputError(sp.file, v.line, "sweep too large (expected <= " + std::to_string(kMaxSweepRuns) + " runs; split it)");
   }
   const int width = std::max<int>(4, static_cast<int>(std::to_string(total - 1).size()));
   std::vector<SweepRun> runs;
@@ -426,30 +454,8 @@ std::vector<SweepRun> expandSweep(const SweepSpec& sp) {
     std::string nb = std::to_string(r);
     if (static_cast<int>(nb.size()) < width) nb.insert(0, width - nb.size(), '0');
     run.name = sp.name + "_" + nb;
-    run.sc = sp.base;
-    run.sc.name = run.name;
-    // Parameters first (a surface preset or the mass may depend on them), then re-resolve the
-    // base's preset surfaces against the new parameters, then the other fields in listed order.
-    bool anyParam = false;
-    for (std::size_t k = 0; k < sp.vary.size(); ++k) {
-      run.values.push_back(sp.vary[k].values[idx[k]]);
-      if (sp.vary[k].name.rfind("param:", 0) == 0) {
-        applySubstitution(run.sc, sp.vary[k].name, sp.vary[k].values[idx[k]], sp.file, sp.vary[k].line);
-        anyParam = true;
-      }
-    }
-    if (anyParam) {
-      TerrainSpec& t = run.sc.terrain;
-      if (t.left.name != "custom") t.left = surfaceFromParams(run.sc.params, t.left.name, sp.file, 1);
-      if (t.right.name != "custom") t.right = surfaceFromParams(run.sc.params, t.right.name, sp.file, 1);
-    }
-    int lastLine = 1;
-    for (std::size_t k = 0; k < sp.vary.size(); ++k) {
-      lastLine = sp.vary[k].line;
-      if (sp.vary[k].name.rfind("param:", 0) != 0)
-        applySubstitution(run.sc, sp.vary[k].name, sp.vary[k].values[idx[k]], sp.file, sp.vary[k].line);
-    }
-    checkConsistency(run.sc, sp.file, lastLine);
+    for (std::size_t k = 0; k < sp.vary.size(); ++k) run.values.push_back(sp.vary[k].values[idx[k]]);
+    run.duration_s = sweepScenario(sp, run).duration_s;  // validates; the scenario itself is rebuilt when run
     runs.push_back(std::move(run));
   }
   return runs;
@@ -510,7 +516,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
         ro.out_dir = opt.out_dir + "/runs/" + run.name;
         ro.write_csv = sp.timeseries;
         ro.observers.push_back(&mo);
-        j = runScenario(run.sc, modelsDir, ro);
+        j = runScenario(sweepScenario(sp, run), modelsDir, ro);
         j.update(mo.m.json());
       } catch (const std::exception& e) {
         rr.failed = true;
@@ -519,7 +525,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
         std::fprintf(stderr, "%s%s: %s\n", opt.progress && isatty(STDERR_FILENO) ? "\n" : "", run.name.c_str(), e.what());
       }
       rr.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      rr.rtf = rr.wall_s > 0 ? run.sc.duration_s / rr.wall_s : 0;
+      rr.rtf = rr.wall_s > 0 ? run.duration_s / rr.wall_s : 0;
       row += rr.failed ? ",0" : ",1";
       for (const std::string& c : sp.outputs) row += "," + (rr.failed ? std::string() : cell(j, c));
       rr.row = row;

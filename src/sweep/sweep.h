@@ -44,13 +44,19 @@ struct SweepRun {
   std::size_t index = 0;
   std::string name;                 // <sweep name>_<index, zero padded>
   std::vector<std::string> values;  // one per <vary>
-  Scenario sc;
+  double duration_s = 0;
 };
+
+// Runs are kept as their values only (a Scenario holds the whole parameter set); this many at
+// most: memory and up-front validation stay small (about 40 us per run).
+constexpr std::size_t kMaxSweepRuns = 1000000;
 
 // Reads and validates the sweep file and its base scenario (InputError on anything wrong).
 SweepSpec loadSweep(const std::string& path, const std::string& modelsDir);
 // Every run of the grid, each substituted and validated (InputError on a bad combination).
 std::vector<SweepRun> expandSweep(const SweepSpec& spec);
+// The scenario of one run: the base with the run's substitutions applied and validated.
+Scenario sweepScenario(const SweepSpec& spec, const SweepRun& run);
 // Applies one substitution to a scenario; `file`/`line` name where it was asked for.
 void applySubstitution(Scenario& sc, const std::string& name, const std::string& value,
                        const std::string& file, int line);

@@ -86,17 +86,18 @@ TEST(Sweep, GridOrderAndSubstitutions) {
   EXPECT_EQ(runs[1].values, (std::vector<std::string>{"16000", "ice", "0", "2.5"}));
   EXPECT_EQ(runs[3].values, (std::vector<std::string>{"16000", "ice", "1", "2"}));
   EXPECT_EQ(runs[12].values[0], "18000");
-  EXPECT_DOUBLE_EQ(runs[12].sc.params.get("vehicle.mass_kg"), 18000);
-  EXPECT_DOUBLE_EQ(runs[1].sc.terrain.grade_percent, 2.5);
-  EXPECT_EQ(runs[6].sc.terrain.left.name, "wet_sand");
-  EXPECT_EQ(runs[6].sc.terrain.right.name, "wet_sand");
-  EXPECT_DOUBLE_EQ(runs[6].sc.terrain.left.mu, runs[6].sc.params.get("surface.wet_sand.mu"));
+  EXPECT_DOUBLE_EQ(sweepScenario(sp, runs[12]).params.get("vehicle.mass_kg"), 18000);
+  EXPECT_DOUBLE_EQ(sweepScenario(sp, runs[1]).terrain.grade_percent, 2.5);
+  EXPECT_EQ(sweepScenario(sp, runs[6]).terrain.left.name, "wet_sand");
+  EXPECT_EQ(sweepScenario(sp, runs[6]).terrain.right.name, "wet_sand");
+  EXPECT_DOUBLE_EQ(sweepScenario(sp, runs[6]).terrain.left.mu, sweepScenario(sp, runs[6]).params.get("surface.wet_sand.mu"));
   // Schedule channels apply to every row; the others keep their schedule.
-  for (const ScheduleRow& r : runs[3].sc.schedule.rows()) EXPECT_TRUE(r.in.awd);
-  EXPECT_DOUBLE_EQ(runs[3].sc.schedule.rows().back().in.throttle_pct, 80);
+  const Scenario sc3 = sweepScenario(sp, runs[3]);
+  for (const ScheduleRow& r : sc3.schedule.rows()) EXPECT_TRUE(r.in.awd);
+  EXPECT_DOUBLE_EQ(sc3.schedule.rows().back().in.throttle_pct, 80);
   // A parameter override of a surface preset reaches the base's surface.
   const SweepSpec sp2 = loadSweep(writeSweep("<vary name=\"param:surface.dry_clay_loam.mu\" values=\"0.4\"/>\n"), GRADER_SIM_MODELS_DIR);
-  EXPECT_DOUBLE_EQ(expandSweep(sp2)[0].sc.terrain.left.mu, 0.4);
+  EXPECT_DOUBLE_EQ(sweepScenario(sp2, expandSweep(sp2)[0]).terrain.left.mu, 0.4);
 }
 
 TEST(Sweep, SameBytesWhateverThreadsAndShards) {

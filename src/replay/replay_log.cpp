@@ -1,0 +1,209 @@
+#include "replay/replay_log.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include "core/input_error.h"
+
+namespace gs {
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  for (auto& f : out) {
+    const auto a = f.find_first_not_of(" \t"), b = f.find_last_not_of(" \t");
+    f = a == std::string::npos ? "" : f.substr(a, b - a + 1);
+  }
+  return out;
+}
+
+std::vector<double> times(const ReplayCsv& c) {
+  const int ct = c.col("t_s", true);
+  std::vector<double> t;
+  for (std::size_t r = 0; r < c.rows.size(); ++r) {
+    t.push_back(c.num(r, ct));
+    if (r > 0 && t[r] <= t[r - 1])
+      throw InputError(c.file, c.lines[r], "t_s must increase (got " + c.rows[r][ct] + " after " + c.rows[r - 1][ct] + ")");
+  }
+  return t;
+}
+
+j1939::CanFrame frame(const ReplayCsv& c, std::size_t r, int col, std::uint32_t id) {
+  const std::string& s = c.rows[r][col];
+  j1939::CanFrame f;
+  if (s.empty()) {
+    f.dlc = 0;
+    return f;
+  }
+  if (s.size() != 16 || s.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    throw InputError(c.file, c.lines[r], c.header[col] + " must be 16 hex digits or empty (got \"" + s + "\")");
+  f.id = id;
+  f.dlc = 8;
+  for (int i = 0; i < 8; ++i) f.data[i] = static_cast<std::uint8_t>(std::stoul(s.substr(2 * i, 2), nullptr, 16));
+  return f;
+}
+
+}  // namespace
+
+int ReplayCsv::col(const std::string& name, bool required) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  if (required) throw InputError(file, 1, "missing column " + name);
+  return -1;
+}
+
+double ReplayCsv::num(std::size_t r, int c) const {
+  const std::string& s = rows[r][c];
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end || !std::isfinite(v))
+    throw InputError(file, lines[r], header[c] + " is not a finite number (got \"" + s + "\")");
+  return v;
+}
+
+ReplayCsv readReplayCsv(const std::string& path) {
+  requireRegularFile(path);
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot read the log");
+  ReplayCsv c;
+  c.file = path;
+  std::string line;
+  int n = 0, headerLine = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    auto f = split(line);
+    if (c.header.empty()) {
+      std::set<std::string> seen;
+      for (const std::string& h : f) {
+        if (h.empty()) throw InputError(path, n, "empty column name in the header");
+        if (!seen.insert(h).second) throw InputError(path, n, "duplicate column (got \"" + h + "\" twice)");
+      }
+      c.header = f;
+      headerLine = n;
+      continue;
+    }
+    if (f.size() != c.header.size())
+      throw InputError(path, n, "wrong number of fields (got " + std::to_string(f.size()) + ", expected " +
+                                    std::to_string(c.header.size()) + ")");
+    c.rows.push_back(f);
+    c.lines.push_back(n);
+  }
+  if (in.bad()) throw InputError(path, n, "cannot read the log");
+  if (c.header.empty()) throw InputError(path, n, "empty log (expected a header row)");
+  if (c.rows.empty()) throw InputError(path, headerLine, "no data rows");
+  return c;
+}
+
+EcuLog loadEcuLog(const std::string& path) {
+  const ReplayCsv c = readReplayCsv(path);
+  EcuLog log;
+  log.t_s = times(c);
+  const int ce1 = c.col("eec1", true), ce2 = c.col("eec2", true), ct2 = c.col("etc2", true), ccv = c.col("ccvs1", true);
+  const int cb = c.col("awd_button", true), cm = c.col("mode", true), cd = c.col("direction", true);
+  const int cnl = c.col("motor_speed_left_rpm", true), cnr = c.col("motor_speed_right_rpm", true);
+  const int cph = c.col("pressure_high_bar", true), cpl = c.col("pressure_low_bar", true), csw = c.col("swash_position", true);
+  log.in.resize(c.rows.size());
+  for (std::size_t r = 0; r < c.rows.size(); ++r) {
+    ecu::EcuInput& e = log.in[r];
+    e.eec1 = frame(c, r, ce1, j1939::kIdEec1);
+    e.eec2 = frame(c, r, ce2, j1939::kIdEec2);
+    e.etc2 = frame(c, r, ct2, j1939::kIdEtc2);
+    e.ccvs1 = frame(c, r, ccv, j1939::kIdCcvs1);
+    const double b = c.num(r, cb);
+    if (b != 0 && b != 1) throw InputError(c.file, c.lines[r], "awd_button must be 0 or 1 (got " + c.rows[r][cb] + ")");
+    e.awd_button = b == 1;
+    const std::string& m = c.rows[r][cm];
+    if (m == "park") e.mode = ecu::Mode::Park;
+    else if (m == "work") e.mode = ecu::Mode::WorkTravel;
+    else if (m == "travel") e.mode = ecu::Mode::Travel;
+    else if (m == "creep") e.mode = ecu::Mode::Creep;
+    else throw InputError(c.file, c.lines[r], "unknown mode (got \"" + m + "\", expected park, work, travel or creep)");
+    const double d = c.num(r, cd);
+    if (d != -1 && d != 0 && d != 1) throw InputError(c.file, c.lines[r], "direction must be -1, 0 or 1 (got " + c.rows[r][cd] + ")");
+    e.direction = static_cast<int>(d);
+    e.motor_speed_left_rpm = c.num(r, cnl);
+    e.motor_speed_right_rpm = c.num(r, cnr);
+    e.pump_pressure_high_bar = c.num(r, cph);
+    e.pump_pressure_low_bar = c.num(r, cpl);
+    e.swash_position = c.num(r, csw);
+    if (std::fabs(e.swash_position) > 1)
+      throw InputError(c.file, c.lines[r], "swash_position out of range (got " + c.rows[r][csw] + ", expected -1 .. 1)");
+  }
+  return log;
+}
+
+std::string runEcuReplay(const EcuLog& log, const ecu::EcuParams& p, double fixedDt) {
+  ecu::EcuState s{};
+  std::string out =
+      "t_s,state,reasons,active,pump_cmd,motor_cmd_left,motor_cmd_right,clutch_valve,fr_valve,"
+      "divider_position,front_torque_desired_Nm,front_torque_estimate_Nm,pump_ff,pump_fb,pump_int\n";
+  const std::vector<double>& t = log.t_s;
+  char buf[512];
+  for (std::size_t r = 0; r < log.in.size(); ++r) {
+    const double dt = fixedDt > 0 ? fixedDt : r > 0 ? t[r] - t[r - 1] : (t.size() > 1 ? t[1] - t[0] : 0.01);
+    const ecu::EcuOutput o = ecu::ecuStep(p, s, log.in[r], dt);
+    std::snprintf(buf, sizeof buf, "%.17g,%s,%u,%d,%.17g,%.17g,%.17g,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", t[r],
+                  ecu::toString(o.state), o.reasons, o.cmd.active ? 1 : 0, o.cmd.pump_cmd, o.cmd.motor_cmd_left,
+                  o.cmd.motor_cmd_right, o.cmd.clutch_valve ? 1 : 0, o.cmd.fr_valve, o.cmd.divider_position,
+                  o.cmd.front_torque_desired_Nm, o.front_torque_estimate_Nm, o.pump_ff, o.pump_fb, o.pump_int);
+    out += buf;
+  }
+  return out;
+}
+
+HydroLog loadHydroLog(const std::string& path, const ParamSet& p) {
+  const ReplayCsv c = readReplayCsv(path);
+  HydroLog log;
+  log.t_s = times(c);
+  const int cn = c.col("engine_speed_rpm", true), cp = c.col("pump_cmd_pct", true);
+  const int cmo = c.col("motor_cmd_pct", false), caw = c.col("awd", false), cl = c.col("front_load_Nm", false);
+  const double idle = p.get("throttle.idle_speed_rpm"), per = p.get("throttle.speed_per_pct_rpm");
+  const double t0 = log.t_s.front();
+  // The same bound as a scenario's duration (the replay simulates the whole span).
+  if (log.t_s.back() - t0 > 1e6)
+    throw InputError(c.file, c.lines.back(), "log too long (got " + std::to_string(log.t_s.back() - t0) + " s, expected <= 1e6 s)");
+  for (std::size_t r = 0; r < c.rows.size(); ++r) {
+    OperatorInputs in;
+    in.gear = 0;
+    const double n = c.num(r, cn);
+    if (n < 0) throw InputError(c.file, c.lines[r], "engine_speed_rpm must be >= 0 (got " + c.rows[r][cn] + ")");
+    log.engine_speed_rpm.push_back(n);
+    in.throttle_pct = std::clamp((n - idle) / per, 0.0, 100.0);
+    in.pump_cmd_pct = c.num(r, cp);
+    if (std::fabs(in.pump_cmd_pct) > 100)
+      throw InputError(c.file, c.lines[r], "pump_cmd_pct out of range (got " + c.rows[r][cp] + ", expected -100 .. 100)");
+    if (cmo >= 0) in.motor_cmd_pct = c.num(r, cmo);
+    if (in.motor_cmd_pct < 0 || in.motor_cmd_pct > 100)
+      throw InputError(c.file, c.lines[r], "motor_cmd_pct out of range (got " + c.rows[r][cmo] + ", expected 0 .. 100)");
+    if (caw >= 0) {
+      const double a = c.num(r, caw);
+      if (a != 0 && a != 1) throw InputError(c.file, c.lines[r], "awd must be 0 or 1 (got " + c.rows[r][caw] + ")");
+      in.awd = a == 1;
+    } else {
+      in.awd = true;
+    }
+    if (cl >= 0) in.front_load_Nm = c.num(r, cl);
+    if (in.front_load_Nm < 0 || in.front_load_Nm > 1e6)
+      throw InputError(c.file, c.lines[r], "front_load_Nm out of range (got " + c.rows[r][cl] + ", expected 0 .. 1e6)");
+    log.schedule.add({log.t_s[r] - t0, in});
+  }
+  return log;
+}
+
+}  // namespace gs
