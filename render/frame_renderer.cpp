@@ -68,6 +68,13 @@ const std::vector<unsigned char>& FrameRenderer::render(mjvScene* scn, const Hud
     glReadPixels(0, 0, w_, h_, GL_RGB, GL_UNSIGNED_BYTE, raw_.data());
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);  // back to MuJoCo's multisampled buffer
   } else {
+    if (preset_.fxaa) {
+      // Anti-alias the scene alone and put it back, so the HUD's text stays crisp.
+      aa_.resize(raw_.size());
+      mjr_readPixels(raw_.data(), nullptr, vp, &con_);
+      fxaa_.apply(raw_.data(), aa_.data(), w_, h_);
+      mjr_drawPixels(aa_.data(), nullptr, vp, &con_);
+    }
     if (hud) drawHud(&con_, vp, *hud);
     mjr_readPixels(raw_.data(), nullptr, vp, &con_);
   }

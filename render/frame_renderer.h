@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/fxaa.h"
 #include "render/gl_context.h"
 #include "render/hud.h"
 #include "render/video_settings.h"
@@ -37,7 +38,8 @@ class FrameRenderer {
   mjrContext con_;
   int w_, h_;
   QualityPreset preset_;
-  std::vector<unsigned char> raw_, image_;
+  std::vector<unsigned char> raw_, image_, aa_;
+  Fxaa fxaa_;
   // GL 3.0 framebuffer calls for drawing the HUD after the multisample resolve (null: no MSAA).
   void (*bindFramebuffer_)(unsigned, unsigned) = nullptr;
   void (*blitFramebuffer_)(int, int, int, int, int, int, int, int, unsigned, unsigned) = nullptr;

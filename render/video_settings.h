@@ -15,10 +15,11 @@ struct VideoSettings {
 };
 
 // Render options a preset stands for. draft: no shadows, no anti-aliasing, no reflections, fast
-// x264; high: shadows, 4x multisampling, reflections, better x264 settings.
+// x264; high: shadows, reflections, FXAA anti-aliasing, better x264 settings.
 struct QualityPreset {
   bool shadows, reflections;
   int samples;            // multisample anti-aliasing (0 = off)
+  bool fxaa;              // FXAA post-process on the scene (render/fxaa.h), before the HUD
   int shadow_size;        // shadow-map texture side [px]
   int slices;             // facets around a cylinder / sphere (MuJoCo default 28)
   const char* x264_preset;
