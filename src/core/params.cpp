@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <dirent.h>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,6 +58,7 @@ void checkRange(const std::string& name, const Param& p, const std::string& file
 void ParamSet::loadFile(const std::string& path) {
   tinyxml2::XMLDocument doc;
   const tinyxml2::XMLElement* root = xml::loadRoot(doc, path, "params");
+  xml::allowOnly(root, {}, path);
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const int line = e->GetLineNum();
     xml::expectName(e, "param", path);
@@ -114,10 +116,15 @@ void ParamSet::set(const std::string& name, const std::string& text, const std::
 void ParamSet::overrideFromFile(const std::string& path) {
   tinyxml2::XMLDocument doc;
   const tinyxml2::XMLElement* root = xml::loadRoot(doc, path, "params");
+  xml::allowOnly(root, {}, path);
+  std::map<std::string, int> seen;  // one file setting a name twice is a mistake, not a layer
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     xml::expectName(e, "param", path);
     xml::allowOnly(e, {"name", "value", "source"}, path);
-    set(xml::required(e, "name", path), xml::required(e, "value", path), path, e->GetLineNum());
+    const std::string name = xml::required(e, "name", path);
+    if (!seen.emplace(name, e->GetLineNum()).second)
+      throw InputError(path, e->GetLineNum(), "parameter " + name + " set twice (first at line " + std::to_string(seen[name]) + ")");
+    set(name, xml::required(e, "value", path), path, e->GetLineNum());
   }
 }
 

@@ -63,7 +63,7 @@ j1939::CanFrame frame(const ReplayCsv& c, std::size_t r, int col, std::uint32_t 
 int ReplayCsv::col(const std::string& name, bool required) const {
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name) return static_cast<int>(i);
-  if (required) throw InputError(file, 1, "missing column " + name);
+  if (required) throw InputError(file, header_line, "missing column " + name);
   return -1;
 }
 
@@ -76,14 +76,14 @@ double ReplayCsv::num(std::size_t r, int c) const {
   return v;
 }
 
-ReplayCsv readReplayCsv(const std::string& path) {
+ReplayCsv readReplayCsv(const std::string& path, const std::vector<std::string>& known) {
   requireRegularFile(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot read the log");
   ReplayCsv c;
   c.file = path;
   std::string line;
-  int n = 0, headerLine = 0;
+  int n = 0;
   while (std::getline(in, line)) {
     ++n;
     if (line.empty() || line[0] == '#') continue;
@@ -92,10 +92,15 @@ ReplayCsv readReplayCsv(const std::string& path) {
       std::set<std::string> seen;
       for (const std::string& h : f) {
         if (h.empty()) throw InputError(path, n, "empty column name in the header");
+        if (std::find(known.begin(), known.end(), h) == known.end()) {
+          std::string list;
+          for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+          throw InputError(path, n, "unknown column (got \"" + h + "\", expected " + list + ")");
+        }
         if (!seen.insert(h).second) throw InputError(path, n, "duplicate column (got \"" + h + "\" twice)");
       }
       c.header = f;
-      headerLine = n;
+      c.header_line = n;
       continue;
     }
     if (f.size() != c.header.size())
@@ -106,12 +111,14 @@ ReplayCsv readReplayCsv(const std::string& path) {
   }
   if (in.bad()) throw InputError(path, n, "cannot read the log");
   if (c.header.empty()) throw InputError(path, n, "empty log (expected a header row)");
-  if (c.rows.empty()) throw InputError(path, headerLine, "no data rows");
+  if (c.rows.empty()) throw InputError(path, c.header_line, "no data rows");
   return c;
 }
 
 EcuLog loadEcuLog(const std::string& path) {
-  const ReplayCsv c = readReplayCsv(path);
+  const ReplayCsv c = readReplayCsv(path, {"t_s", "eec1", "eec2", "etc2", "ccvs1", "awd_button", "mode", "direction",
+                                           "motor_speed_left_rpm", "motor_speed_right_rpm", "pressure_high_bar",
+                                           "pressure_low_bar", "swash_position"});
   EcuLog log;
   log.t_s = times(c);
   const int ce1 = c.col("eec1", true), ce2 = c.col("eec2", true), ct2 = c.col("etc2", true), ccv = c.col("ccvs1", true);
@@ -168,7 +175,7 @@ std::string runEcuReplay(const EcuLog& log, const ecu::EcuParams& p, double fixe
 }
 
 HydroLog loadHydroLog(const std::string& path, const ParamSet& p) {
-  const ReplayCsv c = readReplayCsv(path);
+  const ReplayCsv c = readReplayCsv(path, {"t_s", "engine_speed_rpm", "pump_cmd_pct", "motor_cmd_pct", "awd", "front_load_Nm"});
   HydroLog log;
   log.t_s = times(c);
   const int cn = c.col("engine_speed_rpm", true), cp = c.col("pump_cmd_pct", true);

@@ -17,12 +17,15 @@ struct ReplayCsv {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
   std::vector<int> lines;  // file line of each row
+  int header_line = 0;
   // Column index; -1 when absent and not required (InputError when required).
   int col(const std::string& name, bool required) const;
   // Finite number in row r, column c; InputError naming the line otherwise.
   double num(std::size_t r, int c) const;
 };
-ReplayCsv readReplayCsv(const std::string& path);
+// `known`: the columns the log may have (any other is an InputError: a misspelt optional column
+// would otherwise be silently replaced by its default).
+ReplayCsv readReplayCsv(const std::string& path, const std::vector<std::string>& known);
 
 // ecu-replay: one controller cycle per row.
 struct EcuLog {

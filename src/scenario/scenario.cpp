@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -200,6 +201,7 @@ Scenario loadScenario(const std::string& path, const ParamSet& defaults) {
   const XMLElement* terrain = nullptr;
   const XMLElement* schedule = nullptr;
   const XMLElement* hydraulics = nullptr;
+  std::map<std::string, int> paramLines;  // <param> names set in this file
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string n = e->Name();
     auto once = [&](const XMLElement*& slot) {
@@ -223,7 +225,10 @@ Scenario loadScenario(const std::string& path, const ParamSet& defaults) {
       sc.initial.heading_deg = xml::number(e, "heading_deg", path, -180, 180, 0);
     } else if (n == "param") {
       xml::allowOnly(e, {"name", "value"}, path);
-      sc.params.set(xml::required(e, "name", path), xml::required(e, "value", path), path, e->GetLineNum());
+      const std::string pn = xml::required(e, "name", path);
+      if (!paramLines.emplace(pn, e->GetLineNum()).second)
+        throw InputError(path, e->GetLineNum(), "parameter " + pn + " set twice (first at line " + std::to_string(paramLines[pn]) + ")");
+      sc.params.set(pn, xml::required(e, "value", path), path, e->GetLineNum());
     } else if (n == "params") {
       xml::allowOnly(e, {"file"}, path);
       const std::string f = xml::required(e, "file", path);

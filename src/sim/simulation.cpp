@@ -14,7 +14,7 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
       maxEngineRpm_(sc.params.get("sim.max_engine_speed_rpm")) {
   model_ = compileScene(sc, modelsDir);
   try {
-    vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial);
+    vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial, modelsDir + "/grader.xml");
     applyVehicleParams(model_, vehicle_->ids(), sc.params);
     data_ = mj_makeData(model_);
     frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params, sc.hydraulics_control);

@@ -89,8 +89,8 @@ void applyVehicleParams(mjModel* m, const VehicleIds& ids, const ParamSet& p) {
 }
 
 Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain,
-                 const InitialState& init)
-    : ids_(VehicleIds::resolve(m, "models/grader.xml")),
+                 const InitialState& init, const std::string& modelFile)
+    : ids_(VehicleIds::resolve(m, modelFile)),
       terrain_(terrain),
       initial_(init),
       tyreParams_(TyreParams::from(p)) {

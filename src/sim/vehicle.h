@@ -34,7 +34,9 @@ void applyVehicleParams(mjModel* m, const VehicleIds& ids, const ParamSet& p);
 
 class Vehicle {
  public:
-  Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain, const InitialState& init);
+  // `modelFile` names the MJCF in errors (a body or joint the binding needs is missing).
+  Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain, const InitialState& init,
+          const std::string& modelFile);
   // Puts the machine at the start of the terrain (mjData only; the vehicle's own states start
   // fresh when it is constructed).
   void reset(const mjModel* m, mjData* d) const;

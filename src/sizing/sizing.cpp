@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -96,6 +97,7 @@ std::vector<CatalogueUnit> loadCatalogue(const std::string& path, const std::str
     xml::allowOnly(s, {"name", "source"}, path);
     const std::string series = xml::required(s, "name", path);
     xml::required(s, "source", path);
+    std::map<double, int> sizes;  // size -> line, within this series
     for (const XMLElement* e = s->FirstChildElement(); e; e = e->NextSiblingElement()) {
       xml::expectName(e, "unit", path);
       if (motors)
@@ -111,6 +113,9 @@ std::vector<CatalogueUnit> loadCatalogue(const std::string& path, const std::str
       u.line = e->GetLineNum();
       u.source = xml::required(e, "source", path);
       u.size_cc = requiredNumber(e, "size_cc", path, 1, 10000);
+      if (!sizes.emplace(u.size_cc, u.line).second)
+        throw InputError(path, u.line, "duplicate unit size " + std::string(e->Attribute("size_cc")) + " cc in series " +
+                                           series + " (first at line " + std::to_string(sizes[u.size_cc]) + ")");
       u.max_speed_rpm = requiredNumber(e, "max_speed_rpm", path, 100, 30000);
       u.max_speed_reduced_rpm =
           motors ? requiredNumber(e, "max_speed_reduced_rpm", path, u.max_speed_rpm, 30000)
@@ -248,6 +253,8 @@ Spec loadSpec(const std::string& path, const std::string& modelsDir) {
       const std::string f = cat->Attribute(a);
       if (f.empty()) throw InputError(path, cat->GetLineNum(), std::string(a) + " is empty (expected a file name)");
       out = f[0] == '/' ? f : dirOf(path) + "/" + f;
+      if (!isRegularFile(out))
+        throw InputError(path, cat->GetLineNum(), std::string("cannot read the ") + a + " catalogue (got \"" + f + "\")");
     };
     rel("pumps", s.pumps_file);
     rel("motors", s.motors_file);
