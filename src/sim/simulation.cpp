@@ -1,6 +1,7 @@
 #include "sim/simulation.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/input_error.h"
 #include "sim/scene_builder.h"
@@ -50,6 +51,8 @@ void Simulation::step() { step(sc_.schedule.at(data_->time, &scheduleHint_)); }
 
 void Simulation::step(const OperatorInputs& in) {
   const double dt = model_->opt.timestep;
+  // Kept apart from data_->time: MuJoCo resets mjData (time 0) when it finds a bad state.
+  stepEndTime_ = data_->time + dt;
   mj_step1(model_, data_);
   double pumpLoad = 0;
   if (frontDrive_) {
@@ -60,7 +63,15 @@ void Simulation::step(const OperatorInputs& in) {
     fi.engine_speed_radps = vehicle_->engineSpeedRadps();
     pumpLoad = frontDrive_->compute(model_, data_, fi, hyd_);
   }
-  vehicle_->beforeStep(model_, data_, in, dt, pumpLoad);
+  try {
+    vehicle_->beforeStep(model_, data_, in, dt, pumpLoad);
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // The powertrain and tyres reject non-finite states (std::invalid_argument): that is a
+    // diverged simulation (exit 3 with the time), not a program error.
+    throw SimulationError(stepEndTime_, std::string("vehicle model: ") + e.what());
+  }
   mj_step2(model_, data_);
   vehicle_->afterStep(model_, data_);
   signals_ = vehicle_->signals();
@@ -71,23 +82,30 @@ void Simulation::step(const OperatorInputs& in) {
 
 void Simulation::checkHealth() {
   const mjData* d = data_;
+  const double t = stepEndTime_;
+  // MuJoCo resets the state when it finds NaN or huge values; its warning counters survive.
+  auto dof = [&](int w) { return " (degree of freedom " + std::to_string(d->warning[w].lastinfo) + ")"; };
+  if (d->warning[mjWARN_BADQPOS].number > 0)
+    throw SimulationError(t, "MuJoCo reported a bad position (NaN or huge)" + dof(mjWARN_BADQPOS));
+  if (d->warning[mjWARN_BADQVEL].number > 0)
+    throw SimulationError(t, "MuJoCo reported a bad velocity (NaN or huge)" + dof(mjWARN_BADQVEL));
   if (d->warning[mjWARN_BADQACC].number > 0)
-    throw SimulationError(d->time, "MuJoCo reported bad acceleration (the state diverged)");
+    throw SimulationError(t, "MuJoCo reported bad acceleration (the state diverged)" + dof(mjWARN_BADQACC));
   if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0)
-    throw SimulationError(d->time, "MuJoCo ran out of contact/constraint memory");
+    throw SimulationError(t, "MuJoCo ran out of contact/constraint memory");
   for (int i = 0; i < model_->nq; ++i)
-    if (!std::isfinite(d->qpos[i])) throw SimulationError(d->time, "NaN or Inf in the position state");
+    if (!std::isfinite(d->qpos[i])) throw SimulationError(t, "NaN or Inf in the position state");
   for (int i = 0; i < model_->nv; ++i)
     if (!std::isfinite(d->qvel[i]) || std::fabs(d->qvel[i]) > maxDofSpeed_)
-      throw SimulationError(d->time, "runaway velocity in degree of freedom " + std::to_string(i));
+      throw SimulationError(t, "runaway velocity in degree of freedom " + std::to_string(i));
   const Signals& s = signals_;
   // Below the terrain by more than a wheel diameter: it fell off the edge of the world or
   // through the ground; nothing after that is meaningful.
   if (s.z_m < terrainHeight(sc_.terrain, s.x_m) - fallLimit_)
-    throw SimulationError(d->time, "the machine left the terrain (tandem centre at z = " +
+    throw SimulationError(t, "the machine left the terrain (tandem centre at z = " +
                                        std::to_string(s.z_m) + " m)");
   if (!std::isfinite(s.engine_speed_rpm) || std::fabs(s.engine_speed_rpm) > maxEngineRpm_)
-    throw SimulationError(d->time, "engine speed diverged");
+    throw SimulationError(t, "engine speed diverged");
 }
 
 }  // namespace gs

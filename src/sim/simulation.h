@@ -48,6 +48,7 @@ class Simulation {
   Signals signals_;
   std::size_t scheduleHint_ = 0;
   long steps_ = 0;
+  double stepEndTime_ = 0;  // simulated time at the end of the step in progress
 };
 
 }  // namespace gs
