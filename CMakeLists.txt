@@ -91,6 +91,10 @@ endif()
 add_executable(check_model tests/tools/check_model.cpp)
 target_link_libraries(check_model PRIVATE mujoco::mujoco)
 
+# Long seeded soak of the whole machine (tools/soak.cpp; not a ctest: an hour of simulated time).
+add_executable(soak tools/soak.cpp)
+target_link_libraries(soak PRIVATE gs_sim)
+
 # Every scene file loads and steps in MuJoCo's own tools, without our code.
 find_program(MUJOCO_TESTSPEED mujoco-testspeed)
 if(MUJOCO_TESTSPEED)
