@@ -1,6 +1,9 @@
 #include "sweep/sweep.h"
 
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -529,6 +532,11 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
       row += rr.failed ? ",0" : ",1";
       for (const std::string& c : sp.outputs) row += "," + (rr.failed ? std::string() : cell(j, c));
       rr.row = row;
+#ifdef __GLIBC__
+      // Each run compiles and frees a whole model; glibc keeps the freed pages (tools/soak.cpp
+      // measured the RSS creeping ~2 MiB per run with a flat heap). Give them back.
+      malloc_trim(0);
+#endif
       done.fetch_add(1);
     }
   };

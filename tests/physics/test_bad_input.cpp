@@ -103,6 +103,8 @@ const Case kCases[] = {
   {"scenario_duplicate_attribute", "run", "<scenario name=\"s\" duration=\"1\" duration=\"2\"/>\n", nullptr, false, 1},
   {"scenario_missing_required", "run", "<scenario name=\"s\">\n</scenario>\n", nullptr, false, 1},
   {"scenario_out_of_range", "run", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" throttle=\"150\"/></schedule></scenario>\n", nullptr, false, 2},
+  {"scenario_out_of_range_gear", "run", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" gear=\"9\"/></schedule></scenario>\n", nullptr, false, 2},
+  {"scenario_negative_duration", "run", "<scenario name=\"s\" duration=\"-1\"/>\n", nullptr, false, 1},
   {"scenario_out_of_range_time", "run", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\"/>\n<at t=\"5\"/></schedule></scenario>\n", nullptr, false, 3},
   {"scenario_nan", "run", "<scenario name=\"s\" duration=\"1\">\n<param name=\"vehicle.mass_kg\" value=\"NaN\"/></scenario>\n", nullptr, false, 2},
   {"scenario_inf", "run", "<scenario name=\"s\"\n duration=\"inf\"/>\n", nullptr, false, 1},
@@ -169,6 +171,8 @@ const Case kCases[] = {
   {"catalogue_duplicate", "size", SPEC_WITH_PUMPS, "<pumps>\n<series name=\"a\" source=\"b\">\n<unit size_cc=\"56\" max_speed_rpm=\"3600\" nominal_pressure_bar=\"400\" max_pressure_bar=\"450\" source=\"c\"/>\n<unit size_cc=\"56\" max_speed_rpm=\"3000\" nominal_pressure_bar=\"400\" max_pressure_bar=\"450\" source=\"c\"/>\n</series>\n</pumps>\n", true, 4},
   {"catalogue_missing_required", "size", SPEC_WITH_PUMPS, "<pumps>\n<series name=\"a\" source=\"b\">\n<unit max_speed_rpm=\"3600\" nominal_pressure_bar=\"400\" max_pressure_bar=\"450\" source=\"c\"/>\n</series>\n</pumps>\n", true, 3},
   {"catalogue_nan", "size", SPEC_WITH_PUMPS, "<pumps>\n<series name=\"a\" source=\"b\">\n<unit size_cc=\"nan\" max_speed_rpm=\"3600\" nominal_pressure_bar=\"400\" max_pressure_bar=\"450\" source=\"c\"/>\n</series>\n</pumps>\n", true, 3},
+  {"catalogue_inf", "size", SPEC_WITH_PUMPS, "<pumps>\n<series name=\"a\" source=\"b\">\n<unit size_cc=\"56\" max_speed_rpm=\"inf\" nominal_pressure_bar=\"400\" max_pressure_bar=\"450\" source=\"c\"/>\n</series>\n</pumps>\n", true, 3},
+  {"catalogue_wrong_type", "size", SPEC_WITH_PUMPS, "<pumps>\n<series name=\"a\" source=\"b\">\n<unit size_cc=\"56cc\" max_speed_rpm=\"3600\" nominal_pressure_bar=\"400\" max_pressure_bar=\"450\" source=\"c\"/>\n</series>\n</pumps>\n", true, 3},
   {"catalogue_out_of_range", "size", SPEC_WITH_PUMPS, "<pumps>\n<series name=\"a\" source=\"b\">\n<unit size_cc=\"56\" max_speed_rpm=\"3600\" nominal_pressure_bar=\"400\" max_pressure_bar=\"300\" source=\"c\"/>\n</series>\n</pumps>\n", true, 3},
   // ---- ecu-replay log
   {"ecu_log_unreadable", "ecu-replay", nullptr, nullptr, false, 0},

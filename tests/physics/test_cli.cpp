@@ -51,36 +51,7 @@ std::string write(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-struct BadInput {
-  const char* name;
-  const char* xml;  // nullptr: the file does not exist
-};
-
-class CliBadInput : public ::testing::TestWithParam<BadInput> {};
-
-TEST_P(CliBadInput, ExitTwoOneLineNoOutput) {
-  const BadInput& c = GetParam();
-  const std::string path = c.xml ? write(std::string(c.name) + ".xml", c.xml) : ::testing::TempDir() + "missing.xml";
-  const std::string out = ::testing::TempDir() + testTag() + "_out";
-  const Result r = runCli("run " + path + " -o " + out);
-  EXPECT_EQ(r.rc, 2) << r.err;
-  EXPECT_EQ(r.err.rfind(path + ":", 0), 0u) << r.err;      // FILE:LINE: ...
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
-  EXPECT_FALSE(exists(out)) << "output left behind";
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Classes, CliBadInput,
-    ::testing::Values(
-        BadInput{"unreadable", nullptr},
-        BadInput{"malformed", "<scenario name=\"s\" duration=\"1\">\n<terrain\n</scenario>"},
-        BadInput{"unknown_element", "<scenario name=\"s\" duration=\"1\">\n<engine/>\n</scenario>"},
-        BadInput{"unknown_attribute", "<scenario name=\"s\" duration=\"1\">\n<terrain colour=\"red\"/>\n</scenario>"},
-        BadInput{"gear_9", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" gear=\"9\"/></schedule></scenario>"},
-        BadInput{"throttle_150", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" throttle=\"150\"/></schedule></scenario>"},
-        BadInput{"negative_duration", "<scenario name=\"s\" duration=\"-1\"/>"},
-        BadInput{"nan", "<scenario name=\"s\" duration=\"1\">\n<param name=\"vehicle.mass_kg\" value=\"NaN\"/></scenario>"}),
-    [](const auto& info) { return std::string(info.param.name); });
+// Bad input of every class and format: tests/physics/test_bad_input.cpp (table in tests/README.md).
 
 TEST(Cli, UnwritableOutputIsBadInput) {
   const std::string sc = write("ok.xml", "<scenario name=\"ok\" duration=\"0.1\"/>");
@@ -96,8 +67,8 @@ TEST(Cli, HelpAndUnknownCommand) {
 
 TEST(Cli, TwoRunsGiveIdenticalBytes) {
   const std::string sc = write("det.xml", R"(<scenario name="det" duration="4">
-    <terrain type="flat" surface="wet_clay_loam"/>
-    <schedule><at t="0" gear="2" throttle="60" steer_deg="0"/><at t="2" steer_deg="15" brake="0"/>
+    <terrain type="flat" surface="wet_clay_loam"/><hydraulics config="single_pump_divider"/>
+    <schedule><at t="0" gear="2" throttle="60" steer_deg="0" awd="1"/><at t="2" steer_deg="15" brake="0"/>
     <at t="3" gear="3"/></schedule></scenario>)");
   const std::string a = ::testing::TempDir() + testTag() + "_a", b = ::testing::TempDir() + testTag() + "_b";
   ASSERT_EQ(runCli("run " + sc + " -q -o " + a).rc, 0);
