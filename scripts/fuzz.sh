@@ -48,6 +48,8 @@ for t in "${TARGETS[@]}"; do
   for f in $(seed $t); do cp "$f" "$B/corpus/$t/seed_$(basename "$f")"; done
 done
 
+trap 'pkill -P $$ xargs 2>/dev/null; exit 130' INT TERM
+
 run_one() {
   local t=$1 dict=()
   case $t in ecu_log|hydro_log) ;; *) dict=(-dict=fuzz/xml.dict) ;; esac
@@ -60,6 +62,8 @@ export B SECS
 printf '%s\n' "${TARGETS[@]}" | xargs -P 2 -I{} bash -c 'run_one {} || echo "fuzz_{} FAILED (see '$B'/logs/{}.log)"'
 
 status=0
+passed=0
+failed=0
 printf '%-10s %12s %8s %10s %8s  %s\n' target execs seconds exec/s corpus findings
 for t in "${TARGETS[@]}"; do
   L=$B/logs/$t.log
@@ -68,9 +72,10 @@ for t in "${TARGETS[@]}"; do
   corpus=$(ls $B/corpus/$t | wc -l)
   found=$(ls $B/findings 2>/dev/null | grep -c "^${t}_" || true)
   bad=$(grep -cE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|SUMMARY: ' "$L" || true)
-  [ "$found" -gt 0 ] || [ "$bad" -gt 0 ] && status=1
+  if [ "$found" -gt 0 ] || [ "$bad" -gt 0 ] || [ -z "${execs:-}" ]; then status=1; failed=$((failed + 1)); else passed=$((passed + 1)); fi
   printf '%-10s %12s %8s %10s %8s  %s\n' "$t" "${execs:-?}" "${secs:-?}" \
     "$([ -n "${execs:-}" ] && [ -n "${secs:-}" ] && [ "$secs" -gt 0 ] && echo $((execs / secs)) || echo ?)" \
     "$corpus" "$found"
 done
+echo "fuzz: $passed passed, $failed failed"
 exit $status
