@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs every Debian package grader-sim needs. Idempotent: does nothing when all are present.
+#   scripts/setup.sh            the build, test and rendering packages
+#   scripts/setup.sh PKG ...    those packages instead (scripts/fuzz.sh: clang and libFuzzer)
 set -euo pipefail
 PKGS=(build-essential cmake libmujoco-dev libmujoco-samples libeigen3-dev libosmesa6-dev
       libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
       libqhull-dev pkg-config ffmpeg gnuplot-nox python3)
+[ $# -gt 0 ] && PKGS=("$@")
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   const int nSeg = int(std::ceil(hours * 3600 / segment - 1e-9));
   std::printf("soak: %d segments of %.0f s (%.2f h), seed %lu, scenarios in %s/\n", nSeg, segment, hours, seed, out.c_str());
   std::printf("%4s %-44s %7s %6s %9s %8s %8s %7s %6s  %s\n", "seg", "terrain, surface, hydraulics", "wall_s", "RTF",
-              "energy_%", "volume", "heap_MiB", "rss_MiB", "awd_on", "result");
+              "energy", "volume", "heap_MiB", "rss_MiB", "awd_on", "result");
   bool ok = true;
   double rss2 = 0, rssLast = 0, heap2 = 0, heapLast = 0, simTotal = 0, wallTotal = 0;
   std::uint64_t checksum = 1469598103934665603ull;
@@ -178,9 +178,9 @@ int main(int argc, char** argv) {
         const double losses = e[hyd::E_LEAKAGE] + e[hyd::E_RELIEF] + e[hyd::E_CHARGE_RELIEF] + e[hyd::E_MAKEUP] +
                               e[hyd::E_FLUSHING] + e[hyd::E_DIVIDER] + e[hyd::E_FRICTION];
         if (e[hyd::E_PUMP_SHAFT] > 1e3) {
-          energyErr = 100 * ((e[hyd::E_MOTOR_SHAFT] + losses + e[hyd::E_STORED] - e[hyd::E_CAVITATION]) /
-                                 e[hyd::E_PUMP_SHAFT] - 1);
-          if (std::fabs(energyErr) > 1.0) result = "ENERGY BALANCE";
+          energyErr = (e[hyd::E_MOTOR_SHAFT] + losses + e[hyd::E_STORED] - e[hyd::E_CAVITATION]) /
+                          e[hyd::E_PUMP_SHAFT] - 1;
+          if (std::fabs(energyErr) > 0.01) result = "ENERGY BALANCE";
         }
         const hyd::Layout layout = sc.hydraulics == HydraulicsConfig::DualPumpPto ? hyd::Layout::DualPumpPto
                                                                                   : hyd::Layout::SinglePumpDivider;
@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
     heapLast = heapMiB();
     if (k == 1 || nSeg == 1) rss2 = rssLast, heap2 = heapLast;
     if (result != "ok") ok = false;
-    std::printf("%4d %-44s %7.1f %6.1f %9.4f %8.1e %8.2f %7.1f %5.0f%%  %s\n", k, sg.label.c_str(), wall,
+    std::printf("%4d %-44s %7.1f %6.1f %9.1e %8.1e %8.2f %7.1f %5.0f%%  %s\n", k, sg.label.c_str(), wall,
                 wall > 0 ? simT / wall : 0.0, energyErr, volErr, heapLast, rssLast, 100 * awdOn, result.c_str());
     std::fflush(stdout);
   }

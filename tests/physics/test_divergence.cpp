@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -88,41 +89,38 @@ TEST(Divergence, CliExitThreeLineSummaryAndWholeRows) {
   EXPECT_GT(last_t, t_fail - 0.05);  // written up to the last output sample before the failure
 }
 
+// Drives for 0.5 s, lets `corrupt` break the state, steps on: the failure must come at once.
+static void expectFailureAfter(const char* name, const std::function<void(Simulation&)>& corrupt) {
+  Simulation sim(scenario(name, kDrive), GRADER_SIM_MODELS_DIR);
+  sim.settle();
+  while (sim.time() < 0.5) sim.step();
+  corrupt(sim);
+  const SimulationError e = stepUntilFailure(sim, 1.0);
+  EXPECT_NEAR(e.t_s, 0.5, 0.01) << e.what();
+  EXPECT_EQ(std::string(e.what()).rfind("simulation failed at t=", 0), 0u);
+  std::printf("%s\n", e.what());
+}
+
 // NaN in a wheel's speed: MuJoCo finds it first (mj_checkVel), warns and resets mjData to time 0;
 // the run must still stop, at the time the step would have ended, not at 0 or after the reset.
 TEST(Divergence, NanInAWheelSpeedIsASimulationFailure) {
-  Simulation sim(scenario("nan_wheel", kDrive), GRADER_SIM_MODELS_DIR);
-  sim.settle();
-  while (sim.time() < 0.5) sim.step();
-  const int dof = sim.model()->jnt_dofadr[mj_name2id(sim.model(), mjOBJ_JOINT, "wheel_rl_f")];
-  ASSERT_GE(dof, 0);
-  sim.data()->qvel[dof] = std::numeric_limits<double>::quiet_NaN();
-  const SimulationError e = stepUntilFailure(sim, 1.0);
-  EXPECT_NEAR(e.t_s, 0.5, 0.01) << e.what();
-  std::printf("%s\n", e.what());
+  expectFailureAfter("nan_wheel", [](Simulation& sim) {
+    const int j = mj_name2id(sim.model(), mjOBJ_JOINT, "wheel_rl_f");
+    ASSERT_GE(j, 0);
+    sim.data()->qvel[sim.model()->jnt_dofadr[j]] = std::numeric_limits<double>::quiet_NaN();
+  });
 }
 
 // NaN in the hydrostatic circuit's state (a line pressure): the plugin stops the run.
 TEST(Divergence, NanInTheHydraulicStateIsASimulationFailure) {
-  Simulation sim(scenario("nan_hydro", kDrive), GRADER_SIM_MODELS_DIR);
-  sim.settle();
-  while (sim.time() < 0.5) sim.step();
-  ASSERT_GT(sim.model()->nuserdata, 0);
-  sim.data()->userdata[1] = std::numeric_limits<double>::quiet_NaN();  // CircuitState::p[0]
-  const SimulationError e = stepUntilFailure(sim, 1.0);
-  EXPECT_NEAR(e.t_s, 0.5, 0.01) << e.what();
-  std::printf("%s\n", e.what());
+  expectFailureAfter("nan_hydro", [](Simulation& sim) {
+    ASSERT_GT(sim.model()->nuserdata, 0);
+    sim.data()->userdata[1] = std::numeric_limits<double>::quiet_NaN();  // CircuitState::p[0]
+  });
 }
 
 // A runaway body velocity (what a blown-up contact produces) is caught at the step it appears
 // (MuJoCo's bad-acceleration warning; it too resets mjData).
 TEST(Divergence, RunawayVelocityIsASimulationFailure) {
-  Simulation sim(scenario("runaway_body", kDrive), GRADER_SIM_MODELS_DIR);
-  sim.settle();
-  while (sim.time() < 0.5) sim.step();
-  sim.data()->qvel[2] = 1e7;  // the free joint's vertical speed [m/s]
-  const SimulationError e = stepUntilFailure(sim, 1.0);
-  EXPECT_NEAR(e.t_s, 0.5, 0.01) << e.what();
-  EXPECT_NE(std::string(e.what()).find("simulation failed at t="), std::string::npos);
-  std::printf("%s\n", e.what());
+  expectFailureAfter("runaway_body", [](Simulation& sim) { sim.data()->qvel[2] = 1e7; });  // free joint, vertical [m/s]
 }
