@@ -1,7 +1,5 @@
 #include "render/frame_renderer.h"
 
-#include <GL/gl.h>
-#include <GL/glext.h>
 
 #include <algorithm>
 #include <cstring>
@@ -25,7 +23,7 @@ int fontScaleFor(int height) {
 FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, Quality quality)
     : gl_(makeOsMesaContext()), w_(width), h_(height), preset_(presetFor(quality)),
       raw_(size_t(width) * height * 3), image_(raw_.size()) {
-  // The offscreen buffer size, multisampling and shadow settings are read from the model when
+  // The offscreen buffer size and shadow settings are read from the model when
   // the context is made; a private copy keeps the simulation's model untouched.
   model_ = makeRenderModel(m, width, height, quality);
   mjr_defaultContext(&con_);
@@ -36,11 +34,6 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, Quality qu
     mj_deleteModel(model_);
     throw std::runtime_error("render: the offscreen framebuffer is not available");
   }
-  if (con_.offSamples > 0 && con_.offFBO_r) {
-    bindFramebuffer_ = reinterpret_cast<decltype(bindFramebuffer_)>(gl_->procAddress("glBindFramebuffer"));
-    blitFramebuffer_ = reinterpret_cast<decltype(blitFramebuffer_)>(gl_->procAddress("glBlitFramebuffer"));
-    if (!bindFramebuffer_ || !blitFramebuffer_) bindFramebuffer_ = nullptr, blitFramebuffer_ = nullptr;
-  }
 }
 
 FrameRenderer::~FrameRenderer() {
@@ -50,34 +43,21 @@ FrameRenderer::~FrameRenderer() {
 
 const std::vector<unsigned char>& FrameRenderer::render(mjvScene* scn, const HudData* hud) {
   const mjrRect vp = {0, 0, w_, h_};
+  gl_->makeCurrent();
   scn->flags[mjRND_SHADOW] = preset_.shadows;
   scn->flags[mjRND_REFLECTION] = preset_.reflections;
   scn->flags[mjRND_SKYBOX] = 1;
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   mjr_render(vp, scn, &con_);
-  if (bindFramebuffer_) {
-    // Resolve the multisampled scene first and draw the HUD on the resolved image: text and
-    // panels need no anti-aliasing, and drawing them per sample cost a third of a high frame.
-    bindFramebuffer_(GL_READ_FRAMEBUFFER, con_.offFBO);
-    bindFramebuffer_(GL_DRAW_FRAMEBUFFER, con_.offFBO_r);
-    blitFramebuffer_(0, 0, w_, h_, 0, 0, w_, h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    bindFramebuffer_(GL_FRAMEBUFFER, con_.offFBO_r);
-    if (hud) drawHud(&con_, vp, *hud);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w_, h_, GL_RGB, GL_UNSIGNED_BYTE, raw_.data());
-    mjr_setBuffer(mjFB_OFFSCREEN, &con_);  // back to MuJoCo's multisampled buffer
-  } else {
-    if (preset_.fxaa) {
-      // Anti-alias the scene alone and put it back, so the HUD's text stays crisp.
-      aa_.resize(raw_.size());
-      mjr_readPixels(raw_.data(), nullptr, vp, &con_);
-      fxaa_.apply(raw_.data(), aa_.data(), w_, h_);
-      mjr_drawPixels(aa_.data(), nullptr, vp, &con_);
-    }
-    if (hud) drawHud(&con_, vp, *hud);
+  if (preset_.fxaa) {
+    // Anti-alias the scene alone and put it back, so the HUD's text stays crisp.
+    aa_.resize(raw_.size());
     mjr_readPixels(raw_.data(), nullptr, vp, &con_);
+    fxaa_.apply(raw_.data(), aa_.data(), w_, h_);
+    mjr_drawPixels(aa_.data(), nullptr, vp, &con_);
   }
+  if (hud) drawHud(&con_, vp, *hud);
+  mjr_readPixels(raw_.data(), nullptr, vp, &con_);
   // OpenGL rows come out bottom-up; images and video want them top-down.
   const size_t row = size_t(w_) * 3;
   for (int y = 0; y < h_; ++y) std::memcpy(&image_[y * row], &raw_[(h_ - 1 - y) * row], row);

@@ -1,6 +1,6 @@
 #pragma once
 // Turns a captured scene into an RGB image: MuJoCo's renderer on a headless GL context, with the
-// quality preset's shadows, reflections and multisampling, and the HUD drawn on top.
+// quality preset's shadows, reflections and anti-aliasing (FXAA), and the HUD drawn on top.
 // Everything here runs on the thread that constructed the renderer (the GL context's thread).
 #include <mujoco/mujoco.h>
 
@@ -40,9 +40,6 @@ class FrameRenderer {
   QualityPreset preset_;
   std::vector<unsigned char> raw_, image_, aa_;
   Fxaa fxaa_;
-  // GL 3.0 framebuffer calls for drawing the HUD after the multisample resolve (null: no MSAA).
-  void (*bindFramebuffer_)(unsigned, unsigned) = nullptr;
-  void (*blitFramebuffer_)(int, int, int, int, int, int, int, int, unsigned, unsigned) = nullptr;
 };
 
 }  // namespace gs::render

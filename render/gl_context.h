@@ -11,8 +11,9 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual std::string name() const = 0;  // "osmesa (llvmpipe ...)", for logs and reports
-  // An OpenGL entry point of this context (nullptr when it has none).
-  virtual void* procAddress(const char* fn) const = 0;
+  // Makes this context current on the calling thread again (another renderer on the same thread
+  // may have made its own current since).
+  virtual void makeCurrent() = 0;
 };
 
 // Creates an OSMesa context and makes it current on the calling thread; throws std::runtime_error

@@ -23,7 +23,10 @@ class OsMesaContext : public GlContext {
     }
   }
   ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
-  void* procAddress(const char* fn) const override { return reinterpret_cast<void*>(OSMesaGetProcAddress(fn)); }
+  void makeCurrent() override {
+    if (OSMesaGetCurrentContext() != ctx_ && !OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide))
+      throw std::runtime_error("OSMesa: cannot make the context current");
+  }
   std::string name() const override {
     const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     return std::string("osmesa (") + (r ? r : "?") + ")";

@@ -19,7 +19,9 @@ mjModel* makeRenderModel(const mjModel* m, int width, int height, Quality qualit
   const double extent = r->stat.extent > 0 ? r->stat.extent : 1.0;  // the map values scale by it
   r->vis.global.offwidth = width;
   r->vis.global.offheight = height;
-  r->vis.quality.offsamples = q.samples;
+  // No multisampling: llvmpipe rasterizes every sample (2.2x the frame time at 2x or 4x); the
+  // high preset anti-aliases with FXAA on the CPU instead (render/fxaa.h).
+  r->vis.quality.offsamples = 0;
   r->vis.quality.shadowsize = q.shadow_size;
   // llvmpipe transforms and lights vertices on one thread, so triangles cost. Boxes and cylinder
   // sides need no subdivision under directional lights (MuJoCo's defaults, 4x4 quads per box face

@@ -12,8 +12,8 @@ QualityPreset presetFor(Quality q) {
   // doubles the frame time and multisampling (any sample count) more than doubles it again, so
   // high anti-aliases with FXAA instead, and draft drops both; draft also uses fewer facets and
   // x264 "superfast" (8 instead of 12 ms of CPU per frame, files twice the size).
-  if (q == Quality::Draft) return {false, false, 0, false, 1024, 20, "superfast", 26};
-  return {true, true, 0, true, 2048, 28, "veryfast", 20};
+  if (q == Quality::Draft) return {false, false, false, 1024, 20, "superfast", 26};
+  return {true, true, true, 2048, 28, "veryfast", 20};
 }
 
 namespace {

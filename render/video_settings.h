@@ -18,7 +18,6 @@ struct VideoSettings {
 // x264; high: shadows, reflections, FXAA anti-aliasing, better x264 settings.
 struct QualityPreset {
   bool shadows, reflections;
-  int samples;            // multisample anti-aliasing (0 = off)
   bool fxaa;              // FXAA post-process on the scene (render/fxaa.h), before the HUD
   int shadow_size;        // shadow-map texture side [px]
   int slices;             // facets around a cylinder / sphere (MuJoCo default 28)
