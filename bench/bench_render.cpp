@@ -14,6 +14,7 @@
 #include <string>
 
 #include "render/frame_renderer.h"
+#include "render/fxaa.h"
 #include "render/scene_capture.h"
 #include "render/video_recorder.h"
 #include "scenario/scenario.h"
@@ -55,6 +56,28 @@ void BM_RenderFrame(benchmark::State& state) {
   state.SetLabel(gs::render::toString(quality(state)));
 }
 BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The high preset's anti-aliasing alone (render/fxaa.h) on a rendered 1280x720 frame.
+void BM_Fxaa(benchmark::State& state) {
+  gs::Simulation sim(videoScenario(10), GRADER_SIM_MODELS_DIR);
+  sim.settle();
+  gs::render::FrameRenderer r(sim.model(), 1280, 720, gs::render::Quality::Draft);
+  gs::render::SceneCapture cap(r.model(), "chase");
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(sim.model(), &scn, 2000);
+  const double slip[6] = {};
+  cap.capture(sim.data(), slip, 0, 1.0 / 30, &scn);
+  const std::vector<unsigned char> in = r.render(&scn, nullptr);
+  mjv_freeScene(&scn);
+  std::vector<unsigned char> out(in.size());
+  gs::render::Fxaa f;
+  for (auto _ : state) {
+    f.apply(in.data(), out.data(), 1280, 720);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_Fxaa)->Unit(benchmark::kMillisecond);
 
 // CPU seconds used so far by this process and its finished children (ffmpeg): unlike wall time
 // it hardly depends on what else runs on the machine.
