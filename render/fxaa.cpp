@@ -11,8 +11,8 @@ namespace {
 // FXAA 3.11 "PC quality 12" settings: an edge needs a local contrast above
 // max(kEdgeMin, kEdge * local max luma); kSubpix is the share of the sub-pixel blend.
 constexpr float kEdge = 0.166f, kEdgeMin = 0.0833f, kSubpix = 0.75f;
-// Search steps along the edge (pixels, growing as in 3.11's quality 12 preset) and the guess
-// taken past the last step.
+// Search steps along the edge in pixels, growing as in 3.11's quality-12 preset (the last, 8 px,
+// is its guess past the searched span): 22.5 px each way at most.
 constexpr float kSteps[] = {1.0f, 1.5f, 2.0f, 2.0f, 2.0f, 2.0f, 4.0f, 8.0f};
 constexpr int kNumSteps = sizeof(kSteps) / sizeof(kSteps[0]);
 

@@ -30,20 +30,17 @@
 //   motor_speed_right_rpm, wheel_speed_fl_rpm, wheel_speed_fr_rpm, front_torque_actual_Nm,
 //   pump_flow_lpm.
 //
+// Both logs: '#' comment lines and blank lines are skipped; a column not listed here, or one
+// given twice, is an error (a misspelt optional column would otherwise silently default).
 // Bad logs: one line FILE:LINE: ..., exit 2, nothing written (output is built in memory first).
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
 #include "core/input_error.h"
-#include "hydrostatic/ecu/ecu.h"
 #include "hydrostatic/ecu/ecu_params.h"
 #include "replay/replay_log.h"
 #include "scenario/scenario.h"
