@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SECS=${1:-60}
 shift || true
-ALL=(scenario params sizing catalogue sweep ecu_log hydro_log)
+ALL=(scenario scene params sizing catalogue sweep ecu_log hydro_log)
 TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=("${ALL[@]}")
 
@@ -23,7 +23,7 @@ cmake --build $B -j2 > $B.build.log 2>&1 || { tail -30 $B.build.log; exit 1; }
 
 seed() {  # target -> files of its format
   case $1 in
-    scenario) ls scenarios/*.xml scenarios/experiments/*_base.xml fuzz/seeds/scenario/* ;;
+    scenario|scene) ls scenarios/*.xml scenarios/experiments/*_base.xml fuzz/seeds/scenario/* ;;
     params) ls models/params/*.xml fuzz/seeds/params/* 2>/dev/null || true ;;
     sizing) ls scenarios/sizing/*.xml ;;
     catalogue) ls models/catalogue/pumps.xml models/catalogue/motors.xml ;;
