@@ -19,7 +19,7 @@ bash scripts/setup.sh clang libclang-rt-14-dev
 
 B=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B $B -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGS_FUZZ=ON > /dev/null
-cmake --build $B -j2 > $B.build.log 2>&1 || { tail -30 $B.build.log; exit 1; }
+cmake --build $B -j2 > $B/build.log 2>&1 || { tail -30 $B/build.log; exit 1; }
 
 seed() {  # target -> files of its format
   case $1 in
