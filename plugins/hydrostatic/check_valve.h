@@ -1,24 +1,12 @@
 #pragma once
 // Check valve (make-up check from the charge gallery into a main line): opens when the inlet
 // exceeds the outlet by the cracking pressure, opening linear in the excess (thesis 2.5: "valve
-// opening linearly proportional to the pressure difference"); closed in reverse. Same smoothed
-// knee as the relief valve.
-#include "hydrostatic/smooth.h"
+// opening linearly proportional to the pressure difference"); closed in reverse. That is the
+// relief valve's law (eq. 3.22, same smoothed knee) with the cracking pressure as its setting.
+#include "hydrostatic/relief_valve.h"
 
 namespace gs::hyd {
 
-class CheckValve {
- public:
-  CheckValve() = default;
-  CheckValve(double cracking_Pa, double gain_m3ps_per_Pa, double smoothing_Pa)
-      : crack_(cracking_Pa), k_(gain_m3ps_per_Pa), w_(smoothing_Pa) {}
-  ValueSlope flow(double dp_Pa) const {
-    const ValueSlope s = softplus(dp_Pa - crack_, w_);
-    return {k_ * s.v, k_ * s.dv};
-  }
-
- private:
-  double crack_ = 0, k_ = 0, w_ = 1;
-};
+using CheckValve = ReliefValve;  // CheckValve(cracking_Pa, gain_m3ps_per_Pa, smoothing_Pa)
 
 }  // namespace gs::hyd

@@ -18,8 +18,6 @@ class ReliefValve {
     const ValueSlope s = softplus(dp_Pa - set_, w_);
     return {k_ * s.v, k_ * s.dv};
   }
-  double settingPa() const { return set_; }
-  double gain() const { return k_; }
 
  private:
   double set_ = 0, k_ = 0, w_ = 1;

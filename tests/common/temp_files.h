@@ -2,7 +2,10 @@
 // Per-test temporary files: ctest runs tests in parallel, so every name carries the test's own.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace gs::test {
@@ -20,6 +23,20 @@ inline std::string writeTemp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + testTag() + "_" + name;
   std::ofstream(path) << text;
   return path;
+}
+
+// Whole file as bytes ("" when unreadable).
+inline std::string readAll(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Anything at `path`, a dangling link included (lstat): for "nothing left behind" checks.
+inline bool exists(const std::string& path) {
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0;
 }
 
 }  // namespace gs::test

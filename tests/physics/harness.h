@@ -2,6 +2,7 @@
 // Shared helpers for the whole-machine physics checks: scenarios written inline, run in-process.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -14,6 +15,18 @@ namespace gs::test {
 
 constexpr double kG = 9.81;  // MuJoCo's default gravity, as in the scene
 
+
+// `grader-sim ARGS` as a user runs it; `env` is prepended (e.g. "GRADER_SIM_MODELS=/x ").
+struct CliResult {
+  int rc;
+  std::string out, err;
+};
+inline CliResult runCli(const std::string& args, const std::string& env = "") {
+  const std::string base = ::testing::TempDir() + testTag();
+  const std::string cmd = env + GRADER_SIM_BIN + " " + args + " >" + base + "_stdout.txt 2>" + base + "_stderr.txt";
+  const int status = std::system(cmd.c_str());
+  return {WEXITSTATUS(status), readAll(base + "_stdout.txt"), readAll(base + "_stderr.txt")};
+}
 
 inline std::string writeScenario(const std::string& name, const std::string& xml) {
   const std::string path = ::testing::TempDir() + testTag() + "_" + name + ".xml";

@@ -11,24 +11,16 @@
 #include <sstream>
 #include <string>
 
-#include "../common/temp_files.h"
+#include "harness.h"
 
 namespace {
 
+using gs::test::exists;
+using gs::test::runCli;
 using gs::test::testTag;
+using gs::test::writeTemp;
 
 std::string dir() { return ::testing::TempDir() + testTag(); }
-
-std::string put(const std::string& name, const std::string& text) {
-  const std::string p = dir() + "_" + name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
-
-bool exists(const std::string& p) {
-  struct stat st;
-  return ::lstat(p.c_str(), &st) == 0;
-}
 
 struct Case {
   const char* name;     // <format>_<class>
@@ -50,7 +42,7 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, ExitTwoOneLineFileLineNoOutput) {
   const Case& c = GetParam();
-  const std::string ok = put("ok.xml", "<scenario name=\"ok\" duration=\"0.2\"/>\n");
+  const std::string ok = writeTemp("ok.xml", "<scenario name=\"ok\" duration=\"0.2\"/>\n");
   const std::string other = dir() + "_other.xml";
   if (c.other) std::ofstream(other, std::ios::binary) << fill(c.other, other, ok);
   std::string input = dir() + "_input";
@@ -64,15 +56,9 @@ TEST_P(BadInput, ExitTwoOneLineFileLineNoOutput) {
   const std::string cmd = c.command;
   const std::string out = dir() + (cmd == "run" || cmd == "sweep" ? "_outdir" : "_out.file");
   std::system(("rm -rf '" + out + "' '" + out + ".tmp'").c_str());  // a previous run's
-  const std::string errFile = dir() + "_stderr.txt";
-  const std::string line = std::string(GRADER_SIM_BIN) + " " + cmd + " " + input + " -o " + out +
-                           (cmd == "run" || cmd == "sweep" ? " -q" : "") + " >/dev/null 2>" + errFile;
-  const int status = std::system(line.c_str());
-  std::ifstream ef(errFile);
-  std::stringstream ss;
-  ss << ef.rdbuf();
-  const std::string err = ss.str();
-  EXPECT_EQ(WEXITSTATUS(status), 2) << err;
+  const auto r = runCli(cmd + " " + input + " -o " + out + (cmd == "run" || cmd == "sweep" ? " -q" : ""));
+  const std::string& err = r.err;
+  EXPECT_EQ(r.rc, 2) << err;
   const std::string where = (c.faultInOther ? other : input) + ":" + std::to_string(c.line) + ": ";
   EXPECT_EQ(err.rfind(where, 0), 0u) << "expected " << where << "...\ngot " << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
@@ -218,18 +204,13 @@ INSTANTIATE_TEST_SUITE_P(Classes, BadInput, ::testing::ValuesIn(kCases), caseNam
 // quoted in the line, gives the XML line).
 TEST(BadInput, ModelsDirectory) {
   const std::string models = dir() + "_models", out = dir() + "_outdir";
-  const std::string sc = put("ok.xml", "<scenario name=\"ok\" duration=\"0.2\"/>\n");
+  const std::string sc = writeTemp("ok.xml", "<scenario name=\"ok\" duration=\"0.2\"/>\n");
   std::system(("rm -rf '" + models + "' && mkdir -p '" + models + "'").c_str());
   auto runWith = [&](const std::string& expectFile) {
     std::system(("rm -rf '" + out + "'").c_str());
-    const std::string errFile = dir() + "_stderr.txt";
-    const int status = std::system(("GRADER_SIM_MODELS='" + models + "' " + GRADER_SIM_BIN + " run " + sc + " -q -o " +
-                                    out + " >/dev/null 2>" + errFile).c_str());
-    std::ifstream ef(errFile);
-    std::stringstream ss;
-    ss << ef.rdbuf();
-    const std::string err = ss.str();
-    EXPECT_EQ(WEXITSTATUS(status), 2) << err;
+    const auto r = runCli("run " + sc + " -q -o " + out, "GRADER_SIM_MODELS='" + models + "' ");
+    const std::string& err = r.err;
+    EXPECT_EQ(r.rc, 2) << err;
     EXPECT_EQ(err.rfind(expectFile + ":0: ", 0), 0u) << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
     EXPECT_FALSE(exists(out));

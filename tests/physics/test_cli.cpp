@@ -14,34 +14,9 @@
 
 namespace {
 
+using gs::test::readAll;
+using gs::test::runCli;
 using gs::test::testTag;
-
-struct Result {
-  int rc;
-  std::string err;
-};
-
-Result runCli(const std::string& args) {
-  const std::string errFile = ::testing::TempDir() + testTag() + "_stderr.txt";
-  const std::string cmd = std::string(GRADER_SIM_BIN) + " " + args + " >/dev/null 2>" + errFile;
-  const int status = std::system(cmd.c_str());
-  std::ifstream f(errFile);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return {WEXITSTATUS(status), ss.str()};
-}
-
-bool exists(const std::string& p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0;
-}
-
-std::string readAll(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 std::string write(const std::string& name, const std::string& text) {
   const std::string p = ::testing::TempDir() + testTag() + "_" + name;
@@ -55,7 +30,7 @@ std::string write(const std::string& name, const std::string& text) {
 
 TEST(Cli, UnwritableOutputIsBadInput) {
   const std::string sc = write("ok.xml", "<scenario name=\"ok\" duration=\"0.1\"/>");
-  const Result r = runCli("run " + sc + " -o /proc/grader-sim-cannot-write");
+  const auto r = runCli("run " + sc + " -o /proc/grader-sim-cannot-write");
   EXPECT_EQ(r.rc, 2) << r.err;
 }
 
@@ -80,7 +55,7 @@ TEST(Cli, TwoRunsGiveIdenticalBytes) {
 
 TEST(Cli, EveryShippedScenarioParses) {
   for (const char* s : {"sim1", "sim2", "sim3", "flat_acceleration", "slope_hold", "platform", "ramp_climb"}) {
-    const Result r = runCli(std::string("params ") + GRADER_SIM_SCENARIOS_DIR + "/" + s + ".xml");
+    const auto r = runCli(std::string("params ") + GRADER_SIM_SCENARIOS_DIR + "/" + s + ".xml");
     EXPECT_EQ(r.rc, 0) << s << ": " << r.err;
   }
 }

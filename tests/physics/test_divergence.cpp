@@ -17,17 +17,12 @@
 #include "harness.h"
 
 using namespace gs;
+using gs::test::readAll;
+using gs::test::runCli;
 using gs::test::scenario;
 using gs::test::testTag;
 
 namespace {
-
-std::string readAll(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 // Steps until a SimulationError; returns it (fails the test when none comes within `t_max`).
 SimulationError stepUntilFailure(Simulation& sim, double t_max) {
@@ -52,11 +47,11 @@ TEST(Divergence, CliExitThreeLineSummaryAndWholeRows) {
   const std::string sc = gs::test::writeScenario("runaway", R"(<scenario name="runaway" duration="60">
     <param name="sim.max_dof_speed" value="10"/>
     <schedule><at t="0" gear="6" throttle="100"/></schedule></scenario>)");
-  const std::string out = ::testing::TempDir() + testTag() + "_out", err = out + "_stderr.txt";
+  const std::string out = ::testing::TempDir() + testTag() + "_out";
   std::system(("rm -rf '" + out + "'").c_str());
-  const int status = std::system((std::string(GRADER_SIM_BIN) + " run " + sc + " -q -o " + out + " 2>" + err).c_str());
-  const std::string msg = readAll(err);
-  ASSERT_EQ(WEXITSTATUS(status), 3) << msg;
+  const auto r = runCli("run " + sc + " -q -o " + out);
+  const std::string& msg = r.err;
+  ASSERT_EQ(r.rc, 3) << msg;
   double t_fail = 0;
   ASSERT_EQ(std::sscanf(msg.c_str(), "simulation failed at t=%lf s: runaway velocity", &t_fail), 1) << msg;
   EXPECT_EQ(std::count(msg.begin(), msg.end(), '\n'), 1) << msg;

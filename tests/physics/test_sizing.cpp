@@ -19,34 +19,14 @@
 
 namespace {
 
+using gs::test::exists;
+using gs::test::readAll;
+using gs::test::runCli;
 using gs::test::testTag;
 
 constexpr double kRoundTripTol = 0.03;  // issue: sized speed and traction within 3 %
 const std::string kSpec = std::string(GRADER_SIM_SCENARIOS_DIR) + "/sizing/hmk600.xml";
 
-struct Cli {
-  int rc;
-  std::string out, err;
-};
-
-std::string readAll(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-Cli runCli(const std::string& args) {
-  const std::string base = ::testing::TempDir() + testTag();
-  const std::string cmd = std::string(GRADER_SIM_BIN) + " " + args + " >" + base + "_stdout.txt 2>" + base + "_stderr.txt";
-  const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), readAll(base + "_stdout.txt"), readAll(base + "_stderr.txt")};
-}
-
-bool exists(const std::string& p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0;
-}
 
 std::string tmp(const std::string& name) { return ::testing::TempDir() + testTag() + "_" + name; }
 
@@ -55,7 +35,7 @@ std::string tmp(const std::string& name) { return ::testing::TempDir() + testTag
 TEST(SizingCli, ReportJsonAndFiles) {
   const std::string design = tmp("design.xml"), png = tmp("char.png");
   std::remove(design.c_str());
-  Cli c = runCli("size " + kSpec + " -o " + design + " --plot " + png);
+  auto c = runCli("size " + kSpec + " -o " + design + " --plot " + png);
   ASSERT_EQ(c.rc, 0) << c.err;
   EXPECT_NE(c.out.find("conversion range R"), std::string::npos);
   EXPECT_NE(c.out.find("<- corner point"), std::string::npos);
@@ -95,7 +75,7 @@ TEST(SizingCli, BadSpecExit2OneLineNoOutput) {
   const std::string design = tmp("design.xml"), png = tmp("char.png");
   std::remove(design.c_str());
   std::remove(png.c_str());
-  const Cli c = runCli("size " + spec + " -o " + design + " --plot " + png);
+  const auto c = runCli("size " + spec + " -o " + design + " --plot " + png);
   EXPECT_EQ(c.rc, 2);
   EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
   EXPECT_EQ(c.err.rfind(spec + ":4: motor speed above the limit", 0), 0u) << c.err;
@@ -109,7 +89,7 @@ TEST(SizingCli, BadSpecExit2OneLineNoOutput) {
   <requirements max_speed_kmh="27" traction_N="20000" mu="0.55"/>
   <drive power_regulation_kW="25" pump_speed_rpm="2200" max_dp_bar="400" hub_ratio="30"/>
 </sizing>)";
-  const Cli n = runCli("size " + spec);
+  const auto n = runCli("size " + spec);
   EXPECT_EQ(n.rc, 2);
   EXPECT_NE(n.err.find(":2: mass_kg must be finite (got NaN)"), std::string::npos) << n.err;
   EXPECT_EQ(runCli("size /nonexistent/spec.xml").rc, 2);

@@ -32,13 +32,6 @@ std::string writeSweep(const std::string& body) {
   return p;
 }
 
-std::string readAll(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 std::string errorOf(const std::string& body) {
   const std::string p = writeSweep(body);
   try {

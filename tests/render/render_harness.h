@@ -46,18 +46,6 @@ inline Scenario scenario(const std::string& dir, double duration = 1.0, double t
   return loadScenario(writeFile(dir + "/scenario.xml", scenarioXml(duration, timestep)), GRADER_SIM_MODELS_DIR);
 }
 
-inline bool exists(const std::string& p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0;
-}
-
-inline std::string readAll(const std::string& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 // Output of a shell command (ffprobe).
 inline std::string shell(const std::string& cmd) {
   std::string out;
