@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/circuit.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
       simT = sim.time();
       if (sc.hydraulics != HydraulicsConfig::None) {
         hyd::CircuitState st;
-        std::memcpy(&st, sim.data()->userdata, sizeof st);  // the binding keeps it at offset 0
+        readCircuitState(sim.model(), sim.data(), &st);
         const double* e = st.energy_J;
         const double losses = e[hyd::E_LEAKAGE] + e[hyd::E_RELIEF] + e[hyd::E_CHARGE_RELIEF] + e[hyd::E_MAKEUP] +
                               e[hyd::E_FLUSHING] + e[hyd::E_DIVIDER] + e[hyd::E_FRICTION];

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "harness.h"
+#include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/circuit.h"
 
 using namespace gs;
@@ -65,11 +66,11 @@ TEST(HydroConfigs, StateIsPerMjData) {
   mjData* copy = mj_copyData(nullptr, a.model(), a.data());
   ASSERT_EQ(std::memcmp(copy->userdata, a.data()->userdata, sizeof(hyd::CircuitState)), 0);
   hyd::CircuitState s;
-  std::memcpy(&s, copy->userdata, sizeof s);
+  ASSERT_TRUE(readCircuitState(a.model(), copy, &s));
   EXPECT_EQ(s.initialized, 1.0);
   EXPECT_GT(s.p[0], 30e5);
   mj_resetData(a.model(), copy);
-  std::memcpy(&s, copy->userdata, sizeof s);
+  readCircuitState(a.model(), copy, &s);
   EXPECT_EQ(s.initialized, 0.0);  // cleared: the next compute starts afresh
   mj_deleteData(copy);
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "harness.h"
+#include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/circuit.h"
 #include "hydrostatic/hydro_units.h"
 
@@ -52,7 +53,7 @@ struct Rig {
   const HydraulicSignals& h() const { return sim.signals().hyd; }
   CircuitState state() {
     CircuitState s;
-    std::memcpy(&s, sim.data()->userdata, sizeof s);
+    readCircuitState(sim.model(), sim.data(), &s);
     return s;
   }
   const ParamSet& p() const { return sim.scenario().params; }

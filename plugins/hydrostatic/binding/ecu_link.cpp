@@ -66,8 +66,14 @@ ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, co
 }
 
 bool readEcuLinkState(const mjModel* m, const mjData* d, EcuLinkState* out) {
-  if (m->nuserdata < hyd::kStateDoubles + kEcuLinkDoubles) return false;
-  std::memcpy(static_cast<void*>(out), d->userdata + hyd::kStateDoubles, sizeof *out);
+  if (m->nuserdata < kFrontDriveDoubles) return false;
+  std::memcpy(static_cast<void*>(out), d->userdata + kEcuLinkOffset, sizeof *out);
+  return true;
+}
+
+bool readCircuitState(const mjModel* m, const mjData* d, hyd::CircuitState* out) {
+  if (m->nuserdata < kFrontDriveDoubles) return false;
+  std::memcpy(static_cast<void*>(out), d->userdata + kCircuitStateOffset, sizeof *out);
   return true;
 }
 

@@ -24,6 +24,7 @@
 
 #include <type_traits>
 
+#include "hydrostatic/circuit.h"
 #include "hydrostatic/ecu/ecu.h"
 #include "sim/signals.h"
 
@@ -38,6 +39,12 @@ struct EcuLinkState {
 };
 static_assert(std::is_trivially_copyable_v<EcuLinkState>, "kept in d->userdata by memcpy");
 constexpr int kEcuLinkDoubles = static_cast<int>((sizeof(EcuLinkState) + sizeof(mjtNum) - 1) / sizeof(mjtNum));
+
+// d->userdata of a model with a hydrostatic drive: the circuit's state from here, then the
+// controller link's (the one place this layout is written down).
+constexpr int kCircuitStateOffset = 0;
+constexpr int kEcuLinkOffset = kCircuitStateOffset + hyd::kStateDoubles;
+constexpr int kFrontDriveDoubles = kEcuLinkOffset + kEcuLinkDoubles;
 
 struct EcuLinkParams {
   double engine_reference_torque_Nm = 0;  // = ecu.engine_reference_torque_Nm (the engine's EC1)
@@ -63,5 +70,7 @@ ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, co
 // The link's state in d->userdata of a model with an ECU-controlled hydrostatic drive; false
 // when the model has none (configuration none, or too little userdata).
 bool readEcuLinkState(const mjModel* m, const mjData* d, EcuLinkState* out);
+// The circuit's state (pressures, ledgers) in d->userdata; false when the model has no drive.
+bool readCircuitState(const mjModel* m, const mjData* d, hyd::CircuitState* out);
 
 }  // namespace gs

@@ -20,9 +20,6 @@ namespace {
 
 using namespace hyd;
 
-constexpr int kStateOffset = 0;  // the drive owns d->userdata from here
-constexpr int kEcuOffset = kStateOffset + kStateDoubles;  // then the controller (ecu_link.h)
-constexpr int kTotalDoubles = kEcuOffset + kEcuLinkDoubles;
 constexpr double kW = 1e-3;      // W -> kW
 
 int need(const mjModel* m, mjtObj type, const char* name) {
@@ -52,10 +49,10 @@ class HydrostaticDrive : public FrontDrive {
     dof_[1] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fr")];
     act_[0] = need(m, mjOBJ_ACTUATOR, "drive_fl");
     act_[1] = need(m, mjOBJ_ACTUATOR, "drive_fr");
-    if (m->nuserdata < kTotalDoubles)
+    if (m->nuserdata < kFrontDriveDoubles)
       throw InputError("models/grader.xml", 0,
                        "the model reserves too little userdata for the hydrostatic drive (got " +
-                           std::to_string(m->nuserdata) + ", expected " + std::to_string(kTotalDoubles) + ")");
+                           std::to_string(m->nuserdata) + ", expected " + std::to_string(kFrontDriveDoubles) + ")");
     const double pos = p.get("divider.position_manual");
     if (pos != 1 && pos != 2) {
       const Param& d = p.all().at("divider.position_manual");
@@ -67,12 +64,12 @@ class HydrostaticDrive : public FrontDrive {
     CircuitState s{};
     circuit_.initialize(s);
     store(d, s);
-    std::memset(d->userdata + kEcuOffset, 0, sizeof(mjtNum) * kEcuLinkDoubles);  // ECU power-on
+    std::memset(d->userdata + kEcuLinkOffset, 0, sizeof(mjtNum) * kEcuLinkDoubles);  // ECU power-on
   }
 
   double compute(const mjModel*, mjData* d, const FrontDriveInput& fi, HydraulicSignals& out) override {
     CircuitState s;
-    std::memcpy(&s, d->userdata + kStateOffset, sizeof s);
+    std::memcpy(&s, d->userdata + kCircuitStateOffset, sizeof s);
     const DriveCommand cmd = control_ == HydraulicsControl::Ecu ? ecuCommand(d, s, fi) : command(*fi.in);
     CircuitInput in;
     in.dt_s = fi.dt_s;
@@ -90,7 +87,7 @@ class HydrostaticDrive : public FrontDrive {
     if (control_ == HydraulicsControl::Ecu) {
       // Logged: the controller's view (README.md "Outputs").
       EcuLinkState ls;
-      std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuOffset, sizeof ls);
+      std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuLinkOffset, sizeof ls);
       out.awd_active = ls.output.cmd.active;
       out.front_torque_desired_Nm = ls.output.cmd.front_torque_desired_Nm;
     }
@@ -100,7 +97,7 @@ class HydrostaticDrive : public FrontDrive {
   const Circuit& circuit() const { return circuit_; }
 
  private:
-  static void store(mjData* d, const CircuitState& s) { std::memcpy(d->userdata + kStateOffset, &s, sizeof s); }
+  static void store(mjData* d, const CircuitState& s) { std::memcpy(d->userdata + kCircuitStateOffset, &s, sizeof s); }
 
   // ECU control: one controller cycle per step (ecu_link.h: its inputs), its commands mapped to
   // the circuit's: pump stroke -> solenoid current with the pump's own calibration (the inverse
@@ -109,7 +106,7 @@ class HydrostaticDrive : public FrontDrive {
   // divider_pos 1/2 overrides the divider for manual tests).
   DriveCommand ecuCommand(mjData* d, const CircuitState& s, const FrontDriveInput& fi) const {
     EcuLinkState ls;
-    std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuOffset, sizeof ls);
+    std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuLinkOffset, sizeof ls);
     const Signals& prev = *fi.prev;
     EcuSensors sn;
     sn.motor_speed_left_rpm = prev.hyd.motor_speed_left_rpm;
@@ -119,7 +116,7 @@ class HydrostaticDrive : public FrontDrive {
     sn.swash_position = s.stroke[0];
     ls.input = makeEcuInput(link_, *fi.in, prev, fi.engine_speed_radps * kRpmPerRadps, sn, ls.ecu.direction);
     ls.output = ecu::ecuStep(ecuParams_, ls.ecu, ls.input, fi.dt_s);
-    std::memcpy(d->userdata + kEcuOffset, &ls, sizeof ls);
+    std::memcpy(d->userdata + kEcuLinkOffset, &ls, sizeof ls);
     const ecu::AwdCommand& a = ls.output.cmd;
     DriveCommand c;
     for (int k = 0; k < 2; ++k) c.pump_current_mA[k] = circuit_.pump().currentForStroke(a.pump_cmd);
@@ -210,7 +207,7 @@ class HydrostaticDrive : public FrontDrive {
 }  // namespace
 
 int frontDriveStateSize(HydraulicsConfig config) {
-  return config == HydraulicsConfig::None ? 0 : kTotalDoubles;
+  return config == HydraulicsConfig::None ? 0 : kFrontDriveDoubles;
 }
 
 std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjModel* m,
