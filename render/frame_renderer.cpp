@@ -22,7 +22,7 @@ int fontScaleFor(int height) {
 
 FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, Quality quality)
     : gl_(makeOsMesaContext()), w_(width), h_(height), preset_(presetFor(quality)),
-      raw_(size_t(width) * height * 3), image_(raw_.size()) {
+      raw_(size_t(width) * height * 3), image_(raw_.size()), aa_(preset_.fxaa ? raw_.size() : 0) {
   // The offscreen buffer size and shadow settings are read from the model when
   // the context is made; a private copy keeps the simulation's model untouched.
   model_ = makeRenderModel(m, width, height, quality);
@@ -51,7 +51,6 @@ const std::vector<unsigned char>& FrameRenderer::render(mjvScene* scn, const Hud
   mjr_render(vp, scn, &con_);
   if (preset_.fxaa) {
     // Anti-alias the scene alone and put it back, so the HUD's text stays crisp.
-    aa_.resize(raw_.size());
     mjr_readPixels(raw_.data(), nullptr, vp, &con_);
     fxaa_.apply(raw_.data(), aa_.data(), w_, h_);
     mjr_drawPixels(aa_.data(), nullptr, vp, &con_);

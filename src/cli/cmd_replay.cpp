@@ -76,9 +76,7 @@ std::string ecuReplay(const std::string& path, double fixedDt) {
 std::string hydroReplay(const std::string& path, const std::string& config) {
   Scenario sc;
   sc.file = path;
-  sc.name = "hydro_replay";
-  sc.timestep_s = 0.002;
-  sc.output_dt_s = 0.01;
+  sc.name = "hydro_replay";  // timestep and output interval: the scenario defaults
   sc.terrain.type = TerrainType::Platform;
   sc.params = loadDefaultParams(modelsDir());
   sc.terrain.left = sc.terrain.right = surfaceFromParams(sc.params, "dry_clay_loam", path, 0);
