@@ -15,8 +15,14 @@
          source="= motor.min_displacement_cc; DESIGN.md 6: 18 cc/rev [est] so the AWD reaches ~27 km/h"/>
   <param name="ecu.motor_volumetric_efficiency" value="0.96" min="0.5" max="1"
          source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
+  <param name="ecu.pump_leakage_lpm_per_bar" value="0.0123" min="0" max="10"
+         source="eq. 2.11: the pump's leakage is linear in dp, (1 - 0.96) x 56 cc x 2200 rpm = 4.93 L/min at its nominal 400 bar (pump.* in hydraulics.xml)"/>
+  <param name="ecu.motor_leakage_lpm_per_bar" value="0.0117" min="0" max="10"
+         source="eq. 2.11 for each motor: (1/0.96 - 1) x 75 cc x 1500 rpm = 4.69 L/min at 400 bar (motor.* in hydraulics.xml)"/>
   <param name="ecu.front_torque_efficiency" value="0.88" min="0.5" max="1"
          source="motor hydromechanical 0.92 x hub 0.96 (DESIGN.md 6, hub.efficiency): wheel torque per ideal V dp"/>
+  <param name="ecu.front_friction_torque_Nm" value="120" min="0" max="100000"
+         source="both motors' no-load friction at the wheels: 2 x motor.friction_noload_Nm (2 Nm) x hub.ratio (30); subtracted from the pressure's torque while the motors turn"/>
   <param name="ecu.divider_loss_a_bar" value="0" min="0" max="50"
          source="eq. 4.12 a; = divider.loss_a_bar (the ECU's copy of the valve curve; zeroed by the binding for dual_pump_pto)"/>
   <param name="ecu.divider_loss_b_bar_per_lpm" value="0.03" min="0" max="10"
@@ -41,14 +47,49 @@
          source="desired-torque and creep pressure cap; DESIGN.md 6: A4VG nominal 400 bar (relief 420)"/>
   <param name="ecu.max_hydraulic_power_kW" value="60" min="0.1" max="1000"
          source="[est] P = dp Q / 600 cap: ~46 % of the 130 kW engine so the rear keeps the larger share; pump corner 400 bar x 118 L/min = 79 kW"/>
+  <param name="ecu.pump_hydromechanical_efficiency" value="0.92" min="0.5" max="1"
+         source="= pump.hydromechanical_efficiency, DESIGN.md 6 (0.92): the pump's load on the engine, V_p dp / eta, for the net engine torque"/>
+  <param name="ecu.pump_drag_torque_Nm" value="8" min="0" max="1000"
+         source="each pump's load on the engine at zero stroke: charge pump 11.6 cc/rev x 22 bar (4.1 Nm ideal, RE 92003) plus the pump's no-load drag; 7.9-8.1 Nm measured in this simulation (engine power, AWD off vs configuration none, F1-F3)"/>
   <param name="ecu.engine_reference_torque_Nm" value="838" min="1" max="10000"
          source="J1939 reference engine torque (EC1 SPN 544) for SPN 513: peak of engine.max_torque_curve_Nm (indicated)"/>
 
   <!-- AWD control law (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
+  <!-- Machine, for the load-share estimate and the turn geometry (the ECU's own copy) -->
+  <param name="ecu.machine_mass_kg" value="16000" min="100" max="300000"
+         source="= vehicle.mass_kg, DESIGN.md 6: 16 000 kg operating mass"/>
+  <param name="ecu.cg_height_m" value="1.3" min="0.1" max="10"
+         source="DESIGN.md 6: CG height 1.3 m [est] (load transfer by grade and acceleration, h / L)"/>
+  <param name="ecu.wheelbase_m" value="6.1" min="0.5" max="30"
+         source="DESIGN.md 6: front axle to tandem centre 6.1 m (Cat 140H 6 086 mm)"/>
+  <param name="ecu.draft_height_m" value="0.05" min="0" max="5"
+         source="height of the draft's line of action above the ground: the blade's cutting edge, 5 cm (models/grader.xml moldboard); a drawbar hitch would be higher"/>
+  <param name="ecu.rolling_resistance" value="0.03" min="0" max="0.5"
+         source="[est] rolling resistance the draft estimate subtracts: firm soil 2-3 % (Caterpillar Performance Handbook); an error of 0.05 moves the share by 0.05 x draft_height / wheelbase"/>
+  <param name="ecu.articulation_to_rear_axle_m" value="1.0" min="0" max="20"
+         source="models/grader.xml: articulation pin 1.0 m ahead of the tandem centre"/>
+  <param name="ecu.articulation_to_front_axle_m" value="5.1" min="0.1" max="30"
+         source="models/grader.xml: front axle 5.1 m ahead of the articulation pin (wheelbase 6.1 m)"/>
+  <param name="ecu.front_track_m" value="2.5" min="0.1" max="10"
+         source="DESIGN.md 6: track 2.5 m (front wheels at y = +-1.25 m in models/grader.xml)"/>
+
+  <!-- AWD control law: allocation (README.md "Allocation"), inner torque loop (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
   <param name="ecu.front_torque_share" value="0.30" min="0" max="1"
-         source="power regulation: front share of engine torque at the wheels = front axle load share, DESIGN.md 6 (30 %)"/>
-  <param name="ecu.front_lead" value="0.015" min="0" max="0.1"
-         source="thesis 4.1.6 lead factor; DESIGN.md 6: front leads rear by 1-2 %"/>
+         source="static front axle load share s0 on level ground at rest (DESIGN.md 6: 30 %; Cat 140H 28.7 %): the allocation asks T_r s / (1 - s) of the front"/>
+  <param name="ecu.share_min" value="0.10" min="0" max="1"
+         source="[est] the estimated share never leaves share_min..share_max (a grade of 60 % gives 0.17 with h/L = 0.21)"/>
+  <param name="ecu.share_max" value="0.45" min="0" max="1"
+         source="[est] upper bound of the estimated share (downhill, braking)"/>
+  <param name="ecu.share_filter_time_s" value="0.3" min="0.001" max="10"
+         source="[est] low-pass on the share estimate: the draft and acceleration terms come from derivatives and torques that ring at the tyres' ~3 Hz"/>
+  <param name="ecu.front_lead" value="0" min="-0.1" max="0.1"
+         source="rolling-radius calibration r_rear / r_front - 1 of the synchronous speed: 0 for equal 14.00-24 tyres front and rear (DESIGN.md 6). The thesis' 1.5 % lead (4.1.6) is an outcome of the torque split, not a target (README.md)"/>
+  <param name="ecu.slip_band" value="0.04" min="0" max="1"
+         source="[est] slip limiter: the front wheels may turn this much faster than the rear reference (x geometry) before their torque is cut (issue bound: front slip <= rear + 3 % plus the tyres' spread)"/>
+  <param name="ecu.slip_cut_width" value="0.04" min="0.001" max="1"
+         source="[est] slip limiter: the torque falls linearly to 0 over this much more relative slip (a proportional band, no switching)"/>
+  <param name="ecu.hydrostatic_retarding" value="0" min="0" max="1"
+         source="1 = the front brakes in proportion to a negative net engine torque (deliberate hydrostatic retarding); 0 = never (default: no hydrostatic braking unless asked)"/>
   <param name="ecu.torque_error_gain_per_s" value="15" min="0.1" max="1000"
          source="[est] Fig 4.8 error coefficient k: on the machine the tyres' slip compliance slows the torque loop well below k (k = 5 took ~0.7 s to settle after activation in simulation 1; 15 settles within 1 s; 1/k = 0.067 s on the ideal plant)"/>
   <param name="ecu.torque_integral_gain_per_s" value="2" min="0" max="100"
@@ -61,6 +102,8 @@
          source="[est] thesis 4.1.4 motor-gear table, F1..F6: largest displacement whose flow at the gear's top speed (2200 rpm) fits 95 % of the pump's"/>
   <param name="ecu.motor_cmd_reverse" value="1.0 0.35 0.0" min="0" max="1"
          source="[est] R1..R3 = the F1, F3, F5 entries (same ratios)"/>
+  <param name="ecu.motor_displacement_rate_cc_per_s" value="80" min="0.1" max="10000"
+         source="= motor.displacement_rate_cc_per_s (80 cc/s): the controller's model of the motors' displacement follows its command at this rate"/>
   <param name="ecu.motor_ramp_per_s" value="1.0" min="0.01" max="100"
          source="[est] thesis 4.1.4 activation ramp: min to max motor command in 1 s"/>
 
@@ -98,6 +141,34 @@
   <param name="ecu.skid_speed_floor_rpm" value="100" min="1" max="10000"
          source="[est] motor speed floor of the ratio so sensor noise at standstill is not a skid"/>
 
+  <!-- Engagement and release (README.md: state diagram) -->
+  <param name="ecu.sync_gain_per_s" value="5" min="0" max="200"
+         source="[est] Sync: integral gain of the motor speed trim (error time constant 0.2 s, once the swashplate has arrived: frozen while it strokes; the feedforward does the rest)"/>
+  <param name="ecu.sync_filter_time_s" value="0.1" min="0.001" max="2"
+         source="[est] Sync judges the motors' mean speed: unloaded motors ring against the oil's compliance at 3-5 Hz (18 cc, 1 GPa, 1.5 L, 0.008 kg m^2)"/>
+  <param name="ecu.pump_time_constant_s" value="0.08" min="0" max="2"
+         source="= pump.displacement_time_constant_s (0.08 s): lead on the pump command while the motors' displacement moves"/>
+  <param name="ecu.sync_band_rpm" value="15" min="0" max="1000"
+         source="[est] Sync: motor speed within this of wheel x N_F counts as synchronous (15 rpm = 0.5 wheel rpm, 0.12 km/h)"/>
+  <param name="ecu.sync_band_ratio" value="0.02" min="0" max="1"
+         source="[est] Sync: ...or within this fraction of it (2 % of the flow is ~15 bar/s of pressure rise once the clutches hold, which the torque loop takes out within 0.1 s)"/>
+  <param name="ecu.sync_hold_s" value="0.04" min="0" max="5"
+         source="[est] Sync: in band this long before the clutches close (20 control cycles)"/>
+  <param name="ecu.clutch_fill_time_s" value="0.15" min="0" max="5"
+         source="[est] Engage: hub clutch fill to engage pressure, torque target 0 (hub.clutch_time_constant_s 0.1 s: 17 of 22 bar, above the 15 bar engage pressure, after 1.5 time constants)"/>
+  <param name="ecu.clutch_release_time_s" value="0.3" min="0" max="5"
+         source="[est] Release: clutch valve off, pump kept at the freewheel flow this long before it destrokes (22 bar decays below the 6 bar release pressure in 1.3 time constants of 0.1 s, plus margin)"/>
+  <param name="ecu.torque_ramp_time_s" value="0.2" min="0.001" max="10"
+         source="[est] Ramp: torque target from 0 to the desired over this time (no jolt; the issue asks 10 % of the desired by 1 s after the button)"/>
+  <param name="ecu.release_ramp_time_s" value="0.15" min="0.001" max="10"
+         source="[est] Release: torque target to 0 over this time before the clutches open"/>
+  <param name="ecu.release_torque_Nm" value="400" min="0" max="100000"
+         source="[est] Release: the clutches open once the estimated front torque is below this (1-2 % of the front's traction torque at full load)"/>
+  <param name="ecu.release_timeout_s" value="0.6" min="0" max="10"
+         source="[est] Release: the clutches open after this long whatever the torque (a stuck pressure must not keep the drive engaged)"/>
+  <param name="ecu.decel_debounce_s" value="0.3" min="0" max="10"
+         source="[est] deceleration must hold this long before it suspends the AWD (the engagement and a shift last 0.2-0.5 s)"/>
+
   <!-- Creep mode (thesis 1.2: transmission in neutral, front wheels only) -->
   <param name="ecu.creep_max_speed_kmh" value="6" min="0.1" max="30"
          source="[est] fine grading; 75 cc motors at 6 km/h need 113 L/min (pump 118 L/min at 2200 rpm)"/>
@@ -108,6 +179,8 @@
   <param name="ecu.pressure_cutoff_band_bar" value="20" min="0.1" max="200"
          source="[est] creep pressure cut-off: pump destrokes fully over this band above max_pressure_bar"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
+  <param name="ecu_link.ccvs1_wheel_radius_m" value="0.66" min="0.1" max="3"
+         source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, DESIGN.md 6 (0.66 m)"/>
   <param name="ecu_link.brake_switch_pct" value="5" min="0" max="100"
          source="[est] service brake switch (CCVS1 SPN 597) closes above this pedal travel: pedal free play, so a resting foot does not cut the AWD"/>
 </params>

@@ -417,9 +417,15 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
     const int u = w.speed_index[m];
     double tw = 0;
     if (u < 0) {
+      // Locked: the rotor turns with the wheel, so its inertia takes J_m dw/dt of the motor's
+      // torque before the hub gear (reflected to the wheel it is J_m N^2, ~10 % of the wheel's;
+      // explicit from the last step's speed, stable while J_m N^2 < the wheel's inertia).
+      // At the lock the rotor's momentum passes through the clutch: at most its capacity.
+      const double cap_m = hubModel_.clutchCapacityNm(s.clutch_p) / ratio;
+      const double T_in = w.T[m] - std::clamp(Jm * (w.w_motor[m] - s.motor_speed[m]) / dt, -cap_m, cap_m);
       s.motor_speed[m] = w.w_motor[m];
-      tw = hubModel_.wheelTorque(w.T[m], w.w_motor[m]);
-      rep.power_W[E_HUB] += w.T[m] * w.w_motor[m] - tw * in.wheel_speed_radps[m];
+      tw = hubModel_.wheelTorque(T_in, w.w_motor[m]);
+      rep.power_W[E_HUB] += T_in * w.w_motor[m] - tw * in.wheel_speed_radps[m];
     } else {
       s.motor_speed[m] = w.x[u];
       tw = -w.clutch_torque[m] * ratio;  // reaction of the slipping clutch on the wheel

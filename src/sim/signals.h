@@ -35,6 +35,11 @@ struct HydraulicSignals {
   double stored_power_kW = 0;
   int divider_position = 0;
   int newton_iterations = 0;
+  // The AWD controller's view (ECU control only): state code (ecu::AwdState: 0 off, 1 standby,
+  // 2 active, 3 creep, 4 fault, 5 sync, 6 engage, 7 ramp, 8 release), its load share estimate,
+  // its rear wheel torque estimate, the front's speed relative to the expected one.
+  int awd_state = 0;
+  double ecu_load_share = 0, ecu_rear_torque_Nm = 0, ecu_slip_relative = 0;
 };
 
 struct Signals {

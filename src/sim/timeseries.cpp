@@ -133,6 +133,11 @@ const std::vector<Column>& columns() {
       HYD("loss_friction_kW", loss_friction_kW, "%.6g"),
       HYD("loss_hub_kW", loss_hub_kW, "%.6g"),
       HYD("stored_power_kW", stored_power_kW, "%.6g"),
+      // The AWD controller's view (plugins/hydrostatic/ecu/README.md); 0 without the ECU.
+      HYD("awd_state", awd_state, "%.0f"),
+      HYD("ecu_load_share", ecu_load_share, "%.6g"),
+      HYD("ecu_rear_torque_Nm", ecu_rear_torque_Nm, "%.6g"),
+      HYD("ecu_slip_relative", ecu_slip_relative, "%.6g"),
 #undef HYD
   };
   return cols;

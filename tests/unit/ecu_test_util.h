@@ -36,7 +36,9 @@ struct Machine {
   bool awd_button = true;
   Mode mode = Mode::WorkTravel;
   int lever = 1;
-  double nL_rpm = 0, nR_rpm = 0;  // front motor speeds
+  // Front motor speeds; negative = the synchronous speed for speed_kmh (the wheels rolling at the
+  // rear's speed, the clutches holding), the default, so the engagement sequence completes.
+  double nL_rpm = -1, nR_rpm = -1;
   double p_high_bar = 0, p_low_bar = 0;
   double swash = 0;
   bool eec1_present = true;
@@ -58,8 +60,10 @@ inline EcuInput inputs(const Machine& m) {
   in.awd_button = m.awd_button;
   in.mode = m.mode;
   in.direction = m.lever;
-  in.motor_speed_left_rpm = m.nL_rpm;
-  in.motor_speed_right_rpm = m.nR_rpm;
+  const EcuParams& p = defaultParams();
+  const double n_sync = m.speed_kmh / 3.6 / p.wheel_radius_m * p.hub_ratio * 60 / (2 * kPi);
+  in.motor_speed_left_rpm = m.nL_rpm < 0 ? n_sync : m.nL_rpm;
+  in.motor_speed_right_rpm = m.nR_rpm < 0 ? n_sync : m.nR_rpm;
   in.pump_pressure_high_bar = m.p_high_bar;
   in.pump_pressure_low_bar = m.p_low_bar;
   in.swash_position = m.swash;

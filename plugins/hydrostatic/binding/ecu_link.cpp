@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "hydrostatic/circuit.h"
+#include "hydrostatic/hydro_units.h"
 
 namespace gs {
 
@@ -42,13 +43,19 @@ ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, co
   eec2.accelerator_pedal_pct = j::valid(in.throttle_pct);
   e.eec2 = j::encode(eec2);
 
+  j::Eec3 eec3;
+  eec3.nominal_friction_pct = j::valid(prev.engine_friction_Nm / lp.engine_reference_torque_Nm * 100.0);
+  e.eec3 = j::encode(eec3);
+
   j::Etc2 etc2;
   etc2.selected = park ? j::parkGear() : j::gear(in.gear);
   etc2.current = park ? j::parkGear() : j::gear(prev.gear_engaged);
   e.etc2 = j::encode(etc2);
 
   j::Ccvs1 cc;
-  cc.wheel_speed_kmh = j::valid(std::fabs(prev.vehicle_speed_kmh));
+  const double rear_rpm = 0.25 * (prev.wheel_speed_rpm[RL_F] + prev.wheel_speed_rpm[RL_B] +
+                                  prev.wheel_speed_rpm[RR_F] + prev.wheel_speed_rpm[RR_B]);
+  cc.wheel_speed_kmh = j::valid(std::fabs(rear_rpm) * kRadpsPerRpm * lp.ccvs1_wheel_radius_m * 3.6);
   cc.brake = in.brake_pct > lp.brake_switch_pct ? j::Switch::On : j::Switch::Off;
   cc.parking_brake = park ? j::Switch::On : j::Switch::Off;
   e.ccvs1 = j::encode(cc);
@@ -59,9 +66,15 @@ ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, co
   e.motor_speed_left_rpm = std::fabs(s.motor_speed_left_rpm);
   e.motor_speed_right_rpm = std::fabs(s.motor_speed_right_rpm);
   const bool reverse = latched_direction < 0;
-  e.pump_pressure_high_bar = reverse ? s.port_b_bar : s.port_a_bar;
-  e.pump_pressure_low_bar = reverse ? s.port_a_bar : s.port_b_bar;
-  e.swash_position = s.swash_position;
+  e.pump_pressure_high_bar = reverse ? s.port_b_bar[0] : s.port_a_bar[0];
+  e.pump_pressure_low_bar = reverse ? s.port_a_bar[0] : s.port_b_bar[0];
+  e.swash_position = s.swash_position[0];
+  e.pump2_pressure_high_bar = reverse ? s.port_b_bar[1] : s.port_a_bar[1];
+  e.pump2_pressure_low_bar = reverse ? s.port_a_bar[1] : s.port_b_bar[1];
+  e.swash2_position = s.swash_position[1];
+  e.articulation_deg = prev.articulation_deg;
+  e.wheel_steer_deg = 0;
+  e.inclination_deg = prev.pitch_deg;
   return e;
 }
 

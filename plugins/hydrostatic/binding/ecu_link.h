@@ -9,17 +9,23 @@
 //         actual % torque     = engine (indicated, governor) torque of the previous step /
 //                               ecu.engine_reference_torque_Nm x 100; driver's demand % = the same
 //   EEC2  accelerator pedal   = throttle of this step
+//   EEC3  nominal friction %  = engine friction torque of the previous step / reference x 100
 //   ETC2  selected gear       = gear lever of this step; current gear = the gear engaged after
 //                               the previous step (0 while shifting); both park in mode park
-//   CCVS1 wheel-based speed   = |vehicle speed| of the previous step (km/h, no sign);
+//   CCVS1 wheel-based speed   = |mean spin of the four rear wheels| x ecu_link.ccvs1_wheel_radius_m
+//                               of the previous step (km/h, no sign), as the transmission ECU
+//                               computes it from its output shaft: it carries the rear tyres' slip;
 //         brake switch        = on while brake_pct > ecu_link.brake_switch_pct; parking brake
 //                               switch = on in mode park
 //   lever direction           = sign of the selected gear, or the schedule's `direction` while
 //                               the gear is neutral (creep)
 //   motor speed sensors       = circuit motor shaft speeds of the previous step (rpm, magnitude)
-//   pump pressures            = port A / B of pump 1 of the previous step, swapped while the
+//   pump pressures            = ports A / B of each pump after the previous step, swapped while the
 //                               latched direction is reverse (high = the driving port)
-//   swash position            = pump 1's actual stroke of the previous step (-1..1)
+//   swash positions           = each pump's actual stroke after the previous step (-1..1)
+//   articulation sensor       = articulation angle of the previous step; wheel steer = 0 (the
+//                               scene's front wheels are held straight)
+//   inclinometer              = pitch of the rear frame of the previous step
 #include <mujoco/mujoco.h>
 
 #include <type_traits>
@@ -49,13 +55,14 @@ constexpr int kFrontDriveDoubles = kEcuLinkOffset + kEcuLinkDoubles;
 struct EcuLinkParams {
   double engine_reference_torque_Nm = 0;  // = ecu.engine_reference_torque_Nm (the engine's EC1)
   double brake_switch_pct = 0;            // ecu_link.brake_switch_pct
+  double ccvs1_wheel_radius_m = 0;        // ecu_link.ccvs1_wheel_radius_m
 };
 
 // The circuit's sensors as the controller reads them (previous step).
 struct EcuSensors {
   double motor_speed_left_rpm = 0, motor_speed_right_rpm = 0;
-  double port_a_bar = 0, port_b_bar = 0;
-  double swash_position = 0;
+  double port_a_bar[2] = {0, 0}, port_b_bar[2] = {0, 0};  // per pump (pump 2: dual_pump_pto)
+  double swash_position[2] = {0, 0};
 };
 
 ecu::Mode ecuMode(Mode m);

@@ -34,16 +34,18 @@ class HydrostaticDrive : public FrontDrive {
       : circuit_(layout, CircuitParams::from(p)), control_(control) {
     if (control_ == HydraulicsControl::Ecu) {
       ecuParams_ = ecu::loadEcuParams(p);
+      // The ECU's pump displacement is per engine revolution (through the PTO gear).
+      ecuParams_.pump_max_displacement_cc *= p.get("pump.pto_ratio");
       if (layout == Layout::DualPumpPto) {
-        // No divider valve between the pumps and the motors, and the ECU commands both pumps as
-        // one: its displacement per engine revolution is both pumps' through the PTO gear
-        // (ecu.pump_max_displacement_cc is one pump, as pump.max_displacement_cc is).
+        // One pump per motor, each commanded on its own (one loop each), and no divider valve
+        // between the pumps and the motors.
+        ecuParams_.pump_loops = 2;
         ecuParams_.divider_loss_a_bar = ecuParams_.divider_loss_b_bar_per_lpm =
             ecuParams_.divider_loss_c_bar_per_lpm2 = 0;
-        ecuParams_.pump_max_displacement_cc *= 2.0 * p.get("pump.pto_ratio");
       }
       link_.engine_reference_torque_Nm = ecuParams_.engine_reference_torque_Nm;
       link_.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
+      link_.ccvs1_wheel_radius_m = p.get("ecu_link.ccvs1_wheel_radius_m");
     }
     dof_[0] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fl")];
     dof_[1] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fr")];
@@ -90,6 +92,10 @@ class HydrostaticDrive : public FrontDrive {
       std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuLinkOffset, sizeof ls);
       out.awd_active = ls.output.cmd.active;
       out.front_torque_desired_Nm = ls.output.cmd.front_torque_desired_Nm;
+      out.awd_state = static_cast<int>(ls.output.state);
+      out.ecu_load_share = ls.output.front_load_share;
+      out.ecu_rear_torque_Nm = ls.output.rear_torque_Nm;
+      out.ecu_slip_relative = ls.output.slip_relative;
     }
     return out.pump_torque_Nm;
   }
@@ -111,15 +117,19 @@ class HydrostaticDrive : public FrontDrive {
     EcuSensors sn;
     sn.motor_speed_left_rpm = prev.hyd.motor_speed_left_rpm;
     sn.motor_speed_right_rpm = prev.hyd.motor_speed_right_rpm;
-    sn.port_a_bar = prev.hyd.pressure_a_bar;
-    sn.port_b_bar = prev.hyd.pressure_b_bar;
-    sn.swash_position = s.stroke[0];
+    const auto& t = circuit_.topology();
+    for (int k = 0; k < circuit_.pumps(); ++k) {
+      sn.port_a_bar[k] = s.p[t.pumpA[k]] / kPaPerBar;
+      sn.port_b_bar[k] = s.p[t.pumpB[k]] / kPaPerBar;
+      sn.swash_position[k] = s.stroke[k];
+    }
     ls.input = makeEcuInput(link_, *fi.in, prev, fi.engine_speed_radps * kRpmPerRadps, sn, ls.ecu.direction);
     ls.output = ecu::ecuStep(ecuParams_, ls.ecu, ls.input, fi.dt_s);
     std::memcpy(d->userdata + kEcuLinkOffset, &ls, sizeof ls);
     const ecu::AwdCommand& a = ls.output.cmd;
     DriveCommand c;
-    for (int k = 0; k < 2; ++k) c.pump_current_mA[k] = circuit_.pump().currentForStroke(a.pump_cmd);
+    c.pump_current_mA[0] = circuit_.pump().currentForStroke(a.pump_cmd);
+    c.pump_current_mA[1] = circuit_.pump().currentForStroke(a.pump_cmd_2);
     c.motor_cmd[0] = a.motor_cmd_left;
     c.motor_cmd[1] = a.motor_cmd_right;
     c.clutch_valve = a.clutch_valve;

@@ -9,15 +9,21 @@
 //   EcuState  s{};                           // zero state = power-on (ecuReset)
 //   every cycle: EcuOutput o = ecuStep(p, s, in, dt);
 //
-// Control law (thesis 4.1.3-4.1.4, eq. 4.3-4.26; README.md in this folder):
-//   desired front wheel torque  T* = min(share * T_e * |g| * eta_d,  T(p_max),  T(P_max))
-//   pump displacement           u  = u_ff + u_fb
-//     u_ff = V_M w_M* / (eta_M eta_p w_e)           kinematic synchronisation, K/eta_p (4.18, 4.26)
-//     u_fb = (V/B) k (T* - T) / (c V_M eta_p w_e)   feedback linearization, v/(B w_e eta_p) (4.26)
-//   with w_M* = (1 + lead) v_rear / r * N_F, T = c V_M dp, c = N_F eta_f.
+// Control law (README.md in this folder; thesis 4.1.3-4.1.4, eq. 4.3-4.26 as the inner loop):
+//   rear wheel torque   T_r = (T_ind - T_friction - T_pump) g eta_d     (EEC1, EEC3, own pump)
+//   desired front torque T* = T_r s / (1 - s), s = the front axle's share of the normal load,
+//                             estimated from the static share, grade, draft and acceleration:
+//                             equal adhesion utilisation (traction / normal) front and rear
+//   slip limiter        T* x (1 - (s_rel - band) / width), s_rel = front / expected - 1
+//   pump displacement   u = u_ff + u_fb + i per loop (eq. 4.26), w_M* from the rear wheels'
+//                       speed (CCVS1) scaled by the turn geometry (turn_geometry.h)
+//   engagement          Sync (clutches open, pump at the synchronous flow) -> Engage (clutches
+//                       close) -> Ramp (torque 0 -> T*) -> Active; Release (torque to 0, then
+//                       clutches open) on the way out.
 #include <cstdint>
 
 #include "hydrostatic/ecu/j1939.h"
+#include "hydrostatic/ecu/turn_geometry.h"
 
 namespace gs::ecu {
 
@@ -34,6 +40,10 @@ enum class AwdState : std::uint8_t {
   Active,   // AWD: front drive torque-controlled, rear driven by the transmission
   Creep,    // creep: transmission in neutral, front-only drive, speed from the throttle
   Fault,    // a required signal is missing or in error: everything off
+  Sync,     // engaging: clutches open, pump at the synchronous (freewheel) flow
+  Engage,   // engaging: motors in sync, hub clutches filling; torque target 0
+  Ramp,     // engaged: torque target ramped from 0 to the desired torque
+  Release,  // disengaging: torque target to 0 with the clutches closed, then they open
 };
 const char* toString(AwdState s);
 
@@ -62,7 +72,10 @@ struct EcuParams {
   double motor_max_displacement_cc = 0;
   double motor_min_displacement_cc = 0;
   double motor_volumetric_efficiency = 0;
+  double pump_leakage_lpm_per_bar = 0;   // leakage per bar of dp: each pump
+  double motor_leakage_lpm_per_bar = 0;  //   each motor
   double front_torque_efficiency = 0;  // motor hydromechanical x hub efficiency
+  double front_friction_torque_Nm = 0;  // motors' no-load friction at the wheels, both motors
   // Divider valve loss between the pump's pressure sensor and the motors, eq. 4.12
   // dp = a + b Q + c Q^2 [bar, L/min]; all zero where there is no divider (dual pumps).
   double divider_loss_a_bar = 0, divider_loss_b_bar_per_lpm = 0, divider_loss_c_bar_per_lpm2 = 0;
@@ -76,9 +89,24 @@ struct EcuParams {
   double max_pressure_bar = 0;
   double max_hydraulic_power_kW = 0;
   double engine_reference_torque_Nm = 0;
+  double pump_hydromechanical_efficiency = 0;  // the ECU's pump torque estimate (engine load)
+  double pump_drag_torque_Nm = 0;              // each pump's load at zero stroke (charge pump, drag)
+  int pump_loops = 1;  // 1: one pump feeds both motors; 2: one pump per motor (dual_pump_pto)
+  // Machine (load share estimate, turn geometry)
+  double machine_mass_kg = 0;
+  double cg_height_m = 0;
+  double wheelbase_m = 0;
+  double draft_height_m = 0;
+  double rolling_resistance = 0;
+  TurnGeometry geometry;
   // AWD control law
-  double front_torque_share = 0;
-  double front_lead = 0;
+  double front_torque_share = 0;  // static front axle load share s0 (level, at rest)
+  double share_min = 0, share_max = 0;
+  double share_filter_time_s = 0;
+  double front_lead = 0;          // rolling-radius calibration r_rear / r_front - 1
+  double slip_band = 0;
+  double slip_cut_width = 0;
+  bool hydrostatic_retarding = false;
   double torque_error_gain_per_s = 0;
   double torque_integral_gain_per_s = 0;  // integral of the feedback (0 = the pure eq. 4.26 law)
   double torque_integral_limit = 0;       // |integral| <= this fraction of full stroke
@@ -86,6 +114,7 @@ struct EcuParams {
   double motor_cmd_forward[kForwardGears] = {};
   double motor_cmd_reverse[kReverseGears] = {};
   double motor_ramp_per_s = 0;
+  double motor_displacement_rate_cc_per_s = 0;  // the motor actuator's rate (the ECU's model)
   // state machine
   double min_engine_speed_rpm = 0;
   double max_speed_kmh = 0;
@@ -103,6 +132,20 @@ struct EcuParams {
   double skid_off_ratio = 0;
   double skid_release_time_s = 0;
   double skid_speed_floor_rpm = 0;
+  // engagement / release (bumpless)
+  double sync_gain_per_s = 0;
+  double sync_filter_time_s = 0;
+  double pump_time_constant_s = 0;
+  double sync_band_rpm = 0;
+  double sync_band_ratio = 0;
+  double sync_hold_s = 0;
+  double clutch_fill_time_s = 0;
+  double clutch_release_time_s = 0;
+  double torque_ramp_time_s = 0;
+  double release_ramp_time_s = 0;
+  double release_torque_Nm = 0;
+  double release_timeout_s = 0;
+  double decel_debounce_s = 0;
   // creep mode
   double creep_max_speed_kmh = 0;
   double creep_motor_cmd = 0;
@@ -114,8 +157,9 @@ struct EcuParams {
 struct EcuInput {
   j1939::CanFrame eec1;   // engine speed, actual and driver's demand % torque
   j1939::CanFrame eec2;   // accelerator pedal (creep)
+  j1939::CanFrame eec3;   // nominal friction % torque
   j1939::CanFrame etc2;   // selected and current gear
-  j1939::CanFrame ccvs1;  // wheel-based (rear) vehicle speed, brake switch
+  j1939::CanFrame ccvs1;  // wheel-based vehicle speed (from the rear axle's wheels), brake switch
   bool awd_button = false;
   Mode mode = Mode::WorkTravel;
   int direction = 0;  // F/N/R lever: +1 forward, 0 neutral, -1 reverse (creep uses it)
@@ -124,12 +168,18 @@ struct EcuInput {
   // forward, B in reverse), "low" = the other; in overrun high may be below low.
   double pump_pressure_high_bar = 0, pump_pressure_low_bar = 0;
   double swash_position = 0;  // measured, -1..1 of full stroke (sign = direction)
+  // Second loop (pump_loops 2: the right motor's pump), as above.
+  double pump2_pressure_high_bar = 0, pump2_pressure_low_bar = 0, swash2_position = 0;
+  double articulation_deg = 0;  // articulation angle sensor, + = front frame turned left
+  double wheel_steer_deg = 0;   // front wheel steer angle sensor (mean), + = left
+  double inclination_deg = 0;   // frame pitch (inclinometer), + = nose up
 };
 
 // Commands to the hydrostatic circuit (consumed by the circuit binding).
 struct AwdCommand {
   bool active = false;
-  double pump_cmd = 0;  // -1..1 of full stroke, sign = direction
+  double pump_cmd = 0;  // -1..1 of full stroke, sign = direction (the only pump, or the left loop's)
+  double pump_cmd_2 = 0;  // the right loop's pump (pump_loops 2); = pump_cmd with one loop
   double motor_cmd_left = 0, motor_cmd_right = 0;  // 0..1 from min to max displacement
   bool clutch_valve = false;   // hub freewheel clutches engaged
   int fr_valve = 0;            // +1 forward, -1 reverse, 0 none
@@ -151,15 +201,25 @@ struct EcuOutput {
   double front_torque_estimate_Nm = 0;  // c V_M dp from the measured pressures
   double pump_ff = 0, pump_fb = 0;      // the parts of u, fractions of full stroke (unsigned)
   double pump_int = 0;                  //   integral part (torque_integral_gain_per_s)
+  // Allocation (README.md "Allocation")
+  double net_engine_torque_Nm = 0;   // indicated - friction - pump load
+  double rear_torque_Nm = 0;         // T_r at the rear wheels
+  double front_load_share = 0;       // s, filtered
+  double slip_relative = 0;          // front wheels' speed / expected - 1 (clutches closed)
+  double slip_factor = 1;            // slip limiter's factor on T*
+  double turn_front_ratio = 1;       // expected front centre / rear speed
+  double skid_ratio = 0;             // departure of (nL - nR) / mean from the geometry's
 };
 
-// Persistent state; value-initialised = power-on.
+// Persistent state; value-initialised = power-on = all-zero bytes (kept in mjData::userdata).
 struct EcuState {
   AwdState state = AwdState::Off;
   int direction = 0;            // latched F/R (+1/-1), 0 before the first engagement
   bool dir_changing = false;
   double dir_change_s = 0;
   double motor_cmd = 0;         // ramped motor command (both motors)
+  double motor_disp_cc = 0;     // model of the motors' actual displacement (0 = not started)
+  double w_filt[2] = {0, 0};    // low-passed motor speed per loop (Sync) [rad/s]
   bool skid_lock = false;
   double skid_clear_s = 0;
   bool speed_init = false;
@@ -168,7 +228,15 @@ struct EcuState {
   bool overspeed = false;
   double shift_s = 0;
   double held_torque_Nm = 0;    // desired torque frozen during a shift
-  double pump_int = 0;          // integral part of the pump displacement [m^3/rad]
+  double pump_int[2] = {0, 0};  // integral part of each loop's pump displacement [m^3/rad]
+  double decel_s = 0;           // how long the deceleration condition has held
+  double phase_s = 0;           // time in the present engagement state
+  double ramp = 0;              // torque ramp 0..1 (Ramp up, Release down)
+  double share = 0;             // filtered load share estimate (0 = not started)
+  double release_from_Nm = 0;   // torque target when Release began (ramped down from it)
+  double last_target_Nm = 0;    // the last cycle's total torque target
+  bool creep_drive = false;     // the engagement under way leads to Creep (else Active)
+  bool release_open = false;    // Release, second step: clutches opening, pump at freewheel
 };
 
 inline void ecuReset(EcuState& s) { s = EcuState{}; }

@@ -34,7 +34,10 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(motor_max_displacement_cc);
   GS_ECU_SCALAR(motor_min_displacement_cc);
   GS_ECU_SCALAR(motor_volumetric_efficiency);
+  GS_ECU_SCALAR(pump_leakage_lpm_per_bar);
+  GS_ECU_SCALAR(motor_leakage_lpm_per_bar);
   GS_ECU_SCALAR(front_torque_efficiency);
+  GS_ECU_SCALAR(front_friction_torque_Nm);
   GS_ECU_SCALAR(divider_loss_a_bar);
   GS_ECU_SCALAR(divider_loss_b_bar_per_lpm);
   GS_ECU_SCALAR(divider_loss_c_bar_per_lpm2);
@@ -46,13 +49,26 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(max_pressure_bar);
   GS_ECU_SCALAR(max_hydraulic_power_kW);
   GS_ECU_SCALAR(engine_reference_torque_Nm);
+  GS_ECU_SCALAR(pump_hydromechanical_efficiency);
+  GS_ECU_SCALAR(pump_drag_torque_Nm);
+  GS_ECU_SCALAR(machine_mass_kg);
+  GS_ECU_SCALAR(cg_height_m);
+  GS_ECU_SCALAR(wheelbase_m);
+  GS_ECU_SCALAR(draft_height_m);
+  GS_ECU_SCALAR(rolling_resistance);
   GS_ECU_SCALAR(front_torque_share);
+  GS_ECU_SCALAR(share_min);
+  GS_ECU_SCALAR(share_max);
+  GS_ECU_SCALAR(share_filter_time_s);
   GS_ECU_SCALAR(front_lead);
+  GS_ECU_SCALAR(slip_band);
+  GS_ECU_SCALAR(slip_cut_width);
   GS_ECU_SCALAR(torque_error_gain_per_s);
   GS_ECU_SCALAR(torque_integral_gain_per_s);
   GS_ECU_SCALAR(torque_integral_limit);
   GS_ECU_SCALAR(motor_flow_margin);
   GS_ECU_SCALAR(motor_ramp_per_s);
+  GS_ECU_SCALAR(motor_displacement_rate_cc_per_s);
   GS_ECU_SCALAR(min_engine_speed_rpm);
   GS_ECU_SCALAR(max_speed_kmh);
   GS_ECU_SCALAR(speed_hysteresis_kmh);
@@ -68,11 +84,31 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(skid_off_ratio);
   GS_ECU_SCALAR(skid_release_time_s);
   GS_ECU_SCALAR(skid_speed_floor_rpm);
+  GS_ECU_SCALAR(sync_gain_per_s);
+  GS_ECU_SCALAR(sync_filter_time_s);
+  GS_ECU_SCALAR(pump_time_constant_s);
+  GS_ECU_SCALAR(sync_band_rpm);
+  GS_ECU_SCALAR(sync_band_ratio);
+  GS_ECU_SCALAR(sync_hold_s);
+  GS_ECU_SCALAR(clutch_fill_time_s);
+  GS_ECU_SCALAR(clutch_release_time_s);
+  GS_ECU_SCALAR(torque_ramp_time_s);
+  GS_ECU_SCALAR(release_ramp_time_s);
+  GS_ECU_SCALAR(release_torque_Nm);
+  GS_ECU_SCALAR(release_timeout_s);
+  GS_ECU_SCALAR(decel_debounce_s);
   GS_ECU_SCALAR(creep_max_speed_kmh);
   GS_ECU_SCALAR(creep_motor_cmd);
   GS_ECU_SCALAR(creep_speed_gain);
   GS_ECU_SCALAR(pressure_cutoff_band_bar);
 #undef GS_ECU_SCALAR
+  p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
+  p.geometry.articulation_to_front_axle_m = get("articulation_to_front_axle_m");
+  p.geometry.front_track_m = get("front_track_m");
+  const double retard = get("hydrostatic_retarding");
+  if (retard != 0 && retard != 1) fail(ps, "ecu.hydrostatic_retarding", "must be 0 or 1 (got " + std::to_string(retard) + ")");
+  p.hydrostatic_retarding = retard == 1;
+  p.pump_loops = 1;  // the binding sets 2 for dual_pump_pto (one pump per motor)
   table(ps, "ecu.rear_ratio_forward", p.rear_ratio_forward);
   table(ps, "ecu.rear_ratio_reverse", p.rear_ratio_reverse);
   table(ps, "ecu.motor_cmd_forward", p.motor_cmd_forward);
@@ -85,6 +121,9 @@ EcuParams loadEcuParams(const ParamSet& ps) {
     fail(ps, "ecu.skid_off_ratio", "exceeds ecu.skid_on_ratio (no hysteresis)");
   if (p.decel_off_mps2 > p.decel_on_mps2)
     fail(ps, "ecu.decel_off_mps2", "exceeds ecu.decel_on_mps2 (no hysteresis)");
+  if (p.share_min >= p.share_max) fail(ps, "ecu.share_min", "must be below ecu.share_max");
+  if (p.front_torque_share < p.share_min || p.front_torque_share > p.share_max)
+    fail(ps, "ecu.front_torque_share", "must lie within ecu.share_min .. ecu.share_max");
   if (p.speed_hysteresis_kmh >= p.max_speed_kmh)
     fail(ps, "ecu.speed_hysteresis_kmh", "must be below ecu.max_speed_kmh");
   return p;

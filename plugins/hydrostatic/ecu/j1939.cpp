@@ -138,6 +138,20 @@ bool decode(const CanFrame& f, Eec2* out) {
   return true;
 }
 
+// ---- EEC3 -----------------------------------------------------------------------------------
+CanFrame encode(const Eec3& s, std::uint8_t source) {
+  CanFrame f = blank(kPriorityEec3, kPgnEec3, source);
+  f.data[0] = encodeByte(s.nominal_friction_pct, 1.0, -125.0);  // SPN 514
+  return f;
+}
+
+bool decode(const CanFrame& f, Eec3* out) {
+  *out = Eec3{};
+  if (!header(f, kPgnEec3)) return false;
+  out->nominal_friction_pct = decodeByte(f.data[0], 1.0, -125.0);
+  return true;
+}
+
 // ---- ETC2 -----------------------------------------------------------------------------------
 CanFrame encode(const Etc2& s, std::uint8_t source) {
   CanFrame f = blank(kPriorityEtc2, kPgnEtc2, source);

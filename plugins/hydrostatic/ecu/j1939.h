@@ -28,6 +28,7 @@ struct CanFrame {
 constexpr std::uint32_t kPgnEec2 = 61443;   // 0xF003 electronic engine controller 2
 constexpr std::uint32_t kPgnEec1 = 61444;   // 0xF004 electronic engine controller 1
 constexpr std::uint32_t kPgnEtc2 = 61445;   // 0xF005 electronic transmission controller 2
+constexpr std::uint32_t kPgnEec3 = 65247;   // 0xFEDF electronic engine controller 3
 constexpr std::uint32_t kPgnCcvs1 = 65265;  // 0xFEF1 cruise control / vehicle speed 1
 
 // Source addresses (J1939 table B2, preferred addresses).
@@ -39,6 +40,7 @@ constexpr std::uint8_t kSaGlobal = 0xFF;
 constexpr std::uint8_t kPriorityEec = 3;
 constexpr std::uint8_t kPriorityEtc2 = 6;
 constexpr std::uint8_t kPriorityCcvs1 = 6;
+constexpr std::uint8_t kPriorityEec3 = 6;
 
 // Identifier layout: priority (3 bits) | EDP (1) | DP (1) | PF (8) | PS (8) | SA (8).
 // PGN = EDP:DP:PF:PS for PDU2 (PF >= 240); for PDU1 (PF < 240) PS is the destination address
@@ -62,6 +64,7 @@ constexpr std::uint32_t kIdEec1 = makeId(kPriorityEec, kPgnEec1, kSaEngine1);   
 constexpr std::uint32_t kIdEec2 = makeId(kPriorityEec, kPgnEec2, kSaEngine1);          // 0x0CF00300
 constexpr std::uint32_t kIdEtc2 = makeId(kPriorityEtc2, kPgnEtc2, kSaTransmission1);   // 0x18F00503
 constexpr std::uint32_t kIdCcvs1 = makeId(kPriorityCcvs1, kPgnCcvs1, kSaEngine1);      // 0x18FEF100
+constexpr std::uint32_t kIdEec3 = makeId(kPriorityEec3, kPgnEec3, kSaEngine1);         // 0x18FEDF00
 
 // ---- Signal values ---------------------------------------------------------------------------
 enum class Status : std::uint8_t { Valid, Special, Error, NotAvailable };
@@ -104,6 +107,15 @@ struct Eec2 {
   Value accelerator_pedal_pct;
 };
 
+// EEC3, PGN 65247:
+//   byte 1  nominal friction % torque, SPN 514: 1 %/bit, offset -125 %, range -125..125 (the
+//           engine's own friction and accessories, in % of the reference torque; actual % torque
+//           SPN 513 minus this is the engine's net brake torque)
+//   bytes 2-8 (SPN 515, 519, 2978, ...)                -> 0xFF (not available)
+struct Eec3 {
+  Value nominal_friction_pct;
+};
+
 // ETC2, PGN 61445:
 //   byte 1    selected gear, SPN 524: 1 gear/bit, offset -125, 251 = park
 //   bytes 2-3 actual gear ratio, SPN 526 (0.001/bit) -> 0xFFFF (not available)
@@ -129,12 +141,14 @@ struct Ccvs1 {
 // is written as its indicator (Error -> 0xFE / 0xFE00, others -> 0xFF / 0xFFFF).
 CanFrame encode(const Eec1& s, std::uint8_t source = kSaEngine1);
 CanFrame encode(const Eec2& s, std::uint8_t source = kSaEngine1);
+CanFrame encode(const Eec3& s, std::uint8_t source = kSaEngine1);
 CanFrame encode(const Etc2& s, std::uint8_t source = kSaTransmission1);
 CanFrame encode(const Ccvs1& s, std::uint8_t source = kSaEngine1);
 
 // Decoders: false (and every signal NotAvailable) when the frame is not this PGN or is short.
 bool decode(const CanFrame& f, Eec1* out);
 bool decode(const CanFrame& f, Eec2* out);
+bool decode(const CanFrame& f, Eec3* out);
 bool decode(const CanFrame& f, Etc2* out);
 bool decode(const CanFrame& f, Ccvs1* out);
 
