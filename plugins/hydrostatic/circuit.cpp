@@ -297,7 +297,11 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
       w.speed_index[m] = n;
       w.x[n++] = s.motor_speed[m];
       slip0[m] = wl - s.motor_speed[m];
-      w.clutch_torque[m] = cap > 0 ? std::copysign(cap / ratio, slip0[m]) : 0.0;
+      // Slipping at capacity, but never more than brings the rotor to the wheel's speed within
+      // the step (a friction clutch cannot drive the rotor past synchronism; explicit at full
+      // capacity it did, and the wheel got the rotor's overshoot back as a one-step jolt).
+      const double stick = p_.motor.rotor_inertia_kgm2 * std::fabs(slip0[m]) / dt;
+      w.clutch_torque[m] = cap > 0 ? std::copysign(std::min(cap / ratio, stick), slip0[m]) : 0.0;
     }
   }
   w.n = n;

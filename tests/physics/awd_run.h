@@ -1,0 +1,117 @@
+#pragma once
+// Whole-machine AWD acceptance runs (test_awd_allocation.cpp, test_awd_transients.cpp): a
+// scenario written inline, run in-process, with window statistics taken from the signals of every
+// step (not the CSV's output rate), so short events (a clutch closing) are seen.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "harness.h"
+
+namespace gs::test {
+
+constexpr double kRadpsPerRpmT = 3.14159265358979323846 / 30.0;
+
+inline double frontTorque(const Signals& s) { return s.hyd.wheel_torque_left_Nm + s.hyd.wheel_torque_right_Nm; }
+inline double rearTorque(const Signals& s) { return s.sprocket_torque_left_Nm + s.sprocket_torque_right_Nm; }
+inline double util(const Signals& s, bool front) {
+  double t = 0, n = 0;
+  for (int w = 0; w < kWheels; ++w)
+    if (isFront(w) == front) {
+      t += s.traction_N[w];
+      n += s.normal_N[w];
+    }
+  return t / std::max(1.0, n);
+}
+inline double slipAxle(const Signals& s, bool front) {
+  double v = 0;
+  int k = 0;
+  for (int w = 0; w < kWheels; ++w)
+    if (isFront(w) == front) {
+      v += s.slip[w];
+      ++k;
+    }
+  return v / k;
+}
+// Power flowing backwards through a driven axle (the ground driving the drive) [W], summed over
+// its wheels: front = each wheel's hub torque x spin, rear = each tandem's sprocket x its spin.
+inline double backPowerFront(const Signals& s) {
+  return std::max(0.0, -s.hyd.wheel_torque_left_Nm * s.wheel_speed_rpm[FL] * kRadpsPerRpmT) +
+         std::max(0.0, -s.hyd.wheel_torque_right_Nm * s.wheel_speed_rpm[FR] * kRadpsPerRpmT);
+}
+inline double backPowerRear(const Signals& s) {
+  return std::max(0.0, -s.sprocket_torque_left_Nm * s.wheel_speed_rpm[RL_F] * kRadpsPerRpmT) +
+         std::max(0.0, -s.sprocket_torque_right_Nm * s.wheel_speed_rpm[RR_F] * kRadpsPerRpmT);
+}
+// Engine power at the flywheel [W]: (indicated - friction) x speed.
+inline double enginePower(const Signals& s) {
+  return (s.engine_torque_Nm - s.engine_friction_Nm) * s.engine_speed_rpm * kRadpsPerRpmT;
+}
+
+// Means over [t0, t1] of a few signals, plus a per-step visitor for the rest.
+struct Window {
+  double t0 = 0, t1 = 0;
+  int n = 0;
+  double front_T = 0, rear_T = 0, back_front_W = 0, back_rear_W = 0, u_front = 0, u_rear = 0;
+  double slip_front = 0, slip_rear = 0, engine_W = 0, speed_kmh = 0, T_des = 0;
+  double hyd_in_kW = 0, motor_out_kW = 0;
+  double max_back_W = 0, min_rear_T = 1e300, max_cavitation_lpm = 0, max_relief_lpm = 0;
+  int max_divider = 0;
+  double heading0 = 0, heading1 = 0, x0 = 0, x1 = 0;
+  void add(const Signals& s) {
+    if (n == 0) {
+      heading0 = s.heading_deg;
+      x0 = s.x_m;
+    }
+    heading1 = s.heading_deg;
+    x1 = s.x_m;
+    ++n;
+    front_T += frontTorque(s);
+    rear_T += rearTorque(s);
+    back_front_W += backPowerFront(s);
+    back_rear_W += backPowerRear(s);
+    max_back_W = std::max({max_back_W, backPowerFront(s), backPowerRear(s)});
+    u_front += util(s, true);
+    u_rear += util(s, false);
+    slip_front += slipAxle(s, true);
+    slip_rear += slipAxle(s, false);
+    engine_W += enginePower(s);
+    speed_kmh += s.vehicle_speed_kmh;
+    T_des += s.hyd.front_torque_desired_Nm;
+    hyd_in_kW += s.hyd.hydraulic_power_in_kW;
+    motor_out_kW += s.hyd.motor_shaft_power_kW;
+    min_rear_T = std::min(min_rear_T, rearTorque(s));
+    max_cavitation_lpm = std::max(max_cavitation_lpm, s.hyd.cavitation_flow_lpm);
+    max_relief_lpm = std::max(max_relief_lpm, s.hyd.relief_flow_lpm);
+    max_divider = std::max(max_divider, s.hyd.divider_position);
+  }
+  double mean(double sum) const { return sum / std::max(1, n); }
+  double share() const { return front_T / (front_T + rear_T); }
+};
+
+// Runs `xml` to its end; fills `w` over its window; calls `each` (if given) after every step.
+inline void runWindow(const std::string& name, const std::string& xml, Window* w,
+                      const std::function<void(const Signals&)>& each = nullptr) {
+  Simulation sim(scenario(name, xml), GRADER_SIM_MODELS_DIR);
+  sim.settle();
+  const double end = sim.scenario().duration_s;
+  while (sim.time() < end - 1e-9) {
+    sim.step();
+    const Signals& s = sim.signals();
+    if (w && s.t_s >= w->t0 && s.t_s <= w->t1) w->add(s);
+    if (each) each(s);
+  }
+}
+
+// A scenario on the given terrain, configuration and schedule rows.
+inline std::string awdScenario(const std::string& name, double duration, const std::string& terrain,
+                               const std::string& config, const std::string& rows) {
+  return "<scenario name=\"" + name + "\" duration=\"" + std::to_string(duration) +
+         "\" timestep=\"0.002\" output_dt=\"0.01\">\n  " + terrain + "\n  <hydraulics config=\"" + config +
+         "\"/>\n  <schedule>\n" + rows + "  </schedule>\n</scenario>\n";
+}
+inline const char* kFlat = "<terrain type=\"flat\" surface=\"dry_clay_loam\"/>";
+
+}  // namespace gs::test
