@@ -1,5 +1,6 @@
-// grader-sim size SPEC.xml [-o DESIGN.xml] [--plot FILE.png] [--json]: hydrostatic drive sizing
-// (thesis 2.2, src/sizing/README.md). Prints the sizing sheet; -o writes the sized design as a
+// grader-sim size SPEC.xml [-o DESIGN.xml] [--plot FILE.png] [--json] [--check]: hydrostatic drive
+// sizing (thesis 2.2, src/sizing/README.md). Prints the sizing sheet (--check: the performance of
+// the components the SPEC gives); -o writes the sized design as a
 // parameter file a scenario includes with <params file="DESIGN.xml"/>; --plot writes the Fig 2.3
 // traction-speed characteristic (FILE.png via gnuplot, plus FILE.csv and FILE.gp next to it).
 // Everything is computed before anything is written; files appear only when all of them could be
@@ -7,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -26,8 +28,15 @@ namespace {
 
 struct SizeArgs {
   std::string spec, out, plot;
-  bool json = false;
+  bool json = false, check = false;
 };
+
+// Exit code of a sizing whose catalogue has no fitting unit: the sheet (theoretical sizes) and any
+// files are complete, but the design is not buildable from the catalogue (README exit codes).
+constexpr int kExitCatalogueShortfall = 4;
+
+// NaN (a margin or comparison that does not apply) as null.
+nlohmann::json num(double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); }
 
 nlohmann::json unitJson(const sizing::CatalogueUnit& u) {
   return {{"series", u.series}, {"size_cc", u.size_cc}, {"max_speed_rpm", u.max_speed_rpm},
@@ -40,6 +49,7 @@ nlohmann::json resultJson(const sizing::Spec& s, const sizing::Result& r) {
   json j;
   j["name"] = s.name;
   j["spec"] = s.file;
+  j["mode"] = r.check_mode ? "check" : "size";
   j["inputs"] = {{"mass_kg", s.mass_kg}, {"front_axle_share", s.front_axle_share},
                  {"wheel_radius_m", s.wheel_radius_m}, {"max_speed_kmh", s.max_speed_kmh},
                  {"traction_N", s.traction_given ? json(s.traction_N) : json(nullptr)},
@@ -50,26 +60,44 @@ nlohmann::json resultJson(const sizing::Spec& s, const sizing::Result& r) {
                  {"motors", s.motors}, {"traction_share", s.traction_share},
                  {"pump_volumetric_efficiency", s.eta_pump_vol}, {"pump_hydromechanical_efficiency", s.eta_pump_hm},
                  {"motor_volumetric_efficiency", s.eta_motor_vol}, {"motor_hydromechanical_efficiency", s.eta_motor_hm},
-                 {"hub_efficiency", s.eta_hub}, {"gravity_mps2", s.gravity_mps2}};
-  j["traction"] = {{"rolling_N", r.F_rolling_N}, {"climbing_N", r.F_climbing_N},
-                   {"acceleration_N", r.F_acceleration_N}, {"required_N", r.F_required_N},
-                   {"front_required_N", r.F_front_required_N}, {"front_axle_load_N", r.front_axle_load_N},
-                   {"adhesion_limit_N", r.F_adhesion_N}, {"adhesion_binding", r.adhesion_binding},
-                   {"design_N", r.F_design_N}};
-  j["configuration"] = {{"eta_t", r.eta_t}, {"eta_g", r.eta_g}, {"corner_power_kW", r.corner_power_kW},
-                        {"conversion_range", r.R}, {"variable_motor", r.variable_motor},
-                        {"description", r.configuration}, {"R_pump", r.R_pump}, {"R_motor", r.R_motor}};
-  j["theoretical"] = {{"motor_speed_at_vmax_rpm", r.n_motor_max_rpm},
-                      {"motor_speed_at_vmax_rpm_thesis_2_65", r.n_motor_max_rpm_thesis},
-                      {"pump_displacement_cc", r.V_pump_req_cc},
-                      {"pump_displacement_cc_thesis_170", r.V_pump_req_cc_thesis},
-                      {"pump_displacement_for_fixed_motor_flow_cc", r.V_pump_flow_cc},
-                      {"motor_displacement_total_cc", r.V_motor_total_req_cc},
-                      {"motor_displacement_total_cc_thesis", r.V_motor_total_req_cc_thesis},
-                      {"motor_displacement_each_cc", r.V_motor_req_cc},
-                      {"engine_speed_rpm", r.engine_speed_rpm}};
-  j["chosen"] = {{"pump", unitJson(r.pump)}, {"motor", unitJson(r.motor)},
-                 {"motor_min_displacement_cc", r.V_motor_min_cc}};
+                 {"hub_efficiency", s.eta_hub}, {"gravity_mps2", s.gravity_mps2},
+                 {"grade_deg", std::atan(s.grade_percent / 100) * 180 / sizing::kPi}, {"cg_height_m", s.cg_height_m},
+                 {"pumps", s.pumps}, {"leakage", s.laminar_leakage ? "laminar" : "constant"}};
+  json axles = json::array();
+  for (const auto& a : s.axles)
+    axles.push_back({{"name", a.name}, {"load_share", a.load_share}, {"motors", a.motors},
+                     {"mu", a.motors > 0 ? json(a.mu) : json(nullptr)}, {"x_m", a.x_m}});
+  j["inputs"]["axles"] = axles;
+  if (s.components_given)
+    j["inputs"]["components"] = {{"pump_cc", s.pump_cc}, {"motor_cc", s.motor_cc}, {"motor_min_cc", s.motor_min_cc},
+                                 {"motor_torque_Nm", s.motor_from_torque ? json(s.motor_torque_Nm) : json(nullptr)},
+                                 {"motor_settings_cc", s.motor_settings_cc}};
+  if (!r.check_mode) {
+    j["traction"] = {{"rolling_N", r.F_rolling_N}, {"climbing_N", r.F_climbing_N},
+                     {"acceleration_N", r.F_acceleration_N}, {"required_N", r.F_required_N},
+                     {"front_required_N", r.F_front_required_N}, {"front_axle_load_N", r.front_axle_load_N},
+                     {"adhesion_limit_N", r.F_adhesion_N}, {"adhesion_binding", r.adhesion_binding},
+                     {"design_N", r.F_design_N}};
+    j["configuration"] = {{"eta_t", r.eta_t}, {"eta_g", r.eta_g}, {"corner_power_kW", r.corner_power_kW},
+                          {"conversion_range", r.R}, {"variable_motor", r.variable_motor},
+                          {"description", r.configuration}, {"R_pump", r.R_pump}, {"R_motor", r.R_motor}};
+    j["theoretical"] = {{"motor_speed_at_vmax_rpm", r.n_motor_max_rpm},
+                        {"motor_speed_at_vmax_rpm_thesis_2_65", r.n_motor_max_rpm_thesis},
+                        {"pump_displacement_cc", r.V_pump_req_cc},
+                        {"pump_displacement_cc_thesis_170", r.V_pump_req_cc_thesis},
+                        {"pump_displacement_for_fixed_motor_flow_cc", r.V_pump_flow_cc},
+                        {"motor_displacement_total_cc", r.V_motor_total_req_cc},
+                        {"motor_displacement_total_cc_thesis", r.V_motor_total_req_cc_thesis},
+                        {"motor_displacement_each_cc", r.V_motor_req_cc},
+                        {"engine_speed_rpm", r.engine_speed_rpm}};
+    j["chosen"] = {{"pump", unitJson(r.pump)}, {"motor", unitJson(r.motor)},
+                   {"motor_min_displacement_cc", r.V_motor_min_cc}};
+    j["shortfalls"] = r.shortfalls;
+    j["catalogue_ok"] = r.shortfalls.empty();
+  } else {
+    j["against_requirements"] = {{"speed", num(r.speed_vs_required)}, {"gradeability", num(r.grade_vs_required)},
+                                 {"traction", num(r.traction_vs_required)}};
+  }
   j["performance"] = {{"pump_flow_lpm", r.Q_pump_max_lpm}, {"motor_flow_lpm", r.Q_motor_lpm},
                       {"pump_corner_power_kW", r.pump_corner_power_kW},
                       {"pump_input_torque_Nm", r.pump_input_torque_Nm},
@@ -78,19 +106,52 @@ nlohmann::json resultJson(const sizing::Spec& s, const sizing::Result& r) {
                       {"max_traction_N", r.F_max_N}, {"max_speed_kmh", r.v_max_kmh},
                       {"full_stroke_speed_kmh", r.v_full_stroke_kmh}, {"corner_speed_kmh", r.v_corner_kmh},
                       {"output_power_kW", r.output_power_kW}};
-  j["margins"] = {{"pump_speed", r.pump_speed_margin}, {"motor_speed", r.motor_speed_margin},
-                  {"motor_speed_at_vg_max", r.motor_speed_vgmax_margin},
-                  {"pump_pressure", r.pump_pressure_margin}, {"motor_pressure", r.motor_pressure_margin},
-                  {"traction", r.traction_margin}, {"adhesion_use", r.adhesion_use},
+  j["margins"] = {{"pump_speed", num(r.pump_speed_margin)}, {"motor_speed", num(r.motor_speed_margin)},
+                  {"motor_speed_at_vg_max", num(r.motor_speed_vgmax_margin)},
+                  {"pump_pressure", num(r.pump_pressure_margin)}, {"motor_pressure", num(r.motor_pressure_margin)},
+                  {"traction", num(r.traction_margin)}, {"adhesion_use", num(r.adhesion_use)},
                   {"motor_speed_at_vmax_rpm", r.n_motor_at_vmax_rpm}};
+  json ax = json::array();
+  for (const auto& a : r.axles)
+    ax.push_back({{"name", a.name}, {"motors", a.motors}, {"normal_load_N", a.normal_N},
+                  {"normal_load_design_N", a.normal_design_N}, {"pressure_limit_N", a.pressure_limit_N},
+                  {"adhesion_limit_N", a.adhesion_limit_N}, {"tractive_effort_N", a.traction_N}, {"limit", a.limit},
+                  {"gradeability_percent", 100 * std::tan(a.gradeability_rad)},
+                  {"gradeability_deg", a.gradeability_rad * 180 / sizing::kPi}});
+  json st = json::array();
+  for (const auto& x : r.settings)
+    st.push_back({{"motor_cc", x.motor_cc}, {"max_speed_kmh", x.max_speed_kmh}, {"speed_limit", x.speed_limit},
+                  {"light_speed_kmh", x.light_speed_kmh}, {"tractive_effort_N", x.traction_N},
+                  {"tractive_effort_at_max_speed_N", x.traction_at_max_speed_N},
+                  {"gradeability_percent", 100 * std::tan(x.gradeability_rad)},
+                  {"gradeability_deg", x.gradeability_rad * 180 / sizing::kPi}});
+  j["drive"] = {{"axles", ax},
+                {"tractive_effort_N", r.traction_N},
+                {"tractive_effort_common_pressure_N", r.common_pressure_traction_N},
+                {"gradeability_percent", 100 * std::tan(r.gradeability_rad)},
+                {"gradeability_deg", r.gradeability_rad * 180 / sizing::kPi},
+                {"gradeability_textbook_percent", r.gradeability_textbook_percent},
+                {"settings", st},
+                {"power_corner", {{"speed_kmh", r.v_corner_kmh}, {"tractive_effort_N", r.F_max_N},
+                                  {"pump_corner_power_kW", r.pump_corner_power_kW},
+                                  {"output_power_kW", r.output_power_kW}}},
+                {"conversion_range", {{"total", r.R_design}, {"motor", r.R_motor_design}, {"pump", r.R_pump_design}}},
+                {"leakage", {{"model", s.laminar_leakage ? "laminar" : "constant"},
+                             {"pump_lpm_per_bar", r.pump_leakage_lpm_per_bar},
+                             {"motor_lpm_per_bar", r.motor_leakage_lpm_per_bar},
+                             {"light_pressure_bar", r.dp_light_bar}, {"light_speed_kmh", r.v_light_kmh},
+                             {"pump_volumetric_light", r.eta_pump_vol_light},
+                             {"motor_volumetric_light", r.eta_motor_vol_light}}}};
   json ch = json::array();
   for (const auto& p : r.characteristic)
     ch.push_back({{"speed_kmh", p.speed_kmh}, {"traction_N", p.traction_N}, {"power_kW", p.power_kW}, {"limit", p.limit}});
   j["characteristic"] = ch;
   j["warnings"] = r.warnings;
-  json params = json::object();
-  for (const auto& p : sizing::designParams(s, r)) params[p.name] = p.value;
-  j["design_params"] = params;
+  if (!r.check_mode) {
+    json params = json::object();
+    for (const auto& p : sizing::designParams(s, r)) params[p.name] = p.value;
+    j["design_params"] = params;
+  }
   return j;
 }
 
@@ -133,9 +194,15 @@ std::string stem(const std::string& png) {
 
 int run(const SizeArgs& a) {
   const sizing::Spec s = sizing::loadSpec(a.spec, modelsDir());
-  const auto pumps = sizing::loadCatalogue(s.pumps_file, "pumps");
-  const auto motors = sizing::loadCatalogue(s.motors_file, "motors");
-  const sizing::Result r = sizing::size(s, pumps, motors);
+  if (a.check && !s.components_given)
+    throw InputError(s.file, s.line_root, "--check needs the drive's <components> (got none, expected <components pump_cc=.. motor_cc=../>)");
+  if (!a.check && s.components_given)
+    throw InputError(s.file, s.line_components, "<components> describe a given drive (got them without --check, expected `size --check`)");
+  if (a.check && !a.out.empty())
+    throw InputError(s.file, s.line_root, "-o writes a sized design; --check has its components given (got -o with --check, expected one of them)");
+  const sizing::Result r = a.check ? sizing::check(s)
+                                   : sizing::size(s, sizing::loadCatalogue(s.pumps_file, "pumps"),
+                                                  sizing::loadCatalogue(s.motors_file, "motors"));
 
   std::vector<std::string> notes;
   Staged staged;
@@ -184,6 +251,11 @@ int run(const SizeArgs& a) {
     if (!notes.empty()) std::cout << "\n";
     for (const auto& n : notes) std::cout << n << "\n";
   }
+  if (!r.shortfalls.empty()) {
+    std::cerr << a.spec << ": catalogue shortfall, theoretical sizes used (exit " << kExitCatalogueShortfall << "): "
+              << r.shortfalls.front() << "\n";
+    return kExitCatalogueShortfall;
+  }
   return 0;
 }
 
@@ -196,6 +268,7 @@ Command addSizeCommand(CLI::App& app) {
   sub->add_option("-o,--out", a->out, "write the sized design as a parameter file for <params file=\"...\"/>");
   sub->add_option("--plot", a->plot, "draw the traction-speed characteristic into FILE.png (gnuplot; FILE.csv, FILE.gp beside it)");
   sub->add_flag("--json", a->json, "print the result as JSON instead of the report");
+  sub->add_flag("--check", a->check, "reverse mode: performance of the <components> the SPEC gives (traction, gradeability, speeds)");
   return {sub, [a] { return run(*a); }};
 }
 

@@ -2,6 +2,7 @@
 // Hydrostatic drive sizing (thesis section 2.2): conversion range, configuration rule, pump and
 // motor displacements, motor speed, flow, power, torque, catalogue choice and limit checks.
 // Pure computation: no MuJoCo, no output files. See src/sizing/README.md for the SPEC format.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ double flowLpm(double V_cc, double n_rpm, double eta_vol);                      
 double hydraulicPowerKw(double dp_bar, double Q_lpm);                             // eq 2.7
 double motorTorqueNm(double V_cc, double dp_bar);                                 // eq 2.27
 double dpForTorqueBar(double T_Nm, double V_cc);                                  // eq 2.27 inverted
+std::string shortNumber(double v);    // 6 significant digits, for messages
 
 // ---- catalogue (models/catalogue/pumps.xml, motors.xml)
 struct CatalogueUnit {
@@ -54,17 +56,33 @@ struct CatalogueUnit {
 std::vector<CatalogueUnit> loadCatalogue(const std::string& path, const std::string& kind);
 
 // ---- the SPEC
+// One axle of the vehicle. Axles with motors > 0 are driven by the hydrostatic drive; the others
+// only carry load (they matter for the load shares and the weight transfer).
+struct Axle {
+  std::string name;
+  double load_share = 0;              // static axle load / weight on level ground
+  int motors = 0;                     // hydrostatic wheel motors on this axle
+  double mu = 0;                      // tyre-ground friction of this axle
+  double x_m = 0;                     // longitudinal position from the CG, + forward (weight transfer)
+  int line = 0;
+};
+
 struct Spec {
   std::string file, name;
-  int line_root = 1, line_vehicle = 0, line_requirements = 0, line_drive = 0;
+  int line_root = 1, line_vehicle = 0, line_requirements = 0, line_drive = 0, line_components = 0;
   // vehicle
   double mass_kg = 0, front_axle_share = 0, wheel_radius_m = 0;
+  double cg_height_m = 0;             // 0: no weight transfer (static axle loads)
+  std::vector<Axle> axles;            // every axle; from <axle> or built from front_axle_share
+  bool axles_given = false;           // <axle> elements were given
   // requirements
+  bool max_speed_given = false;       // required in sizing, optional in --check
   double max_speed_kmh = 0;
   bool traction_given = false;
   double traction_N = 0;              // hydrostatic drive traction (overrides eq 2.6)
   double grade_percent = 0, rolling_resistance = 0, acceleration_mps2 = 0;
-  double mu = 0;                      // front tyre-ground friction
+  bool grade_given = false;
+  double mu = 0;                      // tyre-ground friction (default of every axle)
   std::string surface;                // preset the mu / rolling resistance came from ("" if none)
   // drive
   double power_regulation_kW = 0;     // pump input power the AWD may take (power regulation)
@@ -72,11 +90,22 @@ struct Spec {
   double pto_ratio = 1;               // pump speed / engine speed
   double max_dp_bar = 0;
   double hub_ratio = 0;
-  int motors = 2;
-  double traction_share = 0;          // share of eq 2.6's traction the front drive delivers
+  int motors = 2;                     // all hydrostatic motors (sum over the axles)
+  int pumps = 1;                      // pumps sharing the motors (2: dual pump on a PTO)
+  double traction_share = 0;          // share of eq 2.6's traction the hydrostatic drive delivers
   bool traction_share_given = false;
   // efficiencies
   double eta_pump_vol = 0, eta_pump_hm = 0, eta_motor_vol = 0, eta_motor_hm = 0, eta_hub = 0;
+  bool laminar_leakage = false;       // eq 2.11/2.14: leakage ~ dp, the eta_vol hold at max_dp
+  // components (size --check): the given drive
+  bool components_given = false;
+  double pump_cc = 0;                 // each pump
+  double motor_cc = 0, motor_min_cc = 0;  // each motor, Vg max and Vg min
+  bool motor_from_torque = false;     // motor_cc came from motor_torque_Nm
+  double motor_torque_Nm = 0;
+  std::vector<double> motor_settings_cc;  // displacements tabulated (Vg max .. Vg min)
+  double pump_max_speed_rpm = 0, motor_max_speed_rpm = 0, motor_max_speed_reduced_rpm = 0;  // 0: not given
+  double pump_leakage_lpm_per_bar = -1, motor_leakage_lpm_per_bar = -1;  // < 0: not given
   // where the constants came from
   double gravity_mps2 = 9.81;
   int table_points = 28;
@@ -87,18 +116,52 @@ struct Spec {
 // presets from modelsDir/params (surface.NAME.mu, surface.NAME.rolling_resistance).
 Spec loadSpec(const std::string& path, const std::string& modelsDir);
 
+// Normal load on each axle [N] on a grade (rad) while accelerating (m/s2): the static shares times
+// m g cos(a), minus the pitch moment m (g sin a + acc) h spread over the axles as on equal springs
+// (two axles: exactly the textbook m (g sin a + acc) h / L off the front axle). Never below 0.
+std::vector<double> axleLoadsN(const Spec& s, double grade_rad, double acceleration_mps2);
+
+// Grade (rad) a traction force F(grade) can hold at steady speed against m g (sin a + f cos a):
+// the largest a in [0, 60 deg] with F(a) >= resistance, by bisection (F may fall with a through
+// the adhesion and the weight transfer). Closed form for a constant F:
+// a = asin(F / (m g sqrt(1 + f^2))) - atan(f).
+double gradeabilityRad(const Spec& s, const std::function<double(double)>& F);
+
 // ---- the result: every name carries its unit
 struct TractionPoint {
   double speed_kmh, traction_N, power_kW;
   const char* limit;                  // "pressure", "power", "speed"
 };
 
+// One driven axle of the drive as built (both modes).
+struct AxleResult {
+  std::string name;
+  int motors = 0;
+  double normal_N = 0;                // level ground, static
+  double normal_design_N = 0;         // on the design grade while accelerating (sizing mode)
+  double pressure_limit_N = 0;        // its motors at Vg max and max_dp (eq 2.27, hub, wheel)
+  double adhesion_limit_N = 0;        // mu x normal load, level ground
+  double traction_N = 0;              // the smaller of the two
+  const char* limit = "pressure";     // "pressure" or "adhesion"
+  double gradeability_rad = 0;        // this axle alone driving the whole machine
+};
+
+// One motor displacement setting (Vg max, the settings given, Vg min) with full pump flow.
+struct SettingResult {
+  double motor_cc = 0;
+  double max_speed_kmh = 0;           // full pump flow at max_dp efficiencies (or a speed limit)
+  const char* speed_limit = "flow";   // "flow" or "motor speed"
+  double light_speed_kmh = 0;         // full pump flow at the rolling-resistance pressure (leakage)
+  double traction_N = 0;              // pressure limit at this displacement, adhesion per axle
+  double traction_at_max_speed_N = 0; // also under the power regulation at max_speed_kmh
+  double gradeability_rad = 0;        // with traction_N
+};
 struct Result {
   // required traction (eq 2.6)
   double grade_rad = 0;
   double F_rolling_N = 0, F_climbing_N = 0, F_acceleration_N = 0, F_required_N = 0;
-  double F_front_required_N = 0;      // the front drive's share (or traction_N when given)
-  double front_axle_load_N = 0, F_adhesion_N = 0;  // mu * front axle load
+  double F_front_required_N = 0;      // the hydrostatic drive's share (or traction_N when given)
+  double front_axle_load_N = 0, F_adhesion_N = 0;  // driven axles' load on the grade; sum mu * load
   bool adhesion_binding = false;
   double F_design_N = 0;              // min(front required, adhesion)
   // efficiencies
@@ -137,13 +200,38 @@ struct Result {
   double pump_pressure_margin = 0, motor_pressure_margin = 0;  // vs nominal pressure
   double traction_margin = 0;         // F_max / F_design - 1
   double adhesion_use = 0;            // F_max / F_adhesion
+  // drive as built, per driven axle and in total (tractive effort, gradeability, settings)
+  std::vector<AxleResult> axles;
+  double traction_N = 0;              // sum over the axles of min(pressure, adhesion)
+  double common_pressure_traction_N = 0;  // one pressure for all motors: first axle to slip caps it
+  double gradeability_rad = 0;        // all driven axles, rolling resistance, weight transfer
+  double gradeability_textbook_percent = 0;  // 100 F / W - 100 f (small-angle shop form)
+  std::vector<SettingResult> settings;
+  double R_design = 0, R_motor_design = 0, R_pump_design = 0;  // eq 2.1 of the built drive
+  // leakage (eq 2.11/2.14): coefficients per unit, and running light at Vg min
+  double pump_leakage_lpm_per_bar = 0, motor_leakage_lpm_per_bar = 0;
+  double dp_light_bar = 0, v_light_kmh = 0, eta_pump_vol_light = 0, eta_motor_vol_light = 0;
+  // catalogue: a part not found is sized theoretically and named here
+  bool pump_from_catalogue = true, motor_from_catalogue = true;
+  std::vector<std::string> shortfalls;
+  // --check against the requirements the SPEC gives (NaN where not given)
+  bool check_mode = false;
+  double speed_vs_required = 0, grade_vs_required = 0, traction_vs_required = 0;
   std::vector<std::string> warnings;
   std::vector<TractionPoint> characteristic;
 };
 
-// Sizes the drive; InputError (naming the SPEC's file and line) on impossible combinations.
+// Sizes the drive; InputError (naming the SPEC's file and line) on impossible combinations. A
+// catalogue that has no fitting unit is not an error: the theoretical unit is used and named in
+// shortfalls.
 Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
             const std::vector<CatalogueUnit>& motors);
+
+// Reverse mode (size --check): the performance of the components the SPEC gives.
+Result check(const Spec& s);
+
+// Performance of the drive in r.pump, r.motor, r.V_motor_min_cc (both modes).
+void performance(const Spec& s, Result& r);
 
 // Traction force the chosen design can deliver at speed v [km/h] (Fig 2.3 characteristic):
 // min(pressure limit, power regulation), zero above the maximum speed.
