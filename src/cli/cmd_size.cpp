@@ -90,8 +90,9 @@ nlohmann::json resultJson(const sizing::Spec& s, const sizing::Result& r) {
                         {"motor_displacement_total_cc_thesis", r.V_motor_total_req_cc_thesis},
                         {"motor_displacement_each_cc", r.V_motor_req_cc},
                         {"engine_speed_rpm", r.engine_speed_rpm}};
-    j["chosen"] = {{"pump", unitJson(r.pump)}, {"motor", unitJson(r.motor)},
-                   {"motor_min_displacement_cc", r.V_motor_min_cc}};
+    j["chosen"] = {{"pump", unitJson(r.pump)}, {"motor", unitJson(r.motor)}, {"pumps", s.pumps},
+                   {"pump_from_catalogue", r.pump_from_catalogue}, {"motor_from_catalogue", r.motor_from_catalogue},
+                   {"pump_stroke_limit", r.pump_stroke_limit}, {"motor_min_displacement_cc", r.V_motor_min_cc}};
     j["shortfalls"] = r.shortfalls;
     j["catalogue_ok"] = r.shortfalls.empty();
   } else {

@@ -75,7 +75,8 @@ TractionPoint tractionAt(const Spec& s, const Result& r, double v) {
 }
 
 void performance(const Spec& s, Result& r) {
-  const double Vp = r.pump.size_cc, Vm = r.motor.size_cc, Vmin = r.V_motor_min_cc;
+  // A capped pump stroke acts as a smaller pump (Vp below is the displacement at the cap).
+  const double Vp = r.pump.size_cc * r.pump_stroke_limit, Vm = r.motor.size_cc, Vmin = r.V_motor_min_cc;
   const double W = s.mass_kg * s.gravity_mps2;
   // Flows (eq 2.8): all pumps together, then per motor (cc*rpm after the motor's leakage).
   r.Q_pump_max_lpm = s.pumps * flowLpm(Vp, s.pump_speed_rpm, s.eta_pump_vol);
@@ -219,6 +220,7 @@ Result check(const Spec& s) {
   r.pump = given(s.pump_cc, s.pump_max_speed_rpm, s.pump_max_speed_rpm);
   r.motor = given(s.motor_cc, s.motor_max_speed_rpm, s.motor_max_speed_reduced_rpm);
   r.V_motor_min_cc = s.motor_min_cc;
+  r.pump_stroke_limit = s.pump_stroke_limit;
   r.variable_motor = s.motor_min_cc < s.motor_cc;
   r.configuration = r.variable_motor ? "variable pump + variable motor" : "variable pump + fixed-displacement motor";
   performance(s, r);

@@ -104,7 +104,7 @@ void performanceSections(std::ostringstream& os, const Spec& s, const Result& r)
   }
 
   os << "\nPOWER CORNER AND CONVERSION RANGE (eq 2.7, 2.1)\n";
-  row(os, "pump flow at full stroke, all pumps (eq 2.8)", f("%.1f", r.Q_pump_max_lpm), "l/min", "per motor " + f("%.1f", r.Q_motor_lpm));
+  row(os, "pump flow, full stroke (or cap), all pumps, eq 2.8", f("%.1f", r.Q_pump_max_lpm), "l/min", "per motor " + f("%.1f", r.Q_motor_lpm));
   row(os, "pump corner power dp_max Q/600 (eq 2.7)", f("%.1f", r.pump_corner_power_kW), "kW");
   row(os, "pump input torque at dp_max, each", f("%.0f", r.pump_input_torque_Nm), "Nm");
   row(os, "motor torque at dp_max (eq 2.27)", f("%.0f", r.motor_torque_theoretical_Nm), "Nm", "x eta_hm = " + f("%.0f", r.motor_torque_Nm) + " Nm");
@@ -153,7 +153,9 @@ std::string checkReport(const Spec& s, const Result& r) {
   os << "Hydrostatic drive check: " << s.name << "  (reverse sizing, thesis 2.2; " << s.file << ")\n\n";
   os << "INPUTS: THE GIVEN DRIVE\n";
   inputsCommon(os, s, r);
-  row(os, "pump displacement, each", num(s.pump_cc), "cc", s.pump_max_speed_rpm > 0 ? "max " + f("%.0f", s.pump_max_speed_rpm) + " rpm" : "");
+  row(os, "pump displacement, each", num(s.pump_cc), "cc",
+      (s.pump_stroke_limit < 1 ? "stroke capped at " + f("%.1f", 100 * s.pump_stroke_limit) + " %; " : std::string()) +
+          (s.pump_max_speed_rpm > 0 ? "max " + f("%.0f", s.pump_max_speed_rpm) + " rpm" : ""));
   row(os, "motor displacement Vg max, each", s.motor_from_torque ? f("%.2f", s.motor_cc) : num(s.motor_cc), "cc",
       s.motor_from_torque ? "from " + num(s.motor_torque_Nm) + " Nm at max_dp (eq 2.27 / eta_hm)" : "");
   row(os, "motor displacement Vg min", num(std::round(s.motor_min_cc * 100) / 100), "cc", r.configuration);
@@ -228,6 +230,7 @@ std::string textReport(const Spec& s, const Result& r) {
           "/" + f("%.0f", r.motor.max_pressure_bar) + " bar" + (r.motor_from_catalogue ? "" : "  <- NOT IN THE CATALOGUE"));
   row(os, "motor minimum displacement setting", f("%.1f", r.V_motor_min_cc), "cc",
       r.variable_motor ? "full pump flow -> v_max" : "(fixed motor)");
+  if (r.pump_stroke_limit < 1) row(os, "pump stroke cap for max_speed_kmh", f("%.1f", 100 * r.pump_stroke_limit), "%");
 
   os << "\nPERFORMANCE OF THE CHOSEN DESIGN";
   performanceSections(os, s, r);
@@ -244,7 +247,9 @@ std::string textReport(const Spec& s, const Result& r) {
   row(os, "traction vs design traction", f("%.0f", r.F_max_N), "N", pct(r.traction_margin) + " %");
   row(os, "traction vs driven-axle adhesion", f("%.0f", r.F_max_N), "N", f("%.0f", 100 * r.adhesion_use) + " % of mu x axle load");
   characteristicSection(os, r);
-  os << "\nCheck it (size --check) with: <components pump_cc=\"" << num(r.pump.size_cc) << "\" motor_cc=\"" << num(r.motor.size_cc)
+  os << "\nCheck it (size --check) with: <components pump_cc=\"" << num(r.pump.size_cc)
+     << (r.pump_stroke_limit < 1 ? "\" pump_stroke_limit=\"" + num(std::round(r.pump_stroke_limit * 1e4) / 1e4) : std::string())
+     << "\" motor_cc=\"" << num(r.motor.size_cc)
      << "\" motor_min_cc=\"" << num(std::round(r.V_motor_min_cc * 100) / 100) << "\"/>\n";
   return os.str();
 }
@@ -257,7 +262,9 @@ std::vector<DesignParam> designParams(const Spec& s, const Result& r) {
       {"vehicle.mass_kg", s.mass_kg, by + "spec vehicle mass"},
       {"vehicle.front_axle_share", s.front_axle_share, by + "spec front axle share"},
       {"tyre.rolling_radius_m", s.wheel_radius_m, by + "spec wheel radius"},
-      {"pump.max_displacement_cc", r.pump.size_cc, by + pumpName + " (eq 2.3 needs " + num(std::round(r.V_pump_req_cc * 10) / 10) + " cc)"},
+      {"pump.max_displacement_cc", r.pump.size_cc * r.pump_stroke_limit,
+       by + pumpName + (r.pump_stroke_limit < 1 ? " with its stroke limited to " + f("%.1f", 100 * r.pump_stroke_limit) + " %" : "") +
+           " (eq 2.3 needs " + num(std::round(r.V_pump_req_cc * 10) / 10) + " cc" + (s.pumps > 1 ? " each pump" : "") + ")"},
       {"pump.max_speed_rpm", r.pump.max_speed_rpm, by + pumpName + ": " + r.pump.source},
       {"pump.pto_ratio", s.pto_ratio, by + "spec PTO ratio (pump speed / engine speed)"},
       {"pump.volumetric_efficiency", s.eta_pump_vol, by + "spec/default pump volumetric efficiency"},

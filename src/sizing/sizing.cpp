@@ -198,10 +198,15 @@ Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
   } else {
     r.V_motor_min_cc = Vm;
   }
+  // A pump larger than the flow at v_max needs (the next catalogue size, or a fixed motor's flow)
+  // is capped at the stroke that gives v_max.
   const double vReached = vehicleSpeedKmh(motorFlowCc / r.V_motor_min_cc, s.hub_ratio, s.wheel_radius_m);
-  if (vReached > v * 1.005)
+  if (vReached > v * 1.005) {
+    r.pump_stroke_limit = v / vReached;
     r.warnings.push_back("full pump stroke gives " + fmt(std::round(vReached * 100) / 100) +
-                         " km/h, above max_speed_kmh: cap the pump stroke (stroke limiter or ECU)");
+                         " km/h, above max_speed_kmh: cap the pump stroke at " + pct(r.pump_stroke_limit) +
+                         " (stroke limiter or ECU); the performance below is with the cap");
+  }
 
   performance(s, r);
 

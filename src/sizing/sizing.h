@@ -100,6 +100,7 @@ struct Spec {
   // components (size --check): the given drive
   bool components_given = false;
   double pump_cc = 0;                 // each pump
+  double pump_stroke_limit = 1;       // largest pump stroke (stroke limiter / ECU), fraction of Vg max
   double motor_cc = 0, motor_min_cc = 0;  // each motor, Vg max and Vg min
   bool motor_from_torque = false;     // motor_cc came from motor_torque_Nm
   double motor_torque_Nm = 0;
@@ -181,6 +182,7 @@ struct Result {
   // chosen catalogue units
   CatalogueUnit pump, motor;
   double V_motor_min_cc = 0;          // set so that the full pump flow gives v_max
+  double pump_stroke_limit = 1;       // < 1 where a larger pump than needed must be capped to v_max
   // performance of the chosen design
   double Q_pump_max_lpm = 0;          // eq 2.8 at full stroke and pump speed
   double Q_motor_lpm = 0;             // per motor at v_max

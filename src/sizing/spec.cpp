@@ -175,12 +175,13 @@ void readAxles(Spec& s, const std::vector<const XMLElement*>& axles, const XMLEl
 
 void readComponents(Spec& s, const XMLElement* c) {
   const std::string& path = s.file;
-  xml::allowOnly(c, {"pump_cc", "motor_cc", "motor_torque_Nm", "motor_min_cc", "motor_settings_cc",
+  xml::allowOnly(c, {"pump_cc", "pump_stroke_limit", "motor_cc", "motor_torque_Nm", "motor_min_cc", "motor_settings_cc",
                      "pump_max_speed_rpm", "motor_max_speed_rpm", "motor_max_speed_reduced_rpm",
                      "pump_leakage_lpm_per_bar", "motor_leakage_lpm_per_bar"}, path);
   s.components_given = true;
   s.line_components = c->GetLineNum();
   s.pump_cc = requiredNumber(c, "pump_cc", path, 0.1, 10000);
+  s.pump_stroke_limit = xml::number(c, "pump_stroke_limit", path, 0.01, 1, 1);
   const bool cc = xml::hasAttr(c, "motor_cc"), torque = xml::hasAttr(c, "motor_torque_Nm");
   if (cc == torque)
     throw InputError(path, s.line_components, std::string("give the motor as motor_cc or motor_torque_Nm (got ") +
@@ -203,7 +204,7 @@ void readComponents(Spec& s, const XMLElement* c) {
   // Given leakage coefficients (eq 2.14, q_leak = C dp) set the volumetric efficiencies at max_dp
   // (full pump flow), and the laminar leakage model then reproduces exactly these coefficients.
   if (s.pump_leakage_lpm_per_bar >= 0 || s.motor_leakage_lpm_per_bar >= 0) {
-    const double ideal = s.pump_cc * s.pump_speed_rpm / 1000.0;  // l/min per pump (eq 2.8, eta 1)
+    const double ideal = s.pump_cc * s.pump_stroke_limit * s.pump_speed_rpm / 1000.0;  // l/min per pump (eq 2.8, eta 1)
     if (s.pump_leakage_lpm_per_bar >= 0) s.eta_pump_vol = 1 - s.pump_leakage_lpm_per_bar * s.max_dp_bar / ideal;
     const double Qin = s.pumps * ideal * s.eta_pump_vol / s.motors;
     if (s.motor_leakage_lpm_per_bar >= 0) s.eta_motor_vol = 1 - s.motor_leakage_lpm_per_bar * s.max_dp_bar / Qin;
