@@ -146,6 +146,18 @@ const Case kCases[] = {
   {"sizing_inf", "size", SPEC("mass_kg=\"inf\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\""), nullptr, false, 2},
   {"sizing_wrong_type", "size", SPEC("mass_kg=\"16 t\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\""), nullptr, false, 2},
   {"sizing_referenced_missing", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\"/>\n" SPEC_REST_CAT, nullptr, false, 5},
+  // any-vehicle and reverse-mode fields (issue 19)
+#define REQ_DRIVE "<requirements max_speed_kmh=\"27\" grade_percent=\"20\" surface=\"dry_clay_loam\"/>\n" \
+  "<drive power_regulation_kW=\"25\" pump_speed_rpm=\"2200\" max_dp_bar=\"400\" hub_ratio=\"30\"/>\n"
+  {"sizing_grade_twice", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\"/>\n<requirements max_speed_kmh=\"27\" grade_percent=\"20\" grade_deg=\"5\" surface=\"dry_clay_loam\"/>\n<drive power_regulation_kW=\"25\" pump_speed_rpm=\"2200\" max_dp_bar=\"400\" hub_ratio=\"30\"/>\n</sizing>\n", nullptr, false, 3},
+  {"sizing_axle_shares", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" wheel_radius_m=\"0.66\"/>\n<axle name=\"f\" load_share=\"0.3\" motors=\"2\"/>\n<axle name=\"r\" load_share=\"0.6\"/>\n" REQ_DRIVE "</sizing>\n", nullptr, false, 4},
+  {"sizing_axle_out_of_range", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" wheel_radius_m=\"0.66\"/>\n<axle name=\"f\" load_share=\"1\" motors=\"65\"/>\n" REQ_DRIVE "</sizing>\n", nullptr, false, 3},
+  {"sizing_axle_nan", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" wheel_radius_m=\"0.66\"/>\n<axle name=\"f\" load_share=\"1\" motors=\"2\" mu=\"nan\"/>\n" REQ_DRIVE "</sizing>\n", nullptr, false, 3},
+  {"sizing_cg_without_wheelbase", "size", SPEC("mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\" cg_height_m=\"1\""), nullptr, false, 2},
+  {"sizing_pumps_uneven", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\"/>\n<requirements max_speed_kmh=\"27\" surface=\"dry_clay_loam\" grade_percent=\"20\"/>\n<drive power_regulation_kW=\"25\" pump_speed_rpm=\"2200\" max_dp_bar=\"400\" hub_ratio=\"30\" pumps=\"3\"/>\n</sizing>\n", nullptr, false, 4},
+  {"sizing_leakage_wrong_type", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\"/>\n" REQ_DRIVE "<efficiencies leakage=\"yes\"/>\n</sizing>\n", nullptr, false, 5},
+  {"sizing_components_without_check", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\"/>\n" REQ_DRIVE "<components pump_cc=\"56\" motor_cc=\"55\"/>\n</sizing>\n", nullptr, false, 5},
+  {"sizing_components_inf", "size", "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\"/>\n" REQ_DRIVE "<components pump_cc=\"inf\" motor_cc=\"55\"/>\n</sizing>\n", nullptr, false, 5},
   // ---- catalogue (a SPEC's <catalogue pumps="..."/>): the error names the catalogue
 #define SPEC_WITH_PUMPS "<sizing name=\"z\">\n<vehicle mass_kg=\"16000\" front_axle_share=\"0.3\" wheel_radius_m=\"0.66\"/>\n" \
   "<requirements max_speed_kmh=\"27\" grade_percent=\"20\" surface=\"dry_clay_loam\" acceleration_mps2=\"0.3\"/>\n" \

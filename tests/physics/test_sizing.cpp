@@ -39,7 +39,7 @@ TEST(SizingCli, ReportJsonAndFiles) {
   ASSERT_EQ(c.rc, 0) << c.err;
   EXPECT_NE(c.out.find("conversion range R"), std::string::npos);
   EXPECT_NE(c.out.find("<- corner point"), std::string::npos);
-  EXPECT_NE(c.out.find("front adhesion is BINDING"), std::string::npos);
+  EXPECT_NE(c.out.find("adhesion is BINDING"), std::string::npos);
   EXPECT_TRUE(exists(design));
   EXPECT_TRUE(exists(tmp("char.csv")));
   EXPECT_TRUE(exists(tmp("char.gp")));
@@ -69,8 +69,8 @@ TEST(SizingCli, BadSpecExit2OneLineNoOutput) {
   const std::string spec = tmp("bad.xml");
   std::ofstream(spec) << R"(<sizing name="bad">
   <vehicle mass_kg="16000" front_axle_share="0.30" wheel_radius_m="0.66"/>
-  <requirements max_speed_kmh="40" traction_N="20000" mu="0.55"/>
-  <drive power_regulation_kW="25" pump_speed_rpm="2200" max_dp_bar="400" hub_ratio="100"/>
+  <requirements max_speed_kmh="40" grade_percent="10" grade_deg="5" rolling_resistance="0.03" mu="0.55"/>
+  <drive power_regulation_kW="25" pump_speed_rpm="2200" max_dp_bar="400" hub_ratio="30"/>
 </sizing>)";
   const std::string design = tmp("design.xml"), png = tmp("char.png");
   std::remove(design.c_str());
@@ -78,8 +78,7 @@ TEST(SizingCli, BadSpecExit2OneLineNoOutput) {
   const auto c = runCli("size " + spec + " -o " + design + " --plot " + png);
   EXPECT_EQ(c.rc, 2);
   EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
-  EXPECT_EQ(c.err.rfind(spec + ":4: motor speed above the limit", 0), 0u) << c.err;
-  EXPECT_NE(c.err.find("(got 16076 rpm, expected <="), std::string::npos) << c.err;
+  EXPECT_EQ(c.err.rfind(spec + ":3: grade given twice (got grade_percent and grade_deg", 0), 0u) << c.err;
   EXPECT_FALSE(exists(design));
   EXPECT_FALSE(exists(png));
   EXPECT_FALSE(exists(tmp("char.csv")));
@@ -93,6 +92,64 @@ TEST(SizingCli, BadSpecExit2OneLineNoOutput) {
   EXPECT_EQ(n.rc, 2);
   EXPECT_NE(n.err.find(":2: mass_kg must be finite (got NaN)"), std::string::npos) << n.err;
   EXPECT_EQ(runCli("size /nonexistent/spec.xml").rc, 2);
+}
+
+TEST(SizingCli, CatalogueShortfallPrintsTheoreticalSizesExit4) {
+  // 40 km/h through hub ratio 100: 16 076 rpm, above every catalogue motor. Not bad input: the
+  // sheet is complete with the theoretical motor, the shortfall is named, the exit code is 4.
+  const std::string spec = tmp("short.xml");
+  std::ofstream(spec) << R"(<sizing name="short">
+  <vehicle mass_kg="16000" front_axle_share="0.30" wheel_radius_m="0.66"/>
+  <requirements max_speed_kmh="40" traction_N="20000" mu="0.55"/>
+  <drive power_regulation_kW="25" pump_speed_rpm="2200" max_dp_bar="400" hub_ratio="100"/>
+</sizing>)";
+  const std::string design = tmp("design.xml");
+  std::remove(design.c_str());
+  auto c = runCli("size " + spec + " -o " + design);
+  EXPECT_EQ(c.rc, 4) << c.err;
+  EXPECT_NE(c.out.find("THEORETICAL SIZES"), std::string::npos);
+  EXPECT_NE(c.out.find("CATALOGUE SHORTFALL"), std::string::npos);
+  EXPECT_NE(c.out.find("NOT IN THE CATALOGUE"), std::string::npos);
+  EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+  EXPECT_NE(c.err.find("motor speed 16076 rpm is above the limit of every motor large enough"), std::string::npos) << c.err;
+  EXPECT_TRUE(exists(design));  // the theoretical design simulates; its source says so
+  EXPECT_NE(readAll(design).find("theoretical"), std::string::npos);
+  c = runCli("size " + spec + " --json");
+  EXPECT_EQ(c.rc, 4);
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_FALSE(j["catalogue_ok"].get<bool>());
+  EXPECT_FALSE(j["chosen"]["motor_from_catalogue"].get<bool>());
+  EXPECT_EQ(j["chosen"]["motor"]["series"], "theoretical");
+  EXPECT_NEAR(j["chosen"]["motor"]["size_cc"].get<double>(), j["theoretical"]["motor_displacement_each_cc"].get<double>(), 1e-9);
+}
+
+TEST(SizingCli, CheckModeSheetAndJson) {
+  const std::string check = std::string(GRADER_SIM_SCENARIOS_DIR) + "/sizing/hmk600_check.xml";
+  auto c = runCli("size --check " + check);
+  ASSERT_EQ(c.rc, 0) << c.err;
+  for (const char* s : {"TRACTIVE EFFORT PER DRIVEN AXLE", "GRADEABILITY", "SPEED PER MOTOR DISPLACEMENT",
+                        "POWER CORNER AND CONVERSION RANGE", "AGAINST THE REQUIREMENTS", "<- corner point"})
+    EXPECT_NE(c.out.find(s), std::string::npos) << s;
+  c = runCli("size --check " + check + " --json");
+  ASSERT_EQ(c.rc, 0) << c.err;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["mode"], "check");
+  const auto& d = j["drive"];
+  ASSERT_EQ(d["axles"].size(), 1u);
+  EXPECT_EQ(d["axles"][0]["limit"], "adhesion");
+  // tan(gradeability) = mu s - f = 0.55 x 0.3 - 0.03 (adhesion-limited front drive alone).
+  EXPECT_NEAR(d["gradeability_percent"].get<double>(), 13.5, 1e-6);
+  EXPECT_NEAR(d["gradeability_deg"].get<double>(), std::atan(0.135) * 180 / M_PI, 1e-6);
+  EXPECT_EQ(d["settings"].size(), 4u);
+  EXPECT_GT(d["power_corner"]["speed_kmh"].get<double>(), 0);
+  EXPECT_NEAR(d["conversion_range"]["motor"].get<double>(), 55.0 / 18, 1e-9);
+  EXPECT_TRUE(j["margins"]["pump_pressure"].is_null());  // nothing to compare without a catalogue unit
+  // Mode and SPEC must agree; -o writes sized designs only.
+  EXPECT_EQ(runCli("size " + check).rc, 2);
+  EXPECT_EQ(runCli("size --check " + kSpec).rc, 2);
+  const auto o = runCli("size --check " + check + " -o " + tmp("x.xml"));
+  EXPECT_EQ(o.rc, 2);
+  EXPECT_NE(o.err.find("-o writes a sized design"), std::string::npos) << o.err;
 }
 
 // ---- round trip: the sized design on the platform rig (thesis 4.1.6: frame on stands)
