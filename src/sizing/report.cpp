@@ -327,7 +327,7 @@ std::string gnuplotScript(const Spec& s, const Result& r, const std::string& csv
      << "set output " << q(pngPath) << "\n"
      << "set datafile separator ','\n"
      << "set title " << q("Hydrostatic drive characteristic: " + s.name + " (" + f("%.0f", s.power_regulation_kW) +
-                           " kW regulation, " + f("%.0f", s.max_dp_bar) + " bar)") << "\n"
+                           " kW regulation, " + f("%.0f", s.max_dp_bar) + " bar)") << " noenhanced\n"  // '_' in names
      << "set xlabel 'speed [km/h]'\nset ylabel 'traction force [kN]'\nset grid\n"
      << "set key top right\n"
      << "set xrange [0:" << num(r.v_max_kmh * 1.1) << "]\nset yrange [0:" << num(1.15 * std::max(r.F_max_N, adhesion) / 1000) << "]\n"

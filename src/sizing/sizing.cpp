@@ -1,7 +1,7 @@
-#include "sizing/sizing.h"
-
 // The sizing formulas (thesis 2.2) and the forward sizing: requirements -> theoretical sizes ->
 // catalogue units (or the theoretical unit where the catalogue falls short) -> performance.
+#include "sizing/sizing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>

@@ -71,7 +71,8 @@ struct Spec {
   std::string file, name;
   int line_root = 1, line_vehicle = 0, line_requirements = 0, line_drive = 0, line_components = 0;
   // vehicle
-  double mass_kg = 0, front_axle_share = 0, wheel_radius_m = 0;
+  double mass_kg = 0, wheel_radius_m = 0;
+  double front_axle_share = 0;        // given, or with <axle>: the driven axles' load share
   double cg_height_m = 0;             // 0: no weight transfer (static axle loads)
   std::vector<Axle> axles;            // every axle; from <axle> or built from front_axle_share
   bool axles_given = false;           // <axle> elements were given

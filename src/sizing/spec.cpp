@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -167,10 +166,10 @@ void readAxles(Spec& s, const std::vector<const XMLElement*>& axles, const XMLEl
     throw InputError(path, s.axles.front().line, "no driven axle (got motors 0 on every <axle>, expected motors >= 1 on at least one)");
   if (s.motors > 64)
     throw InputError(path, s.axles.back().line, "too many motors (got " + std::to_string(s.motors) + ", expected <= 64 in all)");
+  // The driven axles' load share stands for the front share (the simulator's grader drives its
+  // front axle hydrostatically; -o writes it as vehicle.front_axle_share).
   for (const Axle& a : s.axles)
-    if (a.motors > 0) {
-      s.front_axle_share += a.load_share;  // the driven share (written as vehicle.front_axle_share: the first driven axle)
-    }
+    if (a.motors > 0) s.front_axle_share += a.load_share;
 }
 
 void readComponents(Spec& s, const XMLElement* c) {
