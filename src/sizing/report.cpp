@@ -104,7 +104,7 @@ void performanceSections(std::ostringstream& os, const Spec& s, const Result& r)
   }
 
   os << "\nPOWER CORNER AND CONVERSION RANGE (eq 2.7, 2.1)\n";
-  row(os, "pump flow, full stroke (or cap), all pumps, eq 2.8", f("%.1f", r.Q_pump_max_lpm), "l/min", "per motor " + f("%.1f", r.Q_motor_lpm));
+  row(os, "pump flow, all pumps (eq 2.8)", f("%.1f", r.Q_pump_max_lpm), "l/min", "per motor " + f("%.1f", r.Q_motor_lpm));
   row(os, "pump corner power dp_max Q/600 (eq 2.7)", f("%.1f", r.pump_corner_power_kW), "kW");
   row(os, "pump input torque at dp_max, each", f("%.0f", r.pump_input_torque_Nm), "Nm");
   row(os, "motor torque at dp_max (eq 2.27)", f("%.0f", r.motor_torque_theoretical_Nm), "Nm", "x eta_hm = " + f("%.0f", r.motor_torque_Nm) + " Nm");
@@ -113,7 +113,7 @@ void performanceSections(std::ostringstream& os, const Spec& s, const Result& r)
   row(os, "corner point of the characteristic", f("%.2f", r.v_corner_kmh), "km/h", "at " + f("%.0f", r.F_max_N) + " N");
   row(os, "speed at full pump stroke, motors Vg max", f("%.2f", r.v_full_stroke_kmh), "km/h");
   row(os, "maximum speed (Vg min, full flow, max_dp)", f("%.2f", r.v_max_kmh), "km/h");
-  row(os, "conversion range of the drive v_max/v_corner", f("%.3f", r.R_design), "-",
+  row(os, "conversion range v_max / v_corner (eq 2.1)", f("%.3f", r.R_design), "-",
       "motor Vg max/Vg min " + f("%.3f", r.R_motor_design) + " x pump " + f("%.3f", r.R_pump_design));
   if (s.laminar_leakage) {
     row(os, "leakage coefficient, each pump / motor", f("%.4f", r.pump_leakage_lpm_per_bar) + " / " + f("%.4f", r.motor_leakage_lpm_per_bar),
