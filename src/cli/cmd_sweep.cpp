@@ -124,7 +124,7 @@ Command addMergeCommand(CLI::App& app) {
               std::sort(found.begin(), found.end());
               dirs.insert(dirs.end(), found.begin(), found.end());
             }
-            mergeSweeps(dirs, a->out);
+            for (const std::string& w : mergeSweeps(dirs, a->out)) std::fprintf(stderr, "merge: warning: %s\n", w.c_str());
             std::printf("merged %zu shard(s) -> %s/sweep.csv\n", dirs.size(), a->out.c_str());
             return 0;
           }};

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -159,13 +161,44 @@ std::string cell(const nlohmann::json& j, const std::string& key) {
   return v.dump();
 }
 
-std::vector<std::string> readLines(const std::string& path) {
-  std::ifstream f(path);
+std::string readBytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path, 0, "cannot read file");
-  std::vector<std::string> out;
-  std::string l;
-  while (std::getline(f, l)) out.push_back(l);
-  return out;
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// FNV-1a, 64 bit, as 16 hex digits: a stable fingerprint of a file's bytes (not a security hash).
+std::string fnv1a64(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+// Who wrote a shard: the host and, under Slurm, the job, array task and restart count (a requeued
+// task keeps its job id and counts up SLURM_RESTART_COUNT).
+nlohmann::json shardWriter(const std::string& csvHash) {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  nlohmann::json w = {{"host", host}, {"sweep_csv_fnv1a64", csvHash}};
+  for (const char* v : {"SLURM_JOB_ID", "SLURM_ARRAY_JOB_ID", "SLURM_ARRAY_TASK_ID", "SLURM_RESTART_COUNT"})
+    if (const char* e = std::getenv(v)) {
+      std::string key = v;
+      std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
+      w[key] = e;
+    }
+  return w;
+}
+
+std::string describeWriter(const nlohmann::json& w) {
+  auto get = [&](const char* k) { return w.contains(k) ? w[k].get<std::string>() : std::string(); };
+  std::string s = get("slurm_array_job_id").empty() ? (get("slurm_job_id").empty() ? "" : "job " + get("slurm_job_id"))
+                                                     : "job " + get("slurm_array_job_id") + "_" + get("slurm_array_task_id");
+  if (!get("slurm_restart_count").empty() && get("slurm_restart_count") != "0") s += " restart " + get("slurm_restart_count");
+  return (s.empty() ? "" : s + " on ") + get("host");
 }
 
 void writeText(const std::string& path, const std::string& text) {
@@ -497,6 +530,20 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
     if (static_cast<int>(r.index % opt.shards) == opt.shard) mine.push_back(&r);
   makeDirs(opt.out_dir);
   makeDirs(opt.out_dir + "/runs");
+  // shard.json is written last and marks the shard complete. An earlier write's mark goes first,
+  // so a task killed from here on leaves a shard that merge reports missing, not the earlier
+  // results. The earlier writes of the same shard of the same inputs are kept: a requeued task
+  // (or a repeated run) shows in the history, and merge reports it.
+  const std::string metaPath = opt.out_dir + "/shard.json";
+  const std::string inputs = fnv1a64(readBytes(sp.file) + '\0' + readBytes(sp.base_path));
+  nlohmann::json writes = nlohmann::json::array();
+  if (std::ifstream pf{metaPath}) {
+    const nlohmann::json prev = nlohmann::json::parse(pf, nullptr, false);
+    if (prev.is_object() && prev.value("inputs_fnv1a64", "") == inputs && prev.value("shard", -1) == opt.shard &&
+        prev.value("shards", -1) == opt.shards && prev.contains("writes") && prev["writes"].is_array())
+      writes = prev["writes"];
+  }
+  std::remove(metaPath.c_str());
 
   std::vector<RowResult> res(mine.size());
   std::atomic<std::size_t> next{0}, done{0};
@@ -572,26 +619,30 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   }
   writeText(opt.out_dir + "/sweep.csv", csv);
   writeText(opt.out_dir + "/timing.csv", timing);
+  const std::string csvHash = fnv1a64(csv);
+  writes.push_back(shardWriter(csvHash));
   nlohmann::json meta = {{"sweep", sp.name}, {"file", sp.file}, {"runs", all.size()},
-                         {"shard", opt.shard}, {"shards", opt.shards}, {"header", header}};
-  writeText(opt.out_dir + "/shard.json", meta.dump(2) + "\n");
+                         {"shard", opt.shard}, {"shards", opt.shards}, {"header", header},
+                         {"inputs_fnv1a64", inputs}, {"sweep_csv_fnv1a64", csvHash}, {"writes", writes}};
   nlohmann::json tj = {{"jobs", nThreads}, {"runs", mine.size()}, {"wall_s", wall},
                        {"runs_per_min", wall > 0 ? 60.0 * mine.size() / wall : 0.0},
                        {"failed", out.runs_failed}};
   writeText(opt.out_dir + "/timing.json", tj.dump(2) + "\n");
+  writeText(metaPath, meta.dump(2) + "\n");
   return out;
 }
 
-void mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir) {
+std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir) {
   if (dirs.empty()) throw InputError("merge", 0, "no shard directories given");
-  std::string name, header;
+  std::vector<std::string> warnings;
+  std::string name, header, inputs;
   long total = -1, shards = -1;
   std::set<long> seenShards;
   std::map<std::size_t, std::string> rows, timingRows;
   for (const std::string& d : dirs) {
     const std::string mp = d + "/shard.json";
     std::ifstream f(mp);
-    if (!f) throw InputError(mp, 0, "cannot read file (is " + d + " a sweep output directory?)");
+    if (!f) throw InputError(mp, 0, "cannot read file (the shard did not finish, or " + d + " is not a sweep output directory)");
     nlohmann::json m;
     try {
       f >> m;
@@ -612,7 +663,36 @@ void mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir
     }
     const long sh = m["shard"];
     if (!seenShards.insert(sh).second) throw InputError(mp, 1, "shard given twice (got shard " + std::to_string(sh) + " again)");
-    const auto lines = readLines(d + "/sweep.csv");
+    // Shards of one sweep come from the same sweep file and base scenario (older shard.json files
+    // carry no fingerprint and are not compared).
+    const std::string in = m.value("inputs_fnv1a64", "");
+    if (inputs.empty()) inputs = in;
+    else if (!in.empty() && in != inputs)
+      throw InputError(mp, 1, "shard of a different sweep (got inputs " + in + ", expected " + inputs +
+                                  ": the sweep file or its base scenario changed between shards; re-run shard " + std::to_string(sh) + ")");
+    const std::string csvBytes = readBytes(d + "/sweep.csv");
+    if (m.contains("sweep_csv_fnv1a64") && m["sweep_csv_fnv1a64"] != fnv1a64(csvBytes))
+      throw InputError(d + "/sweep.csv", 0, "does not match its shard.json (got fnv1a64 " + fnv1a64(csvBytes) + ", expected " +
+                                                m["sweep_csv_fnv1a64"].get<std::string>() +
+                                                ": two tasks wrote this shard at once?; re-run shard " + std::to_string(sh) + ")");
+    // A shard written more than once (a requeued task, a re-run): harmless when every write gave
+    // the same rows (runs are deterministic), reported either way.
+    if (m.contains("writes") && m["writes"].is_array() && m["writes"].size() > 1) {
+      std::set<std::string> results;
+      std::string who;
+      for (const auto& w : m["writes"]) {
+        results.insert(w.value("sweep_csv_fnv1a64", ""));
+        who += (who.empty() ? "" : ", then ") + describeWriter(w);
+      }
+      const std::string what = "shard " + std::to_string(sh) + " written " + std::to_string(m["writes"].size()) + " times (" + who + ")";
+      if (results.size() > 1)
+        throw InputError(mp, 1, what + " with different results (got " + std::to_string(results.size()) +
+                                    " different sweep.csv, expected 1); re-run shard " + std::to_string(sh) + " once");
+      warnings.push_back(d + ": " + what + ": a requeued or repeated task; every write gave the same rows");
+    }
+    std::vector<std::string> lines;
+    std::istringstream ls(csvBytes);
+    for (std::string l; std::getline(ls, l);) lines.push_back(l);
     if (lines.empty() || lines[0] != header) throw InputError(d + "/sweep.csv", 1, "header differs from shard.json");
     for (std::size_t i = 1; i < lines.size(); ++i) {
       const std::size_t k = rowIndex(lines[i], d + "/sweep.csv", int(i + 1));
@@ -628,9 +708,10 @@ void mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir
     }
   }
   if (long(rows.size()) != total) {
+    // Comma separated, as Slurm's --array takes them: the indices to submit again.
     std::string missing;
     for (long s = 0; s < shards; ++s)
-      if (!seenShards.count(s)) missing += (missing.empty() ? "" : " ") + std::to_string(s);
+      if (!seenShards.count(s)) missing += (missing.empty() ? "" : ",") + std::to_string(s);
     throw InputError(dirs[0], 0, "incomplete merge (got " + std::to_string(rows.size()) + " runs, expected " +
                                      std::to_string(total) + (missing.empty() ? "" : "; missing shards " + missing) + ")");
   }
@@ -642,7 +723,9 @@ void mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir
   writeText(outDir + "/timing.csv", timing);
   nlohmann::json meta = {{"sweep", name}, {"runs", total}, {"shard", 0}, {"shards", 1}, {"header", header},
                          {"merged_from", dirs}};
+  if (!inputs.empty()) meta["inputs_fnv1a64"] = inputs;
   writeText(outDir + "/shard.json", meta.dump(2) + "\n");
+  return warnings;
 }
 
 }  // namespace gs

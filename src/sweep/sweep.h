@@ -80,10 +80,14 @@ struct SweepOutcome {
 };
 
 // Runs this shard of the sweep; writes DIR/sweep.csv (deterministic, whatever `jobs`),
-// DIR/timing.csv (wall times) and DIR/shard.json (what merge needs).
+// DIR/timing.csv (wall times) and, last, DIR/shard.json: what merge needs, a fingerprint of the
+// inputs and of sweep.csv, and every write of this shard (host; Slurm job, task, restart count).
 SweepOutcome runSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs, const SweepOptions& opt);
-// Joins shard directories into one (sweep.csv: the same bytes as the unsharded sweep).
-void mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir);
+// Joins shard directories into one (sweep.csv: the same bytes as the unsharded sweep). Refuses
+// (InputError) missing shards (naming them), shards of other inputs, a sweep.csv that is not the
+// one its shard.json describes, and a shard written twice with different rows. Returns warnings:
+// shards written more than once with the same rows (a requeued task).
+std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir);
 
 // Per-run metrics beyond summary.json, computed step by step (means over the run).
 // Returned keys are in knownOutputColumns().

@@ -1,11 +1,16 @@
 // Parameter sweeps (src/sweep): strict parsing, substitution on the parsed scenario, grid order,
 // results byte-identical whatever the thread count, shards that merge to the same bytes, CLI.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "core/input_error.h"
 #include "harness.h"
@@ -141,4 +146,86 @@ TEST(Sweep, CliExitCodes) {
   EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " merge " + out + " -o " + out + "_m >/dev/null"), 0);
   EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " sweep " + good + " -q -o " + out + "_full"), 0);
   EXPECT_EQ(readAll(out + "_m/sweep.csv"), readAll(out + "_full/sweep.csv"));
+}
+
+// What a cluster does to shards: a task killed mid-run, a task requeued after it finished, two
+// writers racing on one shard. merge must name what is missing and never merge rows it cannot trust.
+TEST(Sweep, MergeRefusesKilledShardsAndReportsRewrites) {
+  const SweepSpec sp = loadSweep(writeSweep("<vary name=\"schedule.throttle\" values=\"40 60 80 100\"/>\n"), GRADER_SIM_MODELS_DIR);
+  const auto runs = expandSweep(sp);
+  ASSERT_EQ(std::system(("rm -rf " + dir() + "_k*").c_str()), 0);
+  SweepOptions o;
+  o.quiet = true;
+  o.jobs = 1;
+  o.shards = 2;
+  std::vector<std::string> dirs;
+  for (int s = 0; s < 2; ++s) {
+    o.shard = s;
+    o.out_dir = dir() + "_k" + std::to_string(s);
+    runSweep(sp, runs, o);
+    dirs.push_back(o.out_dir);
+  }
+  EXPECT_TRUE(mergeSweeps(dirs, dir() + "_kmerged").empty());
+  const std::string whole = readAll(dir() + "_kmerged/sweep.csv");
+
+  // Shard 1 runs again (a requeued task): same rows, so merge goes on and says so.
+  o.shard = 1;
+  runSweep(sp, runs, o);
+  auto warn = mergeSweeps(dirs, dir() + "_kmerged");
+  ASSERT_EQ(warn.size(), 1u);
+  EXPECT_NE(warn[0].find("shard 1 written 2 times"), std::string::npos) << warn[0];
+  EXPECT_EQ(readAll(dir() + "_kmerged/sweep.csv"), whole);
+
+  // Shard 1 again, killed (SIGKILL) mid-run: the earlier complete mark must not survive it.
+  const std::string mark = dirs[1] + "/shard.json";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    runSweep(sp, runs, o);
+    _exit(0);
+  }
+  // The mark goes before the first run starts and comes back after the last (two runs of 1.5 s
+  // simulated, hundreds of ms at least): polling every ms cannot miss the gap.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (exists(mark) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  kill(child, SIGKILL);
+  int st = 0;
+  waitpid(child, &st, 0);
+  ASSERT_TRUE(WIFSIGNALED(st)) << "the shard finished before it could be killed";
+  try {
+    mergeSweeps(dirs, dir() + "_kmerged2");
+    ADD_FAILURE() << "merge accepted a killed shard";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the shard did not finish"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(exists(dir() + "_kmerged2/sweep.csv"));
+
+  // Two writers of one shard at once: sweep.csv from one, shard.json from the other.
+  runSweep(sp, runs, o);
+  {
+    std::ofstream f(dirs[1] + "/sweep.csv", std::ios::app);
+    f << "1,s_0001,60,1\n";
+  }
+  try {
+    mergeSweeps(dirs, dir() + "_kmerged2");
+    ADD_FAILURE() << "merge accepted a sweep.csv its shard.json does not describe";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not match its shard.json"), std::string::npos) << e.what();
+  }
+  // A rewrite whose rows differ from the first write (a different binary between the attempts):
+  // the history is edited to say so, as the real case cannot be made on purpose.
+  runSweep(sp, runs, o);
+  std::string meta = readAll(mark);
+  const auto at = meta.find("\"sweep_csv_fnv1a64\": \"", meta.find("\"writes\""));
+  ASSERT_NE(at, std::string::npos);
+  meta[at + 22] = meta[at + 22] == '0' ? '1' : '0';
+  std::ofstream(mark) << meta;
+  try {
+    mergeSweeps(dirs, dir() + "_kmerged2");
+    ADD_FAILURE() << "merge accepted a shard written twice with different rows";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("with different results"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(exists(dir() + "_kmerged2/sweep.csv"));
 }
