@@ -81,6 +81,13 @@ if(PHYSICS_TESTS)
   gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
+# A sweep through a real single-node Slurm cluster the test starts and stops (tests/slurm/, as
+# root; skipped, exit 77, without slurm-wlm and munge). One cluster at a time: RESOURCE_LOCK
+# within one ctest run, a lock file in /tmp across runs (another build or checkout waits).
+add_test(NAME SlurmSweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm_sweep.sh
+         $<TARGET_FILE:grader-sim> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/slurm-test)
+set_tests_properties(SlurmSweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm_cluster TIMEOUT 900)
+
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(BENCH_SOURCES)
   add_executable(benchmarks ${BENCH_SOURCES})
