@@ -140,18 +140,6 @@ start() {
   wait_idle
 }
 
-stop_daemon() {
-  local pid t0
-  pid=$(alive "$1")
-  if [ -n "$pid" ]; then
-    kill "$pid"
-    t0=$SECONDS
-    while kill -0 "$pid" 2>/dev/null && [ $((SECONDS - t0)) -lt 20 ]; do sleep 0.2; done
-    kill -0 "$pid" 2>/dev/null && kill -9 "$pid"
-  fi
-  rm -f "$DIR/run/$1.pid"
-}
-
 stop() {
   if [ -n "$(alive slurmctld)" ]; then
     # The jobs' processes are slurmstepd's children, not the daemons': end them through Slurm first.
@@ -159,9 +147,18 @@ stop() {
     local t0=$SECONDS
     while [ -n "$(squeue -h -t running,completing 2>/dev/null)" ] && [ $((SECONDS - t0)) -lt 30 ]; do sleep 0.5; done
   fi
-  stop_daemon slurmd
-  stop_daemon slurmctld
-  stop_daemon munged
+  # TERM to all three at once (each takes a second or two to save its state), SIGKILL after 20 s.
+  local d pid pids=()
+  for d in slurmd slurmctld munged; do
+    pid=$(alive $d)
+    [ -z "$pid" ] || { kill "$pid"; pids+=("$pid"); }
+  done
+  local t1=$SECONDS
+  for pid in "${pids[@]}"; do
+    while kill -0 "$pid" 2>/dev/null && [ $((SECONDS - t1)) -lt 20 ]; do sleep 0.1; done
+    kill -0 "$pid" 2>/dev/null && kill -9 "$pid"
+  done
+  rm -f "$DIR"/run/{slurmd,slurmctld,munged}.pid
   echo "local-cluster: stopped ($DIR)"
 }
 

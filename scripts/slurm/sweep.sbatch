@@ -62,7 +62,8 @@ case "$ROLE" in
     exit "$rc" ;;
   merge)
     exec "$BIN" merge "$OUT/shards" -o "$OUT" ;;
-  submit) ;;
+  submit)
+    [ -z "${SLURM_ARRAY_TASK_ID:-}" ] || die "run this on a login node, not through sbatch: it submits the array and merge jobs itself" ;;
   *) die "unknown role (got $ROLE, expected shard or merge)" ;;
 esac
 
@@ -97,12 +98,13 @@ for r in $(printf '%s' "${ARRAY%%%*}" | tr ',' ' '); do
 done
 [ -z "$MAXRUN" ] || ARRAY="$ARRAY%$MAXRUN"
 
-COMMON=(--parsable --chdir="$OUT" ${PARTITION:+--partition="$PARTITION"} "${EXTRA[@]}")
+COMMON=(--parsable --chdir="$OUT" ${PARTITION:+--partition="$PARTITION"})
 ARGS=(--shards "$SHARDS" --out "$OUT" --bin "$BIN" --cpus-per-task "$CPUS" "$SWEEP")
-JOB=$(sbatch "${COMMON[@]}" --job-name="gs-sweep-$NAME" --array="$ARRAY" --time="$TIME" \
-  --cpus-per-task="$CPUS" --output="$OUT/logs/%A_%a.out" "$SELF" --role shard "${ARGS[@]}")
+# The options after -- come last, so they can override these.
+JOB=$(sbatch "${COMMON[@]}" --job-name="gs-sweep-$NAME" --array="$ARRAY" --time="$TIME" --cpus-per-task="$CPUS" \
+  --output="$OUT/logs/%A_%a.out" "${EXTRA[@]}" "$SELF" --role shard "${ARGS[@]}")
 JOB=${JOB%%;*}
 MERGE=$(sbatch "${COMMON[@]}" --job-name="gs-merge-$NAME" --dependency="afterok:$JOB" --kill-on-invalid-dep=yes \
-  --time="$MERGE_TIME" --cpus-per-task=1 --output="$OUT/logs/merge_%j.out" "$SELF" --role merge "${ARGS[@]}")
+  --time="$MERGE_TIME" --cpus-per-task=1 --output="$OUT/logs/merge_%j.out" "${EXTRA[@]}" "$SELF" --role merge "${ARGS[@]}")
 MERGE=${MERGE%%;*}
 echo "sweep.sbatch: $RUNS runs in $SHARDS shards: array job $JOB (--array=$ARRAY), merge job $MERGE (afterok:$JOB) -> $OUT/sweep.csv"

@@ -77,7 +77,7 @@ wait_jobs() {
   local t0=$SECONDS
   while [ -n "$(sl squeue -h -j "$1" 2>/dev/null)" ]; do
     [ $((SECONDS - t0)) -lt 180 ] || { sl squeue; fail "jobs $1 still queued after 180 s"; }
-    sleep 1
+    sleep 0.5
   done
 }
 state() { sl scontrol show job -o "$1" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | sort -u | tr '\n' ' ' | sed 's/ $//'; }
