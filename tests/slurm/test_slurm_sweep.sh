@@ -31,16 +31,15 @@ fail() { echo "FAIL: $*"; exit 1; }
 trap 'echo "FAIL: line $LINENO: $BASH_COMMAND (exit $?)"' ERR
 
 finish() {
-  local rc=$? pids
+  local rc=$? pids left
   pids=$(cat "$WORK"/cluster/run/*.pid 2>/dev/null | tr '\n' ' ')
   [ "$rc" -eq 0 ] || { echo "--- slurmctld log (tail)"; tail -n 20 "$WORK/cluster/log/slurmctld.log" 2>/dev/null || true; }
   "${CLUSTER[@]}" stop || rc=1
   echo "cluster stopped (at ${SECONDS} s)"
   for p in $pids; do kill -0 "$p" 2>/dev/null && { echo "FAIL: daemon $p still running after stop"; rc=1; }; done
   # The jobs' processes carry this cluster's SLURM_CONF (sbatch exports the environment).
-  for e in /proc/[0-9]*/environ; do
-    if tr '\0' '\n' 2>/dev/null <"$e" | grep -qx "SLURM_CONF=$CONF"; then echo "FAIL: job process ${e//[!0-9]/} left running"; rc=1; fi
-  done
+  left=$(grep -lzxF "SLURM_CONF=$CONF" /proc/[0-9]*/environ 2>/dev/null | tr -dc '0-9\n' | tr '\n' ' ' || true)
+  [ -z "$left" ] || { echo "FAIL: job processes left running: $left"; rc=1; }
   exit "$rc"
 }
 trap finish EXIT
