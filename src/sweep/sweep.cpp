@@ -193,8 +193,13 @@ nlohmann::json shardWriter(const std::string& csvHash) {
   return w;
 }
 
+// A string field of shard.json, or "" when it is absent or not a string (an older or edited file).
+std::string field(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+}
+
 std::string describeWriter(const nlohmann::json& w) {
-  auto get = [&](const char* k) { return w.contains(k) ? w[k].get<std::string>() : std::string(); };
+  auto get = [&](const char* k) { return field(w, k); };
   std::string s = get("slurm_array_job_id").empty() ? (get("slurm_job_id").empty() ? "" : "job " + get("slurm_job_id"))
                                                      : "job " + get("slurm_array_job_id") + "_" + get("slurm_array_task_id");
   if (!get("slurm_restart_count").empty() && get("slurm_restart_count") != "0") s += " restart " + get("slurm_restart_count");
@@ -539,8 +544,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   nlohmann::json writes = nlohmann::json::array();
   if (std::ifstream pf{metaPath}) {
     const nlohmann::json prev = nlohmann::json::parse(pf, nullptr, false);
-    if (prev.is_object() && prev.value("inputs_fnv1a64", "") == inputs && prev.value("shard", -1) == opt.shard &&
-        prev.value("shards", -1) == opt.shards && prev.contains("writes") && prev["writes"].is_array())
+    if (field(prev, "inputs_fnv1a64") == inputs && prev.contains("shard") && prev["shard"] == opt.shard &&
+        prev.contains("shards") && prev["shards"] == opt.shards && prev.contains("writes") && prev["writes"].is_array())
       writes = prev["writes"];
   }
   std::remove(metaPath.c_str());
@@ -665,23 +670,22 @@ std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const
     if (!seenShards.insert(sh).second) throw InputError(mp, 1, "shard given twice (got shard " + std::to_string(sh) + " again)");
     // Shards of one sweep come from the same sweep file and base scenario (older shard.json files
     // carry no fingerprint and are not compared).
-    const std::string in = m.value("inputs_fnv1a64", "");
+    const std::string in = field(m, "inputs_fnv1a64");
     if (inputs.empty()) inputs = in;
     else if (!in.empty() && in != inputs)
       throw InputError(mp, 1, "shard of a different sweep (got inputs " + in + ", expected " + inputs +
                                   ": the sweep file or its base scenario changed between shards; re-run shard " + std::to_string(sh) + ")");
-    const std::string csvBytes = readBytes(d + "/sweep.csv");
-    if (m.contains("sweep_csv_fnv1a64") && m["sweep_csv_fnv1a64"] != fnv1a64(csvBytes))
+    const std::string csvBytes = readBytes(d + "/sweep.csv"), csvHash = field(m, "sweep_csv_fnv1a64");
+    if (!csvHash.empty() && csvHash != fnv1a64(csvBytes))
       throw InputError(d + "/sweep.csv", 0, "does not match its shard.json (got fnv1a64 " + fnv1a64(csvBytes) + ", expected " +
-                                                m["sweep_csv_fnv1a64"].get<std::string>() +
-                                                ": two tasks wrote this shard at once?; re-run shard " + std::to_string(sh) + ")");
+                                                csvHash + ": written by two tasks at once? re-run shard " + std::to_string(sh) + ")");
     // A shard written more than once (a requeued task, a re-run): harmless when every write gave
     // the same rows (runs are deterministic), reported either way.
     if (m.contains("writes") && m["writes"].is_array() && m["writes"].size() > 1) {
       std::set<std::string> results;
       std::string who;
       for (const auto& w : m["writes"]) {
-        results.insert(w.value("sweep_csv_fnv1a64", ""));
+        results.insert(field(w, "sweep_csv_fnv1a64"));
         who += (who.empty() ? "" : ", then ") + describeWriter(w);
       }
       const std::string what = "shard " + std::to_string(sh) + " written " + std::to_string(m["writes"].size()) + " times (" + who + ")";

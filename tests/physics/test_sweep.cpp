@@ -228,4 +228,19 @@ TEST(Sweep, MergeRefusesKilledShardsAndReportsRewrites) {
     EXPECT_NE(std::string(e.what()).find("with different results"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(exists(dir() + "_kmerged2/sweep.csv"));
+
+  // Shard 0 re-run after the base scenario was edited: its rows are not of the same sweep.
+  std::remove(mark.c_str());
+  runSweep(sp, runs, o);
+  EXPECT_TRUE(mergeSweeps(dirs, dir() + "_kmerged2").empty());
+  std::ofstream(dir() + "_base.xml", std::ios::app) << "<!-- edited -->\n";
+  o.shard = 0;
+  o.out_dir = dirs[0];
+  runSweep(sp, runs, o);
+  try {
+    mergeSweeps(dirs, dir() + "_kmerged3");
+    ADD_FAILURE() << "merge accepted shards of different inputs";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("base scenario changed between shards"), std::string::npos) << e.what();
+  }
 }
