@@ -49,7 +49,9 @@ alive() {
   local f=$DIR/run/$1.pid pid
   [ -s "$f" ] || return 0
   pid=$(cat "$f")
-  [ -r "/proc/$pid/cmdline" ] && tr '\0' ' ' <"/proc/$pid/cmdline" | grep -q "$1" && echo "$pid" || true
+  local argv0
+  argv0=$(tr '\0' '\n' 2>/dev/null <"/proc/$pid/cmdline" | head -n1 || true)
+  [ "${argv0##*/}" != "$1" ] || echo "$pid"
 }
 
 node_state() { sinfo -h -n "$NODE" -o %T 2>/dev/null | head -n1 || true; }
@@ -59,7 +61,7 @@ wait_idle() {
   while [ $((SECONDS - t0)) -lt "$TIMEOUT" ]; do
     s=$(node_state)
     [ "$s" = idle ] && { echo "local-cluster: node $NODE idle (export SLURM_CONF=$CONF)"; return 0; }
-    sleep 1
+    sleep 0.5
   done
   die "node $NODE not idle after $TIMEOUT s (state: ${s:-no answer}); logs in $DIR/log/"
 }
