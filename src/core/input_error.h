@@ -37,8 +37,9 @@ class SimulationError : public std::runtime_error {
  public:
   SimulationError(double t_s, const std::string& cause)
       : std::runtime_error("simulation failed at t=" + std::to_string(t_s) + " s: " + cause),
-        t_s(t_s) {}
+        t_s(t_s), cause(cause) {}
   double t_s;
+  std::string cause;
 };
 
 }  // namespace gs

@@ -8,13 +8,10 @@
 
 namespace gs::xml {
 
-const tinyxml2::XMLElement* loadRoot(tinyxml2::XMLDocument& doc, const std::string& path,
-                                     const char* rootName) {
-  requireRegularFile(path);
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(path, 0, "cannot read file");
-  const tinyxml2::XMLError err = doc.LoadFile(f);
-  std::fclose(f);
+namespace {
+
+const tinyxml2::XMLElement* checkedRoot(tinyxml2::XMLDocument& doc, tinyxml2::XMLError err,
+                                        const std::string& path, const char* rootName) {
   if (err != tinyxml2::XML_SUCCESS) {
     const char* msg = doc.ErrorStr();
     throw InputError(path, doc.ErrorLineNum() > 0 ? doc.ErrorLineNum() : 1,
@@ -24,6 +21,23 @@ const tinyxml2::XMLElement* loadRoot(tinyxml2::XMLDocument& doc, const std::stri
   if (!root) throw InputError(path, 1, "empty document (expected <" + std::string(rootName) + ">)");
   expectName(root, rootName, path);
   return root;
+}
+
+}  // namespace
+
+const tinyxml2::XMLElement* loadRoot(tinyxml2::XMLDocument& doc, const std::string& path,
+                                     const char* rootName) {
+  requireRegularFile(path);
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path, 0, "cannot read file");
+  const tinyxml2::XMLError err = doc.LoadFile(f);
+  std::fclose(f);
+  return checkedRoot(doc, err, path, rootName);
+}
+
+const tinyxml2::XMLElement* parseRoot(tinyxml2::XMLDocument& doc, const std::string& text,
+                                      const std::string& label, const char* rootName) {
+  return checkedRoot(doc, doc.Parse(text.data(), text.size()), label, rootName);
 }
 
 void expectName(const tinyxml2::XMLElement* e, const char* name, const std::string& file) {

@@ -10,6 +10,9 @@ namespace gs::xml {
 // Loads `path`, checks that the root element is `rootName`; throws InputError otherwise.
 const tinyxml2::XMLElement* loadRoot(tinyxml2::XMLDocument& doc, const std::string& path,
                                      const char* rootName);
+// The same for XML text in memory; `label` stands for the file name in messages.
+const tinyxml2::XMLElement* parseRoot(tinyxml2::XMLDocument& doc, const std::string& text,
+                                      const std::string& label, const char* rootName);
 void expectName(const tinyxml2::XMLElement* e, const char* name, const std::string& file);
 void allowOnly(const tinyxml2::XMLElement* e, std::initializer_list<const char*> names,
                const std::string& file);

@@ -183,11 +183,11 @@ Scenario loadScenario(const std::string& path, const std::string& modelsDir) {
   return loadScenario(path, loadDefaultParams(modelsDir));
 }
 
-Scenario loadScenario(const std::string& path, const ParamSet& defaults) {
+namespace {
+
+Scenario parseScenario(const XMLElement* root, const std::string& path, const ParamSet& defaults) {
   Scenario sc;
   sc.file = path;
-  tinyxml2::XMLDocument doc;
-  const XMLElement* root = xml::loadRoot(doc, path, "scenario");
   xml::allowOnly(root, {"name", "duration", "timestep", "output_dt"}, path);
   sc.name = xml::required(root, "name", path);
   if (sc.name.empty() || sc.name.find_first_of("/\\ \t\"") != std::string::npos)
@@ -260,6 +260,18 @@ Scenario loadScenario(const std::string& path, const ParamSet& defaults) {
   if (schedule) parseSchedule(schedule, path, sc.duration_s, sc.schedule);
   else sc.schedule.add({0.0, OperatorInputs{}});
   return sc;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path, const ParamSet& defaults) {
+  tinyxml2::XMLDocument doc;
+  return parseScenario(xml::loadRoot(doc, path, "scenario"), path, defaults);
+}
+
+Scenario scenarioFromString(const std::string& text, const std::string& label, const ParamSet& defaults) {
+  tinyxml2::XMLDocument doc;
+  return parseScenario(xml::parseRoot(doc, text, label, "scenario"), label, defaults);
 }
 
 }  // namespace gs

@@ -64,6 +64,9 @@ struct Scenario {
 Scenario loadScenario(const std::string& path, const std::string& modelsDir);
 // The same on already loaded defaults (loadDefaultParams).
 Scenario loadScenario(const std::string& path, const ParamSet& defaults);
+// The same from XML text in memory; `label` names it in messages ("<string>"); a relative
+// <params file> is read from the working directory.
+Scenario scenarioFromString(const std::string& text, const std::string& label, const ParamSet& defaults);
 // The defaults alone (for `grader-sim params` without a scenario).
 ParamSet loadDefaultParams(const std::string& modelsDir);
 // Resolves a surface preset by name from the parameter set; InputError if unknown.

@@ -43,7 +43,9 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
   std::rename(tmp.c_str(), path.c_str());
 }
 
-struct Stats {
+}  // namespace
+
+struct RunLog::Stats {
   double max_speed_kmh = 0, max_pressure_bar = 0, max_engine_rpm = 0, min_engine_rpm = 1e9;
   double x0 = 0, z0 = 0, path_m = 0, last_x = 0, last_y = 0, max_x = -1e9, max_z = -1e9;
   void add(const Signals& s, bool first) {
@@ -64,72 +66,59 @@ struct Stats {
   }
 };
 
-}  // namespace
-
-nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt) {
-  Simulation sim(sc, modelsDir);  // all input errors surface here, before any file is written
-  makeDirs(opt.out_dir);
-  const std::string csvPath = opt.out_dir + "/timeseries.csv";
-  std::unique_ptr<TimeseriesWriter> csv;
-  if (opt.write_csv) csv = std::make_unique<TimeseriesWriter>(csvPath);
-
+RunLog::RunLog(const Simulation& sim, const RunOptions& opt) : dir_(opt.out_dir), st_(std::make_unique<Stats>()) {
+  const Scenario& sc = sim.scenario();
+  makeDirs(dir_);
+  if (opt.write_csv) csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv");
   const double dt = sim.model()->opt.timestep;
-  const long nSteps = std::lround(sc.duration_s / dt);
-  const long every = std::max(1L, std::lround(sc.output_dt_s / dt));
-  Stats st;
-  nlohmann::json j;
-  j["scenario"] = sc.name;
-  j["file"] = sc.file;
-  j["duration_s"] = sc.duration_s;
-  j["timestep_s"] = dt;
-  j["terrain"] = toString(sc.terrain.type);
-  j["grade_percent"] = sc.terrain.grade_percent;
-  j["surface"] = sc.terrain.left.name;
-  if (sc.terrain.split) j["surface_right"] = sc.terrain.right.name;
-  j["hydraulics"] = toString(sc.hydraulics);
+  every_ = std::max(1L, std::lround(sc.output_dt_s / dt));
+  j_["scenario"] = sc.name;
+  j_["file"] = sc.file;
+  j_["duration_s"] = sc.duration_s;
+  j_["timestep_s"] = dt;
+  j_["terrain"] = toString(sc.terrain.type);
+  j_["grade_percent"] = sc.terrain.grade_percent;
+  j_["surface"] = sc.terrain.left.name;
+  if (sc.terrain.split) j_["surface_right"] = sc.terrain.right.name;
+  j_["hydraulics"] = toString(sc.hydraulics);
   if (sc.hydraulics != HydraulicsConfig::None && !sim.hasFrontDrive())
-    j["front_drive_note"] = "no hydrostatic front-drive plugin in this build: the front wheels roll free";
+    j_["front_drive_note"] = "no hydrostatic front-drive plugin in this build: the front wheels roll free";
+  t0_ = std::chrono::steady_clock::now();
+}
 
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool tty = opt.progress && isatty(STDERR_FILENO);
-  try {
-    sim.settle();
-    if (csv) csv->write(sim.signals());
-    st.add(sim.signals(), true);
-    for (StepObserver* o : opt.observers) o->begin(sim);
-    for (long k = 1; k <= nSteps; ++k) {
-      sim.step();
-      for (StepObserver* o : opt.observers) o->onStep(sim);
-      if (k % every == 0) {
-        if (csv) csv->write(sim.signals());
-        st.add(sim.signals(), false);
-      }
-      if (tty && k % 2500 == 0) {
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        char detail[48];
-        std::snprintf(detail, sizeof detail, "%.1f / %.1f s", k * dt, sc.duration_s);
-        drawProgress(double(k) / nSteps, el * (nSteps - k) / k, detail);
-      }
-    }
-    j["complete"] = true;
-  } catch (const SimulationError& e) {
-    if (csv) csv->close();
-    for (StepObserver* o : opt.observers) o->end(sim, false);
-    j["complete"] = false;
-    j["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
-    j["steps"] = sim.steps();
-    writeJson(opt.out_dir + "/summary.json", j);
-    if (tty) std::fprintf(stderr, "\n");
-    throw;
-  }
-  if (tty) clearProgress();
-  if (csv) csv->close();
-  for (StepObserver* o : opt.observers) o->end(sim, true);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+RunLog::~RunLog() = default;
+
+void RunLog::begin(const Simulation& sim) {
+  if (csv_) csv_->write(sim.signals());
+  st_->add(sim.signals(), true);
+}
+
+void RunLog::onStep(const Simulation& sim) {
+  if (sim.steps() % every_ != 0) return;
+  if (csv_) csv_->write(sim.signals());
+  st_->add(sim.signals(), false);
+}
+
+void RunLog::fail(const Simulation& sim, const SimulationError& e) {
+  if (csv_) csv_->close();
+  j_["complete"] = false;
+  j_["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
+  j_["steps"] = sim.steps();
+  writeJson(dir_ + "/summary.json", j_);
+}
+
+nlohmann::json RunLog::finish(const Simulation& sim, double duration_s) {
+  if (csv_) csv_->close();
+  const Scenario& sc = sim.scenario();
+  const Stats& st = *st_;
+  nlohmann::json& j = j_;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   const Signals& s = sim.signals();
+  j["complete"] = true;
+  j["duration_s"] = duration_s;
   j["steps"] = sim.steps();
   j["wall_time_s"] = wall;
-  j["real_time_factor"] = wall > 0 ? sc.duration_s / wall : 0.0;
+  j["real_time_factor"] = wall > 0 ? duration_s / wall : 0.0;
   j["distance_m"] = st.path_m;
   j["displacement_x_m"] = s.x_m - st.x0;
   j["height_gained_m"] = s.z_m - st.z0;
@@ -152,8 +141,41 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
     // Climbed: still moving up the slope at the end (neither stalled nor sliding back).
     j["climbed"] = (s.x_m - st.x0) > 0 && s.vehicle_speed_kmh > 0.1;
   }
-  writeJson(opt.out_dir + "/summary.json", j);
+  writeJson(dir_ + "/summary.json", j);
   return j;
+}
+
+nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt) {
+  Simulation sim(sc, modelsDir);  // all input errors surface here, before any file is written
+  RunLog log(sim, opt);
+  const double dt = sim.model()->opt.timestep;
+  const long nSteps = std::lround(sc.duration_s / dt);
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool tty = opt.progress && isatty(STDERR_FILENO);
+  try {
+    sim.settle();
+    log.begin(sim);
+    for (StepObserver* o : opt.observers) o->begin(sim);
+    for (long k = 1; k <= nSteps; ++k) {
+      sim.step();
+      for (StepObserver* o : opt.observers) o->onStep(sim);
+      log.onStep(sim);
+      if (tty && k % 2500 == 0) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        char detail[48];
+        std::snprintf(detail, sizeof detail, "%.1f / %.1f s", k * dt, sc.duration_s);
+        drawProgress(double(k) / nSteps, el * (nSteps - k) / k, detail);
+      }
+    }
+  } catch (const SimulationError& e) {
+    for (StepObserver* o : opt.observers) o->end(sim, false);
+    log.fail(sim, e);
+    if (tty) std::fprintf(stderr, "\n");
+    throw;
+  }
+  if (tty) clearProgress();
+  for (StepObserver* o : opt.observers) o->end(sim, true);
+  return log.finish(sim, sc.duration_s);
 }
 
 }  // namespace gs

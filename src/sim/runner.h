@@ -1,6 +1,8 @@
 #pragma once
 // `grader-sim run`: simulates a scenario and writes DIR/timeseries.csv and DIR/summary.json.
 #include <nlohmann/json.hpp>
+#include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,33 @@ struct RunOptions {
   bool progress = false;   // progress bar on stderr
   bool write_csv = true;   // sweeps keep only the summary
   std::vector<StepObserver*> observers;
+};
+
+class SimulationError;
+class TimeseriesWriter;
+
+// What `run` writes, for any loop that steps a Simulation (runScenario, `drive`): timeseries.csv
+// at the output rate and summary.json at the end.
+class RunLog {
+ public:
+  // Makes the directory and opens timeseries.csv (InputError when it cannot).
+  RunLog(const Simulation& sim, const RunOptions& opt);
+  ~RunLog();
+  void begin(const Simulation& sim);   // after settle(): the t = 0 row
+  void onStep(const Simulation& sim);  // after every step: a row every output_dt
+  // The run ended after `duration_s` simulated: closes the CSV, writes and returns the summary.
+  nlohmann::json finish(const Simulation& sim, double duration_s);
+  // The run failed: closes the CSV, writes the summary with "complete": false.
+  void fail(const Simulation& sim, const SimulationError& e);
+
+ private:
+  struct Stats;
+  std::string dir_;
+  std::unique_ptr<TimeseriesWriter> csv_;
+  std::unique_ptr<Stats> st_;
+  long every_;
+  nlohmann::json j_;
+  std::chrono::steady_clock::time_point t0_;
 };
 
 // Runs the scenario; returns the summary (also written to DIR/summary.json). Throws InputError

@@ -47,7 +47,13 @@ void Simulation::settle() {
   signals_.hyd = hyd_;
 }
 
-void Simulation::step() { step(sc_.schedule.at(data_->time, &scheduleHint_)); }
+OperatorInputs Simulation::inputsAt(std::size_t* hint) const {
+  OperatorInputs in = sc_.schedule.at(data_->time, hint);
+  override_.applyTo(in);
+  return in;
+}
+
+void Simulation::step() { step(inputsAt(&scheduleHint_)); }
 
 void Simulation::step(const OperatorInputs& in) {
   const double dt = model_->opt.timestep;

@@ -8,6 +8,7 @@
 
 #include "scenario/scenario.h"
 #include "sim/front_drive.h"
+#include "sim/input_override.h"
 #include "sim/vehicle.h"
 
 namespace gs {
@@ -21,8 +22,17 @@ class Simulation {
 
   // Lets the machine settle on its tyres (brakes on, neutral) and sets the clock to t = 0.
   void settle();
-  // One step with the scheduled inputs; throws SimulationError on divergence.
+  // One step with the scheduled inputs (and the live override); throws SimulationError on divergence.
   void step();
+  // Live operator inputs over the schedule from the next step on (input_override.h); checked
+  // first (std::invalid_argument), merged with what was set before.
+  void overrideInputs(const InputOverride& o) {
+    o.check();
+    override_.merge(o);
+  }
+  void clearOverride() { override_ = InputOverride{}; }
+  // The inputs the next step() will use: the schedule's at this time under the override.
+  OperatorInputs currentInputs() const { return inputsAt(nullptr); }
   // One step with given inputs (tests, rigs).
   void step(const OperatorInputs& in);
 
@@ -37,6 +47,7 @@ class Simulation {
 
  private:
   void checkHealth();
+  OperatorInputs inputsAt(std::size_t* scheduleHint) const;
   Scenario sc_;
   // Divergence limits (sim.*), read once rather than looked up every step.
   double fallLimit_, maxDofSpeed_, maxEngineRpm_;
@@ -47,6 +58,7 @@ class Simulation {
   HydraulicSignals hyd_;
   Signals signals_;
   std::size_t scheduleHint_ = 0;
+  InputOverride override_;
   long steps_ = 0;
   double stepEndTime_ = 0;  // simulated time at the end of the step in progress
 };

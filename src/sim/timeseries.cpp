@@ -11,13 +11,8 @@ namespace gs {
 
 namespace {
 
-// One column: its name (with unit) and how to print it from the signals. Listed once, so the
-// header and the rows cannot drift apart.
-struct Column {
-  const char* name;
-  const char* fmt;  // "%.Ng" (N significant digits), "%.Nf" (N decimals) or "%.0f" (integer)
-  double (*get)(const Signals&);
-};
+// Listed once, so the header and the rows cannot drift apart.
+using Column = TimeseriesColumn;
 
 // std::to_chars with a precision prints exactly what printf would ("as if by printf" in the C
 // locale), at a fraction of the cost; output files are read by people and diffed byte for byte.
@@ -139,6 +134,8 @@ const std::vector<Column>& columns() {
 }
 
 }  // namespace
+
+const std::vector<TimeseriesColumn>& timeseriesColumns() { return columns(); }
 
 std::string TimeseriesWriter::header() {
   std::string h;

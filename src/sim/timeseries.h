@@ -3,10 +3,20 @@
 // name carries its unit. Fixed printf formats keep reruns byte-identical.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "sim/signals.h"
 
 namespace gs {
+
+// One column: its name (with unit), its printf format and how to read it from the signals.
+struct TimeseriesColumn {
+  const char* name;
+  const char* fmt;  // "%.Ng" (N significant digits), "%.Nf" (N decimals) or "%.0f" (integer)
+  double (*get)(const Signals&);
+};
+// Every column of timeseries.csv, in file order (the Python module reads the same table).
+const std::vector<TimeseriesColumn>& timeseriesColumns();
 
 class TimeseriesWriter {
  public:
