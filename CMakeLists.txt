@@ -54,6 +54,11 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp src/sweep/*.cpp plugins/hy
 add_library(gs_sim STATIC ${SIM_SOURCES})
 target_link_libraries(gs_sim PUBLIC gs_physics mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(gs_sim PRIVATE -Wall -Wextra)
+# Position-independent, for the Python module (a shared object); without semantic interposition
+# the compiler still inlines across functions as it does in the executables.
+set_target_properties(gs_physics gs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(gs_physics PRIVATE -fno-semantic-interposition)
+target_compile_options(gs_sim PRIVATE -fno-semantic-interposition)
 
 if(GS_FUZZ)
   add_subdirectory(fuzz)
@@ -136,3 +141,23 @@ if(RENDER_TESTS)
   gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 # --- end rendering ---
+
+# --- Python module (python/, docs/python.md) ---
+# grader_sim, built into the build tree: PYTHONPATH=build python3 -c "import grader_sim". Not in
+# the sanitizer build: an extension loaded into an uninstrumented python3 cannot run under ASan's
+# runtime, so neither the module nor its tests exist there (GS_FUZZ returned above).
+if(NOT GS_SANITIZE)
+  # Debian's interpreter (setup.sh installs numpy and pytest for it) ahead of any other on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(grader_sim python/grader_sim.cpp)
+  target_link_libraries(grader_sim PRIVATE gs_sim)
+  set_target_properties(grader_sim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  set(PYTEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR};GRADER_SIM_BIN=$<TARGET_FILE:grader-sim>;GRADER_SIM_SCENARIOS=${CMAKE_SOURCE_DIR}/scenarios")
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_SOURCE_DIR}/tests/python/test_module.py)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
+endif()
