@@ -128,6 +128,13 @@ else()
   target_link_libraries(gs_render PUBLIC gs_sim ${OSMESA_LIBRARY})
 endif()
 target_link_libraries(grader-sim PRIVATE gs_render)
+# `grader-sim drive` (src/drive/): the machine in a GLFW window, driven from the keyboard.
+find_package(glfw3 REQUIRED)
+file(GLOB DRIVE_SOURCES CONFIGURE_DEPENDS src/drive/*.cpp)
+add_library(gs_drive STATIC ${DRIVE_SOURCES})
+target_compile_options(gs_drive PRIVATE -Wall -Wextra)
+target_link_libraries(gs_drive PUBLIC gs_render glfw)
+target_link_libraries(grader-sim PRIVATE gs_drive)
 if(TARGET benchmarks)
   target_link_libraries(benchmarks PRIVATE gs_render)
 endif()
@@ -160,4 +167,10 @@ if(NOT GS_SANITIZE)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_SOURCE_DIR}/tests/python/test_module.py)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
+  # `grader-sim drive` in a window on a virtual display (Xvfb, Mesa's software GL); "Render" in
+  # the name keeps it out of CI's sanitizer pass with the other GL tests.
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME RenderDriveWindow COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+           ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python/test_drive.py)
+  set_tests_properties(RenderDriveWindow PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
 endif()

@@ -5,7 +5,8 @@
 set -euo pipefail
 PKGS=(build-essential cmake libmujoco-dev libmujoco-samples libeigen3-dev libosmesa6-dev
       libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
-      libqhull-dev pkg-config ffmpeg gnuplot-nox python3)
+      libqhull-dev pkg-config ffmpeg gnuplot-nox python3
+      pybind11-dev python3-dev python3-numpy python3-pytest libglfw3-dev xvfb xauth)
 [ $# -gt 0 ] && PKGS=("$@")
 missing=()
 for p in "${PKGS[@]}"; do

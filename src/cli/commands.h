@@ -24,5 +24,6 @@ Command addEcuReplayCommand(CLI::App& app);   // cmd_replay.cpp
 Command addHydroReplayCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 Command addMergeCommand(CLI::App& app);
+Command addDriveCommand(CLI::App& app);       // cmd_drive.cpp
 
 }  // namespace gs::cli

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {addRunCommand(app), addParamsCommand(app),
                                          addSceneCommand(app), addSizeCommand(app),
                                          addEcuReplayCommand(app), addHydroReplayCommand(app),
-                                         addSweepCommand(app), addMergeCommand(app)};
+                                         addSweepCommand(app), addMergeCommand(app),
+                                         addDriveCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
