@@ -167,8 +167,8 @@ if(NOT GS_SANITIZE)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_SOURCE_DIR}/tests/python/test_module.py)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
-  # `grader-sim drive` in a window on a virtual display (Xvfb, Mesa's software GL); "Render" in
-  # the name keeps it out of CI's sanitizer pass with the other GL tests.
+  # `grader-sim drive` in a window on a virtual display (Xvfb, Mesa's software GL), checked with
+  # pytest like the module; "Render" in the name groups it with the other GL tests.
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME RenderDriveWindow COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
            ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python/test_drive.py)

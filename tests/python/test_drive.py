@@ -1,6 +1,6 @@
 # `grader-sim drive` headless (issue 17): under Xvfb on Mesa's software GL, a key script
-# accelerates, presses the AWD button, steers, shifts up and locks the rear differential; the CSV
-# must show each input taking effect,
+# accelerates, presses the AWD button, steers, shifts up, locks the rear differential, changes
+# mode and direction; the CSV must show each input taking effect,
 # the screenshot must be a frame of the machine, and without a display the command must fail in
 # one line with exit 2. Run by ctest's RenderDriveWindow test (under xvfb-run); about 10 s.
 import csv
@@ -27,6 +27,8 @@ KEYS = """# t_s key action
 3.5 d up
 4.2 e tap
 4.4 l tap
+4.6 m tap
+4.8 r tap
 """
 
 
@@ -88,8 +90,11 @@ def test_drive_window_key_script_csv_and_screenshot(write, tmp_path):
     assert front_heading[-1] < front_heading[np.searchsorted(t, 2.5)] - 5
     # Gear up F2 -> F3 at 4.2 s, rear differential lock at 4.4 s. (The t = 0 row shows the
     # settling's inputs, neutral and braked, as `run`'s does.)
-    assert (c["gear"][(t > 0) & (t < 4.19)] == 2).all() and (c["gear"][t > 4.21] == 3).all()
+    assert (c["gear"][(t > 0) & (t < 4.19)] == 2).all() and (c["gear"][(t > 4.21) & (t < 4.79)] == 3).all()
     assert (c["rear_diff_lock"][t < 4.39] == 0).all() and (c["rear_diff_lock"][t > 4.41] == 1).all()
+    # Mode work -> travel at 4.6 s; the direction lever at 4.8 s: F3 -> R3.
+    assert (c["mode"][(t > 0) & (t < 4.59)] == 1).all() and (c["mode"][t > 4.61] == 2).all()
+    assert (c["gear"][t > 4.81] == -3).all()
     s = json.loads((out / "summary.json").read_text())
     assert s["complete"] is True and abs(s["duration_s"] - 5.0) < 1e-9
 
