@@ -164,13 +164,15 @@ if(NOT GS_SANITIZE)
   target_link_libraries(grader_sim PRIVATE gs_sim)
   set_target_properties(grader_sim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   set(PYTEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR};GRADER_SIM_BIN=$<TARGET_FILE:grader-sim>;GRADER_SIM_SCENARIOS=${CMAKE_SOURCE_DIR}/scenarios")
+  # Each pytest run in its own --basetemp: ctest -j runs them side by side.
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-           ${CMAKE_SOURCE_DIR}/tests/python/test_module.py)
+           --basetemp=${CMAKE_BINARY_DIR}/pytest_module ${CMAKE_SOURCE_DIR}/tests/python/test_module.py)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
   # `grader-sim drive` in a window on a virtual display (Xvfb, Mesa's software GL), checked with
   # pytest like the module; "Render" in the name groups it with the other GL tests.
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME RenderDriveWindow COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
-           ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python/test_drive.py)
+           ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_BINARY_DIR}/pytest_drive
+           ${CMAKE_SOURCE_DIR}/tests/python/test_drive.py)
   set_tests_properties(RenderDriveWindow PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
 endif()

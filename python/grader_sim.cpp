@@ -65,6 +65,7 @@ class PySimulation {
   // Steps until the clock reaches t (to within a millionth of a step, so that run_until(2) ends
   // at the step that prints as 2.0000 however the sum of steps rounded).
   void runUntil(double t) {
+    if (!std::isfinite(t)) throw std::invalid_argument("run_until: t must be finite (got " + std::to_string(t) + ")");
     py::gil_scoped_release nogil;
     std::lock_guard<std::mutex> lk(mu_);
     if (!settled_) settleLocked();

@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,10 @@ namespace {
 constexpr double kFrameS = 1.0 / 30;  // one frame; at speed 0 also the simulated time per frame
 constexpr int kMaxGeom = 2000;
 const char* const kCameras[] = {"chase", "front", "side", "top", "wheel"};
+
+// Ctrl-C in the terminal ends the drive as Esc does, so the files are still written.
+volatile std::sig_atomic_t interrupted = 0;
+void onInterrupt(int) { interrupted = 1; }
 
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -157,13 +162,15 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
     }
   };
 
+  interrupted = 0;
+  std::signal(SIGINT, onInterrupt);
   try {
     sim.settle();
     log.begin(sim);
     wall0 = rateWall = wallNow();
     while (!quit) {
       glfwPollEvents();
-      if (glfwWindowShouldClose(win.get())) quit = true;
+      if (glfwWindowShouldClose(win.get()) || interrupted) quit = true;
       while (!live.q.empty()) {
         handle(live.q.front());
         live.q.pop_front();
@@ -232,9 +239,11 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
       glfwSwapBuffers(win.get());
     }
   } catch (const SimulationError& e) {
+    std::signal(SIGINT, SIG_DFL);
     log.fail(sim, e);
     throw;
   }
+  std::signal(SIGINT, SIG_DFL);
   return log.finish(sim, sim.time());
 }
 
