@@ -36,6 +36,9 @@ std::vector<KeyEvent> loadKeyScript(const std::string& path) {
       for (const KeyName& k : keyNames()) names += (names.empty() ? "" : " ") + std::string(k.name);
       throw InputError(path, n, "unknown key (got \"" + key + "\", expected one of " + names + ")");
     }
+    // Pause stops the simulated clock the script runs on: nothing in it could resume.
+    if (e.key == Key::Pause)
+      throw InputError(path, n, "pause cannot be scripted (got \"" + key + "\", expected any other key)");
     if (action == "down" || action == "tap") ev.push_back(e);
     if (action == "up" || action == "tap") {
       e.down = false;

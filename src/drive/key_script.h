@@ -4,7 +4,8 @@
 //   # comment
 //   0.5  w     down      (T_S KEY down|up|tap; tap = down and up at once; keys: drive_controls.h)
 //   2.0  w     up
-// Times in seconds of simulated time, non-decreasing. Bad lines: InputError FILE:LINE.
+// Times in seconds of simulated time, non-decreasing; every key but pause (p). Bad lines:
+// InputError FILE:LINE.
 #include <string>
 #include <vector>
 

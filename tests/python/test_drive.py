@@ -1,6 +1,7 @@
 # `grader-sim drive` headless (issue 17): under Xvfb on Mesa's software GL, a key script
 # accelerates, presses the AWD button, steers, shifts up, locks the rear differential, changes
-# mode and direction; the CSV must show each input taking effect,
+# mode and direction, loads the blade (then changes camera and shows the help, which must not
+# upset the run); the CSV must show each input taking effect,
 # the screenshot must be a frame of the machine, and without a display the command must fail in
 # one line with exit 2. Run by ctest's RenderDriveWindow test (under xvfb-run); about 10 s.
 import csv
@@ -27,8 +28,12 @@ KEYS = """# t_s key action
 3.5 d up
 4.2 e tap
 4.4 l tap
+4.5 b down
 4.6 m tap
+4.7 b up
 4.8 r tap
+4.9 c tap
+4.9 h tap
 """
 
 
@@ -95,6 +100,8 @@ def test_drive_window_key_script_csv_and_screenshot(write, tmp_path):
     # Mode work -> travel at 4.6 s; the direction lever at 4.8 s: F3 -> R3.
     assert (c["mode"][(t > 0) & (t < 4.59)] == 1).all() and (c["mode"][t > 4.61] == 2).all()
     assert (c["gear"][t > 4.81] == -3).all()
+    # Blade draft: B held 4.5..4.7 s at 20 kN/s -> 4 kN (to 10 N: whole steps).
+    assert (c["blade_force_N"][t <= 4.5] == 0).all() and (np.abs(c["blade_force_N"][t >= 4.7] - 4000) < 10).all()
     s = json.loads((out / "summary.json").read_text())
     assert s["complete"] is True and abs(s["duration_s"] - 5.0) < 1e-9
 
@@ -115,6 +122,9 @@ def test_drive_rejects_a_bad_key_script_in_one_line(write, tmp_path):
     keys = write("keys.txt", "0.5 w down\n0.7 warp down\n")
     rc, out, err = cli("drive", sc, "--keys", keys, "-o", str(tmp_path / "out"))
     assert rc == 2 and err.startswith(keys + ":2: unknown key (got \"warp\"") and err.count("\n") == 1
+    paused = write("pause.txt", "0.5 w down\n1 p tap\n")  # would stop the clock it runs on
+    rc, _, err = cli("drive", sc, "--keys", paused, "-o", str(tmp_path / "out"))
+    assert rc == 2 and err.startswith(paused + ":2: pause cannot be scripted"), err
     assert not (tmp_path / "out").exists()
 
 
