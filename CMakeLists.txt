@@ -42,7 +42,7 @@ add_compile_definitions(GRADER_SIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
 # Pure physics (no MuJoCo): powertrain, tyre, hydrostatic circuit, core utilities.
 file(GLOB PHYSICS_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/powertrain/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp src/replay/*.cpp
+  src/core/*.cpp src/powertrain/*.cpp src/implement/*.cpp src/operator/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp src/replay/*.cpp
   plugins/hydrostatic/*.cpp plugins/hydrostatic/ecu/*.cpp)
 add_library(gs_physics STATIC ${PHYSICS_SOURCES})
 target_include_directories(gs_physics PUBLIC src plugins)

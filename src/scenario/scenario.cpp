@@ -87,6 +87,19 @@ Mode parseMode(const XMLElement* e, const std::string& file) {
   throw InputError(file, e->GetLineNum(), "unknown mode (got \"" + v + "\", expected park, work, travel or creep)");
 }
 
+}  // namespace
+
+void checkDraftChannels(const OperatorInputs& in, const std::string& file, int line) {
+  if (in.blade_force_N > 0 && in.load_speed_kmh > 0) {
+    char got[96];
+    std::snprintf(got, sizeof got, "%g N and %g km/h", in.blade_force_N, in.load_speed_kmh);
+    throw InputError(file, line, std::string("blade_force_N and load_speed_kmh both set (got ") + got +
+                                     ", expected one of them 0: the load car regulates the draft itself)");
+  }
+}
+
+namespace {
+
 void parseSchedule(const XMLElement* s, const std::string& file, double duration, Schedule& out) {
   xml::allowOnly(s, {}, file);
   OperatorInputs cur;
@@ -96,7 +109,8 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
     xml::expectName(e, "at", file);
     xml::allowOnly(e, {"t", "gear", "throttle", "brake", "inching", "awd", "mode", "steer_deg",
                        "blade_force_N", "diff_lock", "pump_cmd_pct", "motor_cmd_pct",
-                       "front_load_Nm", "direction", "divider_pos"}, file);
+                       "front_load_Nm", "direction", "divider_pos", "load_speed_kmh",
+                       "hill_start"}, file);
     const int line = e->GetLineNum();
     const double t = xml::number(e, "t", file, 0, duration, NAN);
     if (!xml::hasAttr(e, "t")) throw InputError(file, line, "missing attribute t of <at>");
@@ -109,6 +123,7 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
     cur.brake_pct = xml::number(e, "brake", file, 0, 100, cur.brake_pct);
     cur.inching_pct = xml::number(e, "inching", file, 0, 100, cur.inching_pct);
     if (xml::hasAttr(e, "awd")) cur.awd = integer(e, "awd", file, 0, 1) == 1;
+    if (xml::hasAttr(e, "hill_start")) cur.hill_start = integer(e, "hill_start", file, 0, 1) == 1;
     if (xml::hasAttr(e, "diff_lock")) cur.diff_lock = integer(e, "diff_lock", file, 0, 1) == 1;
     if (xml::hasAttr(e, "mode")) cur.mode = parseMode(e, file);
     if (xml::hasAttr(e, "direction")) {
@@ -119,6 +134,8 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
     if (xml::hasAttr(e, "divider_pos")) cur.divider_pos = integer(e, "divider_pos", file, 0, 2);
     cur.steer_deg = xml::number(e, "steer_deg", file, -25, 25, cur.steer_deg);
     cur.blade_force_N = xml::number(e, "blade_force_N", file, 0, 5e5, cur.blade_force_N);
+    cur.load_speed_kmh = xml::number(e, "load_speed_kmh", file, 0, 40, cur.load_speed_kmh);
+    checkDraftChannels(cur, file, line);
     cur.pump_cmd_pct = xml::number(e, "pump_cmd_pct", file, -100, 100, cur.pump_cmd_pct);
     cur.motor_cmd_pct = xml::number(e, "motor_cmd_pct", file, 0, 100, cur.motor_cmd_pct);
     cur.front_load_Nm = xml::number(e, "front_load_Nm", file, 0, 1e5, cur.front_load_Nm);

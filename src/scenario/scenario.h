@@ -66,6 +66,9 @@ Scenario loadScenario(const std::string& path, const std::string& modelsDir);
 Scenario loadScenario(const std::string& path, const ParamSet& defaults);
 // The defaults alone (for `grader-sim params` without a scenario).
 ParamSet loadDefaultParams(const std::string& modelsDir);
+// A schedule state may demand a fixed draft (blade_force_N) or a load car (load_speed_kmh), not
+// both; InputError naming file:line otherwise.
+void checkDraftChannels(const OperatorInputs& in, const std::string& file, int line);
 // Resolves a surface preset by name from the parameter set; InputError if unknown.
 SurfaceRef surfaceFromParams(const ParamSet& p, const std::string& name, const std::string& file,
                              int line);

@@ -31,6 +31,7 @@ OperatorInputs Schedule::at(double t, std::size_t* hint) const {
     out.inching_pct = lerp(a.in.inching_pct, b.in.inching_pct);
     out.steer_deg = lerp(a.in.steer_deg, b.in.steer_deg);
     out.blade_force_N = lerp(a.in.blade_force_N, b.in.blade_force_N);
+    out.load_speed_kmh = lerp(a.in.load_speed_kmh, b.in.load_speed_kmh);
     out.pump_cmd_pct = lerp(a.in.pump_cmd_pct, b.in.pump_cmd_pct);
     out.motor_cmd_pct = lerp(a.in.motor_cmd_pct, b.in.motor_cmd_pct);
     out.front_load_Nm = lerp(a.in.front_load_Nm, b.in.front_load_Nm);

@@ -1,6 +1,6 @@
 #pragma once
 // Operator input schedule. Every row fixes all channels at its time (an attribute a row leaves out
-// keeps the value it had at that time). Throttle, brake, inching, steering and blade force are
+// keeps the value it had at that time). Throttle, brake, inching, steering, blade force and load-car speed are
 // linear between consecutive rows; gear, AWD button, mode, diff lock, direction and divider_pos are held until the next
 // row that sets them. Two rows at the same time make a step.
 #include <cstddef>
@@ -17,13 +17,15 @@ struct OperatorInputs {
   double brake_pct = 0;
   double inching_pct = 0;
   double steer_deg = 0;        // articulation angle, positive = front frame to the left
-  double blade_force_N = 0;    // draft force at the blade edge, resisting forward motion
+  double blade_force_N = 0;    // demanded draft at the blade edge (the most it resists with; 0 at rest)
+  double load_speed_kmh = 0;   // > 0: a load car on the drawbar regulates the draft to this speed
   // Hydrostatic drive in manual control (<hydraulics control="manual">: rigs, replays):
   double pump_cmd_pct = 0;     // swashplate command, -100..100 % of full stroke (sign = direction)
   double motor_cmd_pct = 100;  // wheel-motor displacement command, 0..100 % from min to max
   double front_load_Nm = 0;    // dynamometer torque on each front wheel, opposing its spin (rigs)
   int gear = 0;                // -3..-1 reverse, 0 neutral, 1..6 forward
   bool awd = false;
+  bool hill_start = false;     // the operator's hill start overrides brake and inching (operator/hill_start.h)
   bool diff_lock = false;      // rear differential lock
   int direction = 1;           // F/R lever for creep (+1 / -1), used while the gear is neutral
   int divider_pos = 0;         // front differential-lock valve override: 0 = ECU decides, 1, 2

@@ -11,6 +11,7 @@
 
 #include "core/input_error.h"
 #include "core/progress.h"
+#include "sim/energy_ledger.h"
 #include "sim/simulation.h"
 #include "sim/timeseries.h"
 
@@ -45,7 +46,7 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
 
 struct Stats {
   double max_speed_kmh = 0, max_pressure_bar = 0, max_engine_rpm = 0, min_engine_rpm = 1e9;
-  double x0 = 0, z0 = 0, path_m = 0, last_x = 0, last_y = 0, max_x = -1e9, max_z = -1e9;
+  double x0 = 0, z0 = 0, path_m = 0, last_x = 0, last_y = 0, max_x = -1e9, min_x = 1e9, max_z = -1e9;
   void add(const Signals& s, bool first) {
     if (first) {
       x0 = last_x = s.x_m;
@@ -77,6 +78,7 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   const long nSteps = std::lround(sc.duration_s / dt);
   const long every = std::max(1L, std::lround(sc.output_dt_s / dt));
   Stats st;
+  EnergyLedger ledger(sc.params.get("fuel.density_kg_per_l"), sc.params.get("fuel.lower_heating_value_MJ_per_kg") * 1e6);
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["file"] = sc.file;
@@ -99,6 +101,8 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
     for (StepObserver* o : opt.observers) o->begin(sim);
     for (long k = 1; k <= nSteps; ++k) {
       sim.step();
+      ledger.add(sim.signals(), dt);
+      st.min_x = std::min(st.min_x, sim.signals().x_m);  // rollback, every step
       for (StepObserver* o : opt.observers) o->onStep(sim);
       if (k % every == 0) {
         if (csv) csv->write(sim.signals());
@@ -145,6 +149,9 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   double nAll = 0;
   for (double n : s.normal_N) nAll += n;
   j["final_front_share"] = nAll > 0 ? nF / nAll : 0.0;
+  // Rollback: how far the tandem centre went back (-x, downhill on a slope) from where it started.
+  j["rollback_m"] = std::max(0.0, st.x0 - st.min_x);
+  j.update(ledger.json(st.path_m, sc.duration_s));
   if (sc.terrain.type == TerrainType::Ramp) {
     // Climbed: the tandem centre reached the flat top of the ramp.
     j["climbed"] = st.max_x >= sc.terrain.flat_m + sc.terrain.slope_m;

@@ -46,6 +46,10 @@ struct Signals {
   double clutch_torque_Nm = 0, pump_load_torque_Nm = 0;
   double sprocket_torque_left_Nm = 0, sprocket_torque_right_Nm = 0;
   double vehicle_speed_kmh = 0;
+  double fuel_rate_lph = 0;               // from the BSFC map (powertrain/fuel_map.h)
+  double draft_demand_N = 0;              // blade_force_N, or the load car's demand
+  double draft_force_N = 0;               // the draft acting, + against forward motion
+  double draft_power_kW = 0;              // drawbar power: draft x blade speed (>= 0)
   double wheel_speed_rpm[kWheels] = {};   // absolute spin about the axle
   double normal_N[kWheels] = {};
   double traction_N[kWheels] = {};        // longitudinal ground force on the tyre, + forward

@@ -12,7 +12,10 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
     : sc_(sc),
       fallLimit_(sc.params.get("sim.fall_limit_m")),
       maxDofSpeed_(sc.params.get("sim.max_dof_speed")),
-      maxEngineRpm_(sc.params.get("sim.max_engine_speed_rpm")) {
+      maxEngineRpm_(sc.params.get("sim.max_engine_speed_rpm")),
+      hillStart_(HillStartParams{sc.params.get("hill_start.inching_rate_pct_per_s"),
+                                 sc.params.get("hill_start.brake_release_time_s"),
+                                 sc.params.get("hill_start.spin_slip")}) {
   model_ = compileScene(sc, modelsDir);
   try {
     vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial, modelsDir + "/grader.xml");
@@ -49,8 +52,18 @@ void Simulation::settle() {
 
 void Simulation::step() { step(sc_.schedule.at(data_->time, &scheduleHint_)); }
 
-void Simulation::step(const OperatorInputs& in) {
+void Simulation::step(const OperatorInputs& scheduled) {
   const double dt = model_->opt.timestep;
+  OperatorInputs in = scheduled;
+  if (in.hill_start) {
+    // The operator acts on what the machine did in the last step (its brakes and wheel slip).
+    if (!hillStartOn_) hillStart_.reset();
+    const Signals& s = signals_;
+    const double brakeRear = s.brake_torque_Nm[RL_F] + s.brake_torque_Nm[RL_B] + s.brake_torque_Nm[RR_F] + s.brake_torque_Nm[RR_B];
+    const double slipRear = 0.25 * (s.slip[RL_F] + s.slip[RL_B] + s.slip[RR_F] + s.slip[RR_B]);
+    hillStart_.apply(brakeRear, slipRear, dt, &in.brake_pct, &in.inching_pct);
+  }
+  hillStartOn_ = in.hill_start;
   // Kept apart from data_->time: MuJoCo resets mjData (time 0) when it finds a bad state.
   stepEndTime_ = data_->time + dt;
   mj_step1(model_, data_);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "operator/hill_start.h"
 #include "sim/front_drive.h"
 #include "sim/vehicle.h"
 
@@ -44,6 +45,8 @@ class Simulation {
   mjData* data_ = nullptr;
   std::unique_ptr<Vehicle> vehicle_;
   std::unique_ptr<FrontDrive> frontDrive_;
+  HillStart hillStart_;
+  bool hillStartOn_ = false;
   HydraulicSignals hyd_;
   Signals signals_;
   std::size_t scheduleHint_ = 0;

@@ -134,6 +134,12 @@ const std::vector<Column>& columns() {
       HYD("loss_hub_kW", loss_hub_kW, "%.6g"),
       HYD("stored_power_kW", stored_power_kW, "%.6g"),
 #undef HYD
+      // Draft as a reaction, load car and fuel (issue 14), appended after the hydrostatic detail.
+      {"load_speed_kmh", "%.4g", [](const Signals& s) { return s.in.load_speed_kmh; }},
+      {"draft_demand_N", "%.6g", [](const Signals& s) { return s.draft_demand_N; }},
+      {"draft_force_N", "%.6g", [](const Signals& s) { return s.draft_force_N; }},
+      {"draft_power_kW", "%.6g", [](const Signals& s) { return s.draft_power_kW; }},
+      {"fuel_rate_lph", "%.5g", [](const Signals& s) { return s.fuel_rate_lph; }},
   };
   return cols;
 }

@@ -93,7 +93,11 @@ Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain
     : ids_(VehicleIds::resolve(m, modelFile)),
       terrain_(terrain),
       initial_(init),
-      tyreParams_(TyreParams::from(p)) {
+      tyreParams_(TyreParams::from(p)),
+      fuel_(FuelMapParams::from(p)),
+      loadCar_(LoadCarParams{p.get("loadcar.kp_N_per_mps"), p.get("loadcar.ki_N_per_m"),
+                             p.get("loadcar.max_force_N")}),
+      draftRegSpeed_(p.get("blade.draft_reg_speed_mps")) {
   auto surf = [](const SurfaceRef& s) {
     SurfaceParams sp;
     sp.mu = s.mu;
@@ -121,6 +125,7 @@ Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain
 void Vehicle::resetStates() {
   for (auto& t : tyres_) t.reset();
   for (auto& b : brakes_) b.reset();
+  loadCar_.reset();
   powertrain_->reset(powertrain_->params().throttle.idle_speed_rpm);
   normalPrev_.fill(0.0);
   onLeftTrack_.fill(true);
@@ -223,11 +228,31 @@ void Vehicle::applyTyres(const mjModel* m, mjData* d, double dt) {
   }
 }
 
-void Vehicle::applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs& in) {
+void Vehicle::applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs& in, double dt) {
   const mjtNum zero[3] = {0, 0, 0};
-  if (in.blade_force_N > 0) {
-    const mjtNum* R = d->xmat + 9 * ids_.front_frame;  // column 0 = the front frame's forward axis
-    const mjtNum f[3] = {-in.blade_force_N * R[0], -in.blade_force_N * R[3], -in.blade_force_N * R[6]};
+  // Draft as a reaction (implement/draft.h): along the front frame's forward axis, against the
+  // blade's velocity on that axis. The load car, when set, regulates the demand to hold its speed
+  // (measured as vehicle_speed_kmh: the rear frame's forward speed).
+  const mjtNum* Rf = d->xmat + 9 * ids_.front_frame;  // column 0 = the front frame's forward axis
+  const mjtNum axis[3] = {Rf[0], Rf[3], Rf[6]};
+  mjtNum vel[6];
+  mj_objectVelocity(m, d, mjOBJ_SITE, ids_.blade_site, vel, 0);
+  const double vBlade = mju_dot3(vel + 3, axis);
+  double demand = in.blade_force_N;
+  if (in.load_speed_kmh > 0) {
+    const mjtNum* Rr = d->xmat + 9 * ids_.rear_frame;
+    const mjtNum* v = d->qvel + ids_.root_dof;
+    const double vMachine = v[0] * Rr[0] + v[1] * Rr[3] + v[2] * Rr[6];
+    demand = loadCar_.step(in.load_speed_kmh / 3.6, vMachine, dt);
+  } else {
+    loadCar_.reset();
+  }
+  const double draft = draftForce(demand, vBlade, draftRegSpeed_);
+  sig_.draft_demand_N = demand;
+  sig_.draft_force_N = draft;
+  sig_.draft_power_kW = draft * vBlade / 1000;
+  if (draft != 0) {
+    const mjtNum f[3] = {-draft * axis[0], -draft * axis[1], -draft * axis[2]};
     applyWrench(m, d, m->site_bodyid[ids_.blade_site], d->site_xpos + 3 * ids_.blade_site, f, zero,
                 d->qfrc_applied);
   }
@@ -249,7 +274,7 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
   sig_.in = in;
   collectContacts(d);
   applyTyres(m, d, dt);
-  applyBladeAndAir(m, d, in);
+  applyBladeAndAir(m, d, in, dt);
 
   PowertrainInput pin;
   pin.dt_s = dt;
@@ -284,6 +309,7 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
   sig_.engine_desired_rpm = po.desired_speed_rpm;
   sig_.engine_torque_Nm = po.engine_torque_Nm;
   sig_.engine_friction_Nm = po.friction_torque_Nm;
+  sig_.fuel_rate_lph = fuel_.rateLph(po.engine_speed_rpm, po.engine_torque_Nm, po.friction_torque_Nm);
   sig_.clutch_torque_Nm = po.clutch_torque_Nm;
   sig_.pump_load_torque_Nm = pump_load_torque_Nm;
   sig_.sprocket_torque_left_Nm = po.sprocket_torque_left_Nm;

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "core/params.h"
+#include "implement/draft.h"
+#include "powertrain/fuel_map.h"
 #include "powertrain/powertrain.h"
 #include "scenario/scenario.h"
 #include "sim/signals.h"
@@ -60,7 +62,7 @@ class Vehicle {
   int wheelOf(const mjContact& con, mjtNum* sign) const;  // wheel index of a contact, -1 if none
   void collectContacts(const mjData* d);
   void applyTyres(const mjModel* m, mjData* d, double dt);
-  void applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs& in);
+  void applyBladeAndAir(const mjModel* m, mjData* d, const OperatorInputs& in, double dt);
 
   VehicleIds ids_;
   TerrainSpec terrain_;
@@ -70,6 +72,9 @@ class Vehicle {
   std::vector<TyreModel> tyres_;
   std::vector<ServiceBrake> brakes_;
   std::unique_ptr<Powertrain> powertrain_;
+  FuelMap fuel_;
+  LoadCar loadCar_;
+  double draftRegSpeed_;
   double airDensity_, dragArea_, windSpeed_, loadSmoothing_;
   std::vector<int> geomWheel_;  // geom id -> wheel index, -1 otherwise
   std::array<Contact, kWheels> contact_{};

@@ -94,15 +94,17 @@ void checkConsistency(const Scenario& sc, const std::string& file, int line) {
   if (sc.output_dt_s < sc.timestep_s)
     throw InputError(file, line, "output_dt shorter than the timestep (got " + fmtNum(sc.output_dt_s) +
                                      ", expected >= " + fmtNum(sc.timestep_s) + ")");
-  for (const ScheduleRow& r : sc.schedule.rows())
+  for (const ScheduleRow& r : sc.schedule.rows()) {
     if (r.t_s > sc.duration_s)
       throw InputError(file, line, "a schedule row lies past the duration (got t=" + fmtNum(r.t_s) +
                                        ", expected <= " + fmtNum(sc.duration_s) + ")");
+    checkDraftChannels(r.in, file, line);
+  }
 }
 
 const char* kScheduleChannels =
     "throttle, brake, inching, steer_deg, blade_force_N, gear, awd, mode, direction, diff_lock, "
-    "divider_pos, pump_cmd_pct, motor_cmd_pct, front_load_Nm";
+    "divider_pos, pump_cmd_pct, motor_cmd_pct, front_load_Nm, load_speed_kmh, hill_start";
 
 void applySchedule(Scenario& sc, const std::string& ch, const std::string& v, const std::string& file,
                    int line) {
@@ -117,9 +119,11 @@ void applySchedule(Scenario& sc, const std::string& ch, const std::string& v, co
   else if (ch == "blade_force_N") { const double x = num(0, 5e5); f = [x](OperatorInputs& o) { o.blade_force_N = x; }; }
   else if (ch == "pump_cmd_pct") { const double x = num(-100, 100); f = [x](OperatorInputs& o) { o.pump_cmd_pct = x; }; }
   else if (ch == "motor_cmd_pct") { const double x = num(0, 100); f = [x](OperatorInputs& o) { o.motor_cmd_pct = x; }; }
+  else if (ch == "load_speed_kmh") { const double x = num(0, 40); f = [x](OperatorInputs& o) { o.load_speed_kmh = x; }; }
   else if (ch == "front_load_Nm") { const double x = num(0, 1e5); f = [x](OperatorInputs& o) { o.front_load_Nm = x; }; }
   else if (ch == "gear") { const int x = in(-3, 6); f = [x](OperatorInputs& o) { o.gear = x; }; }
   else if (ch == "awd") { const bool x = in(0, 1) == 1; f = [x](OperatorInputs& o) { o.awd = x; }; }
+  else if (ch == "hill_start") { const bool x = in(0, 1) == 1; f = [x](OperatorInputs& o) { o.hill_start = x; }; }
   else if (ch == "diff_lock") { const bool x = in(0, 1) == 1; f = [x](OperatorInputs& o) { o.diff_lock = x; }; }
   else if (ch == "divider_pos") { const int x = in(0, 2); f = [x](OperatorInputs& o) { o.divider_pos = x; }; }
   else if (ch == "direction") {
@@ -142,12 +146,19 @@ const std::vector<std::string> kSummaryColumns = {
     "grade_percent", "surface", "surface_right", "hydraulics", "terrain", "duration_s", "steps",
     "distance_m", "displacement_x_m", "height_gained_m", "max_speed_kmh", "final_speed_kmh",
     "max_pressure_bar", "max_engine_speed_rpm", "min_engine_speed_rpm", "final_engine_speed_rpm",
-    "final_x_m", "final_z_m", "final_front_share", "climbed"};
+    "final_x_m", "final_z_m", "final_front_share", "climbed", "rollback_m",
+    // energy ledger (sim/energy_ledger.h)
+    "fuel_l", "fuel_energy_kJ", "fuel_rate_mean_lph", "fuel_per_km_l", "fuel_per_drawbar_work_l_per_kNkm",
+    "engine_work_kJ", "engine_friction_kJ", "engine_heat_kJ", "mean_engine_power_kW",
+    "hydraulic_energy_in_kJ", "hydraulic_energy_out_kJ", "hydraulic_efficiency", "pump_shaft_energy_kJ",
+    "motor_shaft_energy_kJ", "hydraulic_stored_kJ", "heat_kJ", "drawbar_work_kJ", "loss_leakage_kJ",
+    "loss_relief_kJ", "loss_charge_relief_kJ", "loss_makeup_kJ", "loss_flushing_kJ", "loss_divider_kJ",
+    "loss_friction_kJ", "loss_hub_kJ"};
 const std::vector<std::string> kMetricColumns = {
     "mean_speed_kmh", "mean_traction_front_N", "mean_traction_rear_N", "mean_traction_total_N",
     "mean_slip_front", "mean_slip_rear", "max_slip_front", "max_slip_rear", "sync_error",
-    "hydraulic_energy_in_kJ", "hydraulic_energy_out_kJ", "hydraulic_efficiency", "heat_kJ",
-    "engine_energy_kJ", "mean_engine_power_kW", "max_blade_force_N", "pull_moving_N"};
+    "max_draft_N", "pull_moving_N", "steady_draft_N", "steady_speed_kmh", "steady_slip_front",
+    "steady_slip_rear"};
 
 std::string cell(const nlohmann::json& j, const std::string& key) {
   if (!j.contains(key)) return "";
@@ -197,7 +208,6 @@ class MetricsObserver : public StepObserver {
 
 void RunMetrics::add(const Simulation& sim) {
   const Signals& s = sim.signals();
-  dt = sim.model()->opt.timestep;
   if (n == 0) t_first = s.t_s;
   t_last = s.t_s;
   n += 1;
@@ -221,18 +231,22 @@ void RunMetrics::add(const Simulation& sim) {
     sum_sync_err += std::fabs(wf - wr) / std::fabs(wr);
     n_sync += 1;
   }
-  e_hyd_in += s.hyd.hydraulic_power_in_kW * dt;
-  e_hyd_out += s.hyd.hydraulic_power_out_kW * dt;
-  e_heat += (s.hyd.loss_relief_kW + s.hyd.loss_flushing_kW + s.hyd.loss_leakage_kW) * dt;
-  e_engine += (s.engine_torque_Nm - s.engine_friction_Nm) * s.engine_speed_rpm * (2 * M_PI / 60) / 1000 * dt;
-  max_blade = std::max(max_blade, s.in.blade_force_N);
-  if (s.vehicle_speed_kmh > 0.3) pull_moving = std::max(pull_moving, s.in.blade_force_N);
+  max_blade = std::max(max_blade, s.draft_force_N);
+  if (s.vehicle_speed_kmh > 0.3) pull_moving = std::max(pull_moving, s.draft_force_N);
+  if (steady_from_s < 0)
+    steady_from_s = sim.scenario().duration_s - sim.scenario().params.get("loadcar.steady_window_s");
+  if (s.t_s >= steady_from_s) {
+    n_steady += 1;
+    st_draft += s.draft_force_N;
+    st_speed += s.vehicle_speed_kmh;
+    st_slip_f += sf;
+    st_slip_r += sr;
+  }
 }
 
 nlohmann::json RunMetrics::json() const {
   nlohmann::json j;
   const double k = n > 0 ? 1.0 / n : 0.0;
-  const double T = n * dt;
   j["mean_speed_kmh"] = sum_speed * k;
   j["mean_traction_front_N"] = sum_trac_f * k;
   j["mean_traction_rear_N"] = sum_trac_r * k;
@@ -242,14 +256,13 @@ nlohmann::json RunMetrics::json() const {
   j["max_slip_front"] = max_slip_f;
   j["max_slip_rear"] = max_slip_r;
   j["sync_error"] = n_sync > 0 ? sum_sync_err / n_sync : 0.0;
-  j["hydraulic_energy_in_kJ"] = e_hyd_in;
-  j["hydraulic_energy_out_kJ"] = e_hyd_out;
-  j["hydraulic_efficiency"] = e_hyd_in > 1e-9 ? e_hyd_out / e_hyd_in : 0.0;
-  j["heat_kJ"] = e_heat;
-  j["engine_energy_kJ"] = e_engine;
-  j["mean_engine_power_kW"] = T > 0 ? e_engine / T : 0.0;
-  j["max_blade_force_N"] = max_blade;
+  j["max_draft_N"] = max_blade;
   j["pull_moving_N"] = pull_moving;
+  const double ks = n_steady > 0 ? 1.0 / n_steady : 0.0;
+  j["steady_draft_N"] = st_draft * ks;
+  j["steady_speed_kmh"] = st_speed * ks;
+  j["steady_slip_front"] = st_slip_f * ks;
+  j["steady_slip_rear"] = st_slip_r * ks;
   return j;
 }
 
@@ -335,6 +348,61 @@ void applySubstitution(Scenario& sc, const std::string& name, const std::string&
   }
 }
 
+namespace {
+
+void requireKnownColumn(const std::string& c, const std::string& path, int line) {
+  const auto& k = knownOutputColumns();
+  if (std::find(k.begin(), k.end(), c) != k.end()) return;
+  std::string l;
+  for (const auto& s : k) l += (l.empty() ? "" : ", ") + s;
+  throw InputError(path, line, "unknown output column (got \"" + c + "\", expected one of " + l + ")");
+}
+
+void parseBisect(const XMLElement* e, const std::string& path, SweepSpec& sp) {
+  xml::allowOnly(e, {"name", "from", "to", "resolution", "pass"}, path);
+  const int line = e->GetLineNum();
+  SweepBisect& b = sp.bisect;
+  b.line = line;
+  b.name = xml::required(e, "name", path);
+  b.from = parseNumber(xml::required(e, "from", path), path, line, "from");
+  b.to = parseNumber(xml::required(e, "to", path), path, line, "to");
+  b.resolution = parseNumber(xml::required(e, "resolution", path), path, line, "resolution");
+  if (!(b.to > b.from) || !(b.resolution > 0))
+    throw InputError(path, line, "bad bisection (got from=" + fmtNum(b.from) + " to=" + fmtNum(b.to) + " resolution=" +
+                                     fmtNum(b.resolution) + ", expected from < to and resolution > 0)");
+  if ((b.to - b.from) / b.resolution > 1e6)
+    throw InputError(path, line, "resolution too fine (got " + fmtNum(b.resolution) + ", expected >= (to - from) / 1e6)");
+  for (double x : {b.from, b.to}) {  // both ends must be valid values of the field
+    Scenario probe = sp.base;
+    applySubstitution(probe, b.name, fmtNum(x), path, line);
+  }
+  b.pass_text = xml::required(e, "pass", path);
+  for (const std::string& w : splitWords(b.pass_text)) {
+    SweepBisect::Condition c;
+    const auto op = w.find_first_of("<>");
+    c.column = w.substr(0, op);
+    if (op != std::string::npos) {
+      c.op = w[op];
+      c.value = parseNumber(w.substr(op + 1), path, line, "pass");
+    }
+    requireKnownColumn(c.column, path, line);
+    b.pass.push_back(c);
+  }
+  if (b.pass.empty()) throw InputError(path, line, "empty pass (expected at least one condition, e.g. pass=\"climbed\")");
+}
+
+bool passes(const SweepBisect& b, const nlohmann::json& j) {
+  for (const SweepBisect::Condition& c : b.pass) {
+    if (!j.contains(c.column)) return false;
+    const auto& v = j[c.column];
+    const double x = v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.is_number() ? v.get<double>() : NAN;
+    if (c.op == 0 ? !(x != 0 && !std::isnan(x)) : c.op == '<' ? !(x < c.value) : !(x > c.value)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
   SweepSpec sp;
   sp.file = path;
@@ -389,20 +457,20 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
     } else if (n == "output") {
       xml::allowOnly(e, {"column"}, path);
       const std::string c = xml::required(e, "column", path);
-      const auto& k = knownOutputColumns();
       if (c == "wall_time_s" || c == "real_time_factor")
         throw InputError(path, line, "wall-time columns go to timing.csv, not sweep.csv (got \"" + c + "\")");
-      if (std::find(k.begin(), k.end(), c) == k.end()) {
-        std::string l;
-        for (const auto& s : k) l += (l.empty() ? "" : ", ") + s;
-        throw InputError(path, line, "unknown output column (got \"" + c + "\", expected one of " + l + ")");
-      }
+      requireKnownColumn(c, path, line);
       if (!seenOut.insert(c).second) throw InputError(path, line, "duplicate output column (got \"" + c + "\" twice)");
       sp.outputs.push_back(c);
+    } else if (n == "bisect") {
+      if (sp.bisect.active()) throw InputError(path, line, "duplicate <bisect> (expected at most one)");
+      parseBisect(e, path, sp);
     } else {
-      throw InputError(path, line, "unknown element (got <" + n + ">, expected vary or output)");
+      throw InputError(path, line, "unknown element (got <" + n + ">, expected vary, bisect or output)");
     }
   }
+  if (sp.bisect.active() && seenVary.count(sp.bisect.name))
+    throw InputError(path, sp.bisect.line, "the bisected field is also varied (got \"" + sp.bisect.name + "\")");
   if (sp.outputs.empty()) sp.outputs = defaultOutputColumns();
   return sp;
 }
@@ -469,6 +537,7 @@ namespace {
 std::string headerLine(const SweepSpec& sp) {
   std::string h = "run,name";
   for (const SweepVary& v : sp.vary) h += "," + v.name;
+  if (sp.bisect.active()) h += "," + sp.bisect.name + "," + sp.bisect.name + "_fail,bisect_result,bisect_runs";
   h += ",complete";
   for (const std::string& c : sp.outputs) h += "," + c;
   return h;
@@ -513,15 +582,54 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
       for (const std::string& v : run.values) row += "," + v;
       const auto t0 = std::chrono::steady_clock::now();
       nlohmann::json j;
-      try {
+      // One simulation: the run's scenario, with the bisected field at `x` when there is one.
+      auto simulate = [&](const std::string& outDir, const std::string* x) {
         MetricsObserver mo;
         RunOptions ro;
-        ro.out_dir = opt.out_dir + "/runs/" + run.name;
+        ro.out_dir = outDir;
         ro.write_csv = sp.timeseries;
         ro.observers.push_back(&mo);
-        j = runScenario(sweepScenario(sp, run), modelsDir, ro);
-        j.update(mo.m.json());
+        Scenario sc = sweepScenario(sp, run);
+        if (x) applySubstitution(sc, sp.bisect.name, *x, sp.file, sp.bisect.line);
+        nlohmann::json out = runScenario(sc, modelsDir, ro);
+        out.update(mo.m.json());
+        return out;
+      };
+      try {
+        if (!sp.bisect.active()) {
+          j = simulate(opt.out_dir + "/runs/" + run.name, nullptr);
+        } else {
+          const SweepBisect& b = sp.bisect;
+          int nRuns = 0;
+          std::map<double, nlohmann::json> tried;
+          auto ok = [&](double x) {
+            const std::string v = fmtNum(x);
+            nlohmann::json r;
+            try {
+              r = simulate(opt.out_dir + "/runs/" + run.name + "/" + b.name + "=" + v, &v);
+            } catch (const SimulationError&) {
+              r = {{"complete", false}};  // a run that diverges does not pass
+            }
+            ++nRuns;
+            tried[x] = r;
+            return passes(b, r);
+          };
+          double lo = b.from, hi = b.to;
+          std::string result = "ok";
+          if (!ok(lo)) { result = "none"; hi = lo; }
+          else if (ok(hi)) { result = "lower_bound"; lo = hi; }
+          else {
+            while (hi - lo > b.resolution * (1 + 1e-9)) {
+              const double mid = 0.5 * (lo + hi);
+              (ok(mid) ? lo : hi) = mid;
+            }
+          }
+          j = tried[lo];
+          row += "," + (result == "none" ? std::string() : fmtNum(lo)) + "," +
+                 (result == "lower_bound" ? std::string() : fmtNum(hi)) + "," + result + "," + std::to_string(nRuns);
+        }
       } catch (const std::exception& e) {
+        if (sp.bisect.active() && std::count(row.begin(), row.end(), ',') == 1 + long(run.values.size())) row += ",,,error,0";
         rr.failed = true;
         rr.error = e.what();
         std::lock_guard<std::mutex> lk(errMu);

@@ -30,6 +30,27 @@ struct SweepVary {
   int line = 0;
 };
 
+// <bisect name="terrain.grade_percent" from="0" to="60" resolution="0.5" pass="climbed rollback_m<0.1"/>
+// For every combination of the <vary> grid, the steepest value of `name` in [from, to] whose run
+// passes (every condition holds: a column that is true/non-zero, or COLUMN<X, COLUMN>X), found by
+// bisection until the bracket is at most `resolution` wide. It assumes one pass/fail boundary
+// (passes below, fails above). One sweep.csv row per combination: NAME (steepest passing value),
+// NAME_fail (lowest failing value tried), bisect_result (ok; lower_bound: `to` itself passed, the
+// limit is at least that; none: `from` failed), bisect_runs; the outputs are the passing run's.
+struct SweepBisect {
+  std::string name;
+  double from = 0, to = 0, resolution = 0;
+  struct Condition {
+    std::string column;
+    char op = 0;      // 0: true/non-zero, '<', '>'
+    double value = 0;
+  };
+  std::vector<Condition> pass;
+  std::string pass_text;
+  int line = 0;
+  bool active() const { return !name.empty(); }
+};
+
 struct SweepSpec {
   std::string file;                 // path of the sweep file
   std::string name;
@@ -37,6 +58,7 @@ struct SweepSpec {
   bool timeseries = false;          // keep each run's timeseries.csv under DIR/runs/<run>/
   std::vector<SweepVary> vary;
   std::vector<std::string> outputs; // summary/metric columns, in order
+  SweepBisect bisect;               // optional
   Scenario base;
 };
 
@@ -92,8 +114,9 @@ struct RunMetrics {
   double n = 0, t_first = 0, t_last = 0;
   double sum_speed = 0, sum_trac_f = 0, sum_trac_r = 0, sum_slip_f = 0, sum_slip_r = 0;
   double sum_sync_err = 0, n_sync = 0;
-  double e_hyd_in = 0, e_hyd_out = 0, e_heat = 0, e_engine = 0, dt = 0;
   double max_blade = 0, max_slip_r = 0, max_slip_f = 0, pull_moving = 0;
+  // Steady state: means over the last loadcar.steady_window_s of the run (a load-car point).
+  double steady_from_s = -1, n_steady = 0, st_draft = 0, st_speed = 0, st_slip_f = 0, st_slip_r = 0;
   void add(const Simulation& sim);
   nlohmann::json json() const;
 };

@@ -1,0 +1,26 @@
+#pragma once
+// Energy ledger of a run, integrated every step (rectangle rule at the step): fuel, engine work,
+// hydraulic energy in and out, the losses of each hydrostatic component, heat, drawbar work.
+// Written into summary.json (and so available as sweep outputs). Units in the key names.
+#include <nlohmann/json.hpp>
+
+#include "sim/signals.h"
+
+namespace gs {
+
+class EnergyLedger {
+ public:
+  EnergyLedger(double fuel_density_kg_per_l, double fuel_lhv_J_per_kg)
+      : rho_(fuel_density_kg_per_l), lhv_(fuel_lhv_J_per_kg) {}
+  void add(const Signals& s, double dt_s);
+  // distance_m: path length of the run (for l/km); duration_s for the mean rates.
+  nlohmann::json json(double distance_m, double duration_s) const;
+
+ private:
+  double rho_, lhv_;
+  double fuel_l_ = 0, engine_kJ_ = 0, friction_kJ_ = 0, hyd_in_kJ_ = 0, hyd_out_kJ_ = 0;
+  double pump_shaft_kJ_ = 0, motor_shaft_kJ_ = 0, stored_kJ_ = 0, drawbar_kJ_ = 0;
+  double loss_kJ_[8] = {};
+};
+
+}  // namespace gs
