@@ -11,4 +11,9 @@
   <output column="heat_kJ"/>
   <output column="mean_engine_power_kW"/>
   <output column="max_pressure_bar"/>
+  <output column="fuel_l"/>
+  <output column="fuel_rate_mean_lph"/>
+  <output column="fuel_per_km_l"/>
+  <output column="drawbar_work_kJ"/>
+  <output column="fuel_per_drawbar_work_l_per_kNkm"/>
 </sweep>

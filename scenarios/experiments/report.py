@@ -1,153 +1,282 @@
 #!/usr/bin/env python3
-"""Comparison report from the experiment sweeps (scenarios/experiments/*.xml).
+"""Markdown report with plots from any grader-sim sweep (Python 3 + gnuplot).
 
-    python3 scenarios/experiments/report.py OUT      # OUT holds gradeability/, gradeability_mu03/,
-                                                      # drawbar/, configs/, configs_sim1..3/
-Writes OUT/report.md and OUT/plots/*.png (gnuplot). Missing sweeps are skipped.
+    python3 scenarios/experiments/report.py [--md FILE] [--img DIR] RESULTS SWEEP.xml [SWEEP.xml ...]
+
+Each sweep's results are read from RESULTS/<sweep name>/sweep.csv (as `grader-sim sweep F.xml -o
+RESULTS/<name>` writes them). Everything the report says about a sweep comes from its own file: its
+<vary> list (values or from/to/step: the grid), its <bisect> (field, range, resolution, pass) and its
+<output> list. Writes FILE (default RESULTS/report.md) and the PNGs beside it (<sweep>_*.png), or in
+DIR (linked relative to FILE). scripts/run_experiments.sh reruns every sweep into docs/experiments.md.
+
+Per sweep: the description (the sweep file's comment), what was varied and at what resolution, a
+table of every run, and plots:
+  - a bisection: bars of the bracketed value per case, from 0, lower bounds (the top of the range
+    passed) marked ">=" and cases where nothing passed marked "<";
+  - a grid with a numeric vary of 3+ values: every numeric output against it, one line per case;
+    load-car points (steady_draft_N with steady_slip_*): drawbar pull against wheel slip;
+  - timeseries="1" with a draft: draft against wheel slip from each run's timeseries, cut at the
+    stall (the first sample, after the machine has moved, below 0.3 km/h);
+  - hydraulics.config varied: a side-by-side comparison of the configurations.
+A grid's steepest passing value (column climbed) is flagged as a lower bound when it is the top of
+the grid. Axes carry units; gnuplot text is noenhanced (underscores print as they are).
 """
-import csv, math, os, subprocess, sys
+import csv, math, os, re, subprocess, sys
+import xml.etree.ElementTree as ET
 
-OUT = sys.argv[1] if len(sys.argv) > 1 else "out"
-PLOTS = os.path.join(OUT, "plots")
-os.makedirs(PLOTS, exist_ok=True)
-md = []
+STALL_KMH = 0.3  # below this after moving = stalled (the sweep's pull_moving_N uses the same)
 
-def rows(name):
-    p = os.path.join(OUT, name, "sweep.csv")
-    return list(csv.DictReader(open(p))) if os.path.exists(p) else None
+# Column unit from its name: (display unit, scale from the CSV value).
+def unit(col):
+    c = col.split(".")[-1].split(":")[-1]
+    if c.endswith("_fail"): c = c[:-5]
+    if "slip" in c: return ("%", 100.0)
+    if c.endswith("_l_per_kNkm"): return ("l/(kN km)", 1.0)
+    for suf, u, k in (("_N", "kN", 1e-3), ("_kmh", "km/h", 1), ("_kJ", "kJ", 1), ("_kW", "kW", 1),
+                      ("_lph", "l/h", 1), ("_l", "l", 1), ("_m", "m", 1), ("_bar", "bar", 1),
+                      ("_rpm", "rpm", 1), ("_percent", "%", 1), ("_pct", "%", 1), ("_deg", "deg", 1),
+                      ("_s", "s", 1), ("_Nm", "kNm", 1e-3)):
+        if c.endswith(suf): return (u, k)
+    if c in ("hydraulic_efficiency", "sync_error", "final_front_share"): return ("%", 100.0)
+    if c in ("friction", "rolling_resistance", "friction_right", "rolling_resistance_right"): return ("-", 1.0)
+    if c == "throttle" or c == "brake" or c == "inching": return ("%", 1.0)
+    return ("", 1.0)
 
-def f(x):
+def label(col):
+    u = unit(col)[0]
+    return f"{col} [{u}]" if u else col
+
+def num(x):
     try: return float(x)
     except (TypeError, ValueError): return float("nan")
 
+def fmt(x, col=""):
+    v = num(x)
+    if math.isnan(v): return str(x) if x not in (None, "") else "-"
+    v *= unit(col)[1]
+    if v == int(v) and abs(v) < 1e6: return str(int(v))
+    return f"{v:.3g}" if abs(v) < 100 else f"{v:.1f}"
+
 def gnuplot(script):
-    subprocess.run(["gnuplot"], input=script, text=True, check=False)
+    r = subprocess.run(["gnuplot"], input="set encoding utf8\n" + script, text=True, capture_output=True)
+    if r.returncode != 0: sys.stderr.write(r.stderr)
 
-MODE = {"none": "RWD", "single_pump_divider": "AWD single pump + divider", "dual_pump_pto": "AWD dual pump PTO"}
+def term(png, w=900, h=480):
+    return f"set terminal pngcairo noenhanced size {w},{h} font ',10'; set output '{png}'\n"
 
-# --- gradeability -----------------------------------------------------------------------------
-g = rows("gradeability")
-if g:
-    md.append("## Gradeability (from rest, F1, full throttle, 20 s)\n")
-    md.append("Steepest grade climbed on the 2 % grid (RWD = front axle dead; AWD = single pump + divider, ECU), "
-              "and the steady climbing speed at 10 %.\n")
-    md.append("| surface | RWD max grade % | AWD max grade % | AWD gain (points) | RWD km/h @10 % | AWD km/h @10 % |")
-    md.append("|---|---|---|---|---|---|")
-    surf = []
-    for r in g:
-        if r["terrain.surface"] not in surf: surf.append(r["terrain.surface"])
-    dat = open(os.path.join(PLOTS, "gradeability.dat"), "w")
-    for s in surf:
-        best, v10 = {}, {}
-        for h in ("none", "single_pump_divider"):
-            sel = [r for r in g if r["terrain.surface"] == s and r["hydraulics.config"] == h and r["complete"] == "1"]
-            ok = [f(r["terrain.grade_percent"]) for r in sel if r["climbed"] == "1"]
-            best[h] = max(ok) if ok else 0.0
-            v = [f(r["final_speed_kmh"]) for r in sel if f(r["terrain.grade_percent"]) == 10 and r["climbed"] == "1"]
-            v10[h] = v[0] if v else float("nan")
-        md.append(f"| {s} | {best['none']:.0f} | {best['single_pump_divider']:.0f} | "
-                  f"{best['single_pump_divider'] - best['none']:+.0f} | {v10['none']:.2f} | {v10['single_pump_divider']:.2f} |")
-        dat.write(f"{s} {best['none']} {best['single_pump_divider']}\n")
-    dat.close()
-    gnuplot(f"""set terminal pngcairo size 900,450; set output '{PLOTS}/gradeability.png'
-set style data histograms; set style histogram clustered gap 1; set style fill solid 0.8
-set ylabel 'steepest grade climbed [%]'; set xtics rotate by -30; set key top right; set grid y
-plot '{PLOTS}/gradeability.dat' using 2:xtic(1) title 'RWD', '' using 3 title 'AWD (single pump + divider)'
-""")
-    # Climbing speed vs grade on dry clay loam.
-    with open(os.path.join(PLOTS, "climb_speed.dat"), "w") as d:
-        for h in ("none", "single_pump_divider"):
-            for r in g:
-                if r["terrain.surface"] == "dry_clay_loam" and r["hydraulics.config"] == h and r["climbed"] == "1":
-                    d.write(f"{r['terrain.grade_percent']} {r['final_speed_kmh']}\n")
-            d.write("\n\n")
-    gnuplot(f"""set terminal pngcairo size 700,450; set output '{PLOTS}/climb_speed.png'
-set xlabel 'grade [%]'; set ylabel 'steady climbing speed [km/h]'; set grid; set title 'dry clay loam, F1'
-plot '{PLOTS}/climb_speed.dat' index 0 w lp title 'RWD', '' index 1 w lp title 'AWD'
-""")
-    md.append("\n![gradeability](plots/gradeability.png) ![climbing speed](plots/climb_speed.png)\n")
+class Sweep:
+    def __init__(self, path):
+        root = ET.parse(path).getroot()
+        self.path, self.name = path, root.get("name")
+        self.timeseries = root.get("timeseries") == "1"
+        self.vary, self.outputs, self.bisect = [], [], None
+        for e in root:
+            if e.tag == "vary":
+                if e.get("values") is not None:
+                    self.vary.append((e.get("name"), e.get("values").split(), None))
+                else:
+                    a, b, s = (float(e.get(k)) for k in ("from", "to", "step"))
+                    self.vary.append((e.get("name"), [f"{a + i * s:.10g}" for i in range(int(math.floor((b - a) / s + 1e-9)) + 1)], s))
+            elif e.tag == "output": self.outputs.append(e.get("column"))
+            elif e.tag == "bisect":
+                self.bisect = {k: e.get(k) for k in ("name", "from", "to", "resolution", "pass")}
+        src = open(path).read()
+        m = re.search(r"<!--(.*?)-->", src, re.S)
+        self.comment = re.sub(r"\s+", " ", m.group(1)).strip() if m else ""
 
-m = rows("gradeability_mu03")
-if m:
-    L, a, h, mu, c = 6.1, 0.7 * 6.1, 1.3, 0.3, 0.02
-    rwd = (mu * a - c * (L - a)) / (L - (mu + c) * h)
-    md.append("## Gradeability against the closed forms (mu 0.3, c_rr 0.02, 0.5 % grid)\n")
-    md.append("| mode | measured max grade % | closed form % | error |")
-    md.append("|---|---|---|---|")
-    for hcfg, ref, lab in (("none", rwd, "RWD: (mu a - c (L-a)) / (L - (mu+c) h)"), ("single_pump_divider", mu - c, "AWD: mu - c")):
-        ok = [f(r["terrain.grade_percent"]) for r in m if r["hydraulics.config"] == hcfg and r["climbed"] == "1"]
-        best = max(ok) if ok else 0
-        md.append(f"| {lab} | {best:.1f} | {100 * ref:.1f} | {100 * (best / 100 - ref) / ref:+.1f} % |")
-    md.append("")
+    def cases(self, rows, exclude=()):
+        """Rows grouped by the vary values other than `exclude`, in grid order."""
+        keys = [v[0] for v in self.vary if v[0] not in exclude and len(v[1]) > 1]
+        groups = {}
+        for r in rows: groups.setdefault(tuple(r[k] for k in keys), []).append(r)
+        return keys, groups
 
-# --- drawbar pull vs slip ---------------------------------------------------------------------
-d = rows("drawbar")
-if d:
-    md.append("## Drawbar pull vs slip (level, F1, full throttle, blade force ramped 0 -> 250 kN)\n")
-    for s in sorted(set(r["terrain.surface"] for r in d)):
-        md.append("\n| surface | configuration | pull while still moving [kN] | vs RWD |")
-        md.append("|---|---|---|---|")
-        base = None
+def case_label(keys, vals):
+    return ", ".join(f"{k.split('.')[-1].split(':')[-1]}={v}" for k, v in zip(keys, vals)) or "all"
+
+def table(cols, rows, heads=None):
+    out = ["| " + " | ".join(heads or [label(c) for c in cols]) + " |", "|" + "---|" * len(cols)]
+    for r in rows: out.append("| " + " | ".join(r) + " |")
+    return out
+
+def report_sweep(sw, rows, outdir, results):
+    md = [f"## {sw.name}\n", f"`{os.path.relpath(sw.path)}`: {sw.comment}\n" if sw.comment else ""]
+    ok = [r for r in rows if r.get("complete") == "1"]
+    res = []
+    for n, vals, step in sw.vary:
+        res.append(f"`{n}` from {vals[0]} to {vals[-1]} in steps of {step:g}" if step else f"`{n}` in {{{', '.join(vals)}}}")
+    if sw.bisect:
+        b = sw.bisect
+        res.append(f"`{b['name']}` bracketed by bisection in [{b['from']}, {b['to']}] to a resolution of "
+                   f"{b['resolution']} (pass: `{b['pass']}`)")
+    md.append("Varied: " + "; ".join(res) + f". {len(rows)} rows, {len(rows) - len(ok)} failed.\n")
+
+    # --- the table of every row -----------------------------------------------------------
+    vcols = [v[0] for v in sw.vary]
+    bcols = [sw.bisect["name"], sw.bisect["name"] + "_fail", "bisect_result"] if sw.bisect else []
+    cols = vcols + bcols + sw.outputs
+    body = []
+    for r in rows:
+        cells = [r.get(c, "") for c in vcols]
+        if sw.bisect:
+            v, res_ = r.get(sw.bisect["name"], ""), r.get("bisect_result", "")
+            shown = f">= {v}" if res_ == "lower_bound" else f"< {sw.bisect['from']}" if res_ == "none" else v
+            cells += [shown, r.get(sw.bisect["name"] + "_fail", ""), res_]
+        cells += [fmt(r.get(c, ""), c) for c in sw.outputs]
+        body.append(cells)
+    md += table(cols, body) + [""]
+    if sw.bisect:
+        lb = [r for r in rows if r.get("bisect_result") == "lower_bound"]
+        md.append(f"Bisection resolution {sw.bisect['resolution']} (the true limit lies between `{sw.bisect['name']}` "
+                  f"and `{sw.bisect['name']}_fail`). "
+                  + (f"{len(lb)} case(s) passed at the top of the range: lower bounds, marked >=." if lb else
+                     "No case reached the top of the range.") + "\n")
+
+    # --- bisection bars -------------------------------------------------------------------------
+    if sw.bisect and ok:
+        bn = sw.bisect["name"]
+        first = sw.vary[0][0] if sw.vary else None
+        keys, groups = sw.cases(ok, exclude=(first,) if first else ())
+        cats = sw.vary[0][1] if sw.vary else ["all"]
+        dat = os.path.join(outdir, f"{sw.name}_bisect.dat")
+        with open(dat, "w") as f:
+            for c in cats:
+                vals = []
+                for g in groups.values():
+                    r = next((r for r in g if not first or r[first] == c), None)
+                    vals.append(num(r.get(bn)) if r and r.get("bisect_result") != "none" else 0.0)
+                    vals.append(1 if r and r.get("bisect_result") == "lower_bound" else 0)
+                f.write(f'"{c}" ' + " ".join(f"{v:g}" for v in vals) + "\n")
         plots = []
-        for r in d:
-            if r["terrain.surface"] != s: continue
-            p = f(r["pull_moving_N"]) / 1000
-            if r["hydraulics.config"] == "none": base = p
-            md.append(f"| {s} | {MODE[r['hydraulics.config']]} | {p:.1f} | "
-                      f"{'' if base is None or r['hydraulics.config'] == 'none' else f'{100 * (p / base - 1):+.0f} %'} |")
-            ts = os.path.join(OUT, "drawbar", "runs", r["name"], "timeseries.csv")
-            if os.path.exists(ts):
-                dat = os.path.join(PLOTS, f"drawbar_{r['name']}.dat")
-                with open(dat, "w") as o:
-                    for t in csv.DictReader(open(ts)):
-                        if f(t["vehicle_speed_kmh"]) > 0.05 or f(t["slip_rear"]) > 0.5:
-                            o.write(f"{t['slip_rear']} {t['slip_front']} {f(t['blade_force_N']) / 1000}\n")
-                plots.append(f"'{dat}' u 1:3 w l title '{MODE[r['hydraulics.config']]} (rear slip)'")
-                if r["hydraulics.config"] != "none":
-                    plots.append(f"'{dat}' u 2:3 w l dt 2 title '{MODE[r['hydraulics.config']]} (front slip)'")
-        if plots:
-            gnuplot(f"""set terminal pngcairo size 700,450; set output '{PLOTS}/drawbar_{s}.png'
-set xlabel 'slip'; set ylabel 'drawbar pull (blade force) [kN]'; set grid; set key bottom right
-set title 'pull vs slip, {s}'; set xrange [0:1]
+        for i, k in enumerate(groups):
+            plots.append(f"'{dat}' using {2 + 2 * i}:xtic(1) title '{case_label(keys, k)}'")
+        png = f"{sw.name}_bisect.png"
+        top = float(sw.bisect["to"])
+        if any(r.get("bisect_result") == "lower_bound" for r in ok):
+            plots.append(f"{top:g} with lines dashtype 2 lc rgb 'gray' title 'top of the range: bars here are lower bounds'")
+            yr = f"[0:{1.1 * top:g}]"
+        else:
+            yr = "[0:*]"
+        gnuplot(term(os.path.join(outdir, png)) + f"""set style data histograms; set style histogram clustered gap 1
+set style fill solid 0.8 border -1; set yrange {yr}; set grid y; set key outside right
+set ylabel '{label(bn)}, bisection to {sw.bisect['resolution']}'; set xtics rotate by -30
+set xlabel '{label(first) if first else ""}'
+set title '{sw.name}: steepest passing {bn.split('.')[-1]} ({sw.bisect['pass']})'
 plot {', '.join(plots)}
 """)
-            md.append(f"\n![drawbar {s}](plots/drawbar_{s}.png)\n")
+        md.append(f"![{sw.name}]({png})\n")
 
-# --- configuration comparison -----------------------------------------------------------------
-METRICS = [("mean_traction_total_N", "traction [kN]", 1e-3, +1), ("sync_error", "front/rear sync error [%]", 100, -1),
-           ("hydraulic_efficiency", "hydraulic efficiency [%]", 100, +1), ("heat_kJ", "heat [kJ]", 1, -1),
-           ("mean_engine_power_kW", "engine power [kW]", 1, -1), ("distance_m", "distance [m]", 1, +1)]
-COMPONENTS = {"single_pump_divider": "1 pump, 2 motors, divider valve", "dual_pump_pto": "2 pumps + PTO, 2 motors"}
-cases = []
-for n in ("configs_sim1", "configs_sim2", "configs_sim3"):
-    r = rows(n)
-    if r: cases.append((n.replace("configs_", ""), r))
-c = rows("configs")
-if c:
-    for surf in ("dry_clay_loam", "ice"):
-        for st in ("0", "25"):
-            sel = [r for r in c if r["terrain.surface_right"] == surf and r["schedule.steer_deg"] == st]
-            lab = ("split-mu (ice right)" if surf == "ice" else "uniform") + (", full lock 25 deg" if st == "25" else ", straight")
-            cases.append((lab, sel))
-if cases:
-    md.append("## Configuration comparison: single pump + divider vs dual pump PTO\n")
-    md.append("Components: " + "; ".join(f"{MODE[k]}: {v}" for k, v in COMPONENTS.items()) + ".\n")
-    md.append("| case | metric | RWD | single + divider | dual PTO | winner (by) |")
-    md.append("|---|---|---|---|---|---|")
-    for lab, sel in cases:
-        by = {r["hydraulics.config"]: r for r in sel}
-        for key, name, k, sign in METRICS:
-            v = {h: f(by[h][key]) * k if h in by else float("nan") for h in ("none", "single_pump_divider", "dual_pump_pto")}
-            s, dd = v["single_pump_divider"], v["dual_pump_pto"]
-            if math.isnan(s) or math.isnan(dd) or s == dd:
-                win = "tie"
-            else:
-                w = "single" if (s - dd) * sign > 0 else "dual"
-                ref = dd if w == "single" else s
-                win = f"{w} ({abs(s - dd) / abs(ref) * 100:.0f} %)" if ref else w
-            rw = "" if key in ("hydraulic_efficiency", "heat_kJ", "sync_error") else f"{v['none']:.2f}"
-            md.append(f"| {lab} | {name} | {rw} | {s:.2f} | {dd:.2f} | {win} |")
-    md.append("")
+    # --- grid: steepest passing value, lower bound flag ------------------------------------
+    num_vary = [v for v in sw.vary if len(v[1]) >= 3 and all(not math.isnan(num(x)) for x in v[1])]
+    if not sw.bisect and "climbed" in sw.outputs and num_vary:
+        n, vals, step = num_vary[-1]
+        keys, groups = sw.cases(ok, exclude=(n,))
+        md.append(f"Steepest `{n}` with climbed = 1 on the grid ({'step ' + format(step, 'g') if step else 'values ' + ' '.join(vals)}):\n")
+        body = []
+        for k, g in groups.items():
+            best = [num(r[n]) for r in g if r.get("climbed") == "1"]
+            top = max(num(x) for x in vals)
+            b = max(best) if best else None
+            body.append([case_label(keys, k), "none" if b is None else (f">= {b:g} (lower bound: top of the grid)" if b == top else f"{b:g}")])
+        md += table(["case", n], body) + [""]
 
-open(os.path.join(OUT, "report.md"), "w").write("# grader-sim experiments\n\n" + "\n".join(md) + "\n")
-print(os.path.join(OUT, "report.md"))
+    # --- grid line plots --------------------------------------------------------------------------
+    if not sw.bisect and num_vary and ok:
+        n = num_vary[-1][0]
+        keys, groups = sw.cases(ok, exclude=(n,))
+        pairs = [(n, o) for o in sw.outputs if not math.isnan(num(ok[0].get(o)))]
+        if "steady_draft_N" in sw.outputs:
+            pairs = [(s, "steady_draft_N") for s in ("steady_slip_rear", "steady_slip_front") if s in sw.outputs] + pairs
+        for x, y in pairs:
+            dat = os.path.join(outdir, f"{sw.name}_{x.split('.')[-1]}_{y}.dat")
+            plots = []
+            with open(dat, "w") as f:
+                for i, (k, g) in enumerate(groups.items()):
+                    pts = sorted((num(r[x]) * unit(x)[1], num(r[y]) * unit(y)[1]) for r in g)
+                    for px, py in pts: f.write(f"{px:g} {py:g}\n")
+                    f.write("\n\n")
+                    plots.append(f"'{dat}' index {i} with linespoints title '{case_label(keys, k)}'")
+            png = f"{sw.name}_{x.split('.')[-1]}_{y}.png"
+            gnuplot(term(os.path.join(outdir, png), 760, 460) + f"""set grid; set key outside right; set yrange [0:*]
+set xlabel '{label(x)}'; set ylabel '{label(y)}'; set title '{sw.name}: {y} vs {x}'
+plot {', '.join(plots)}
+""")
+            md.append(f"![{sw.name} {y} vs {x}]({png})")
+        md.append("")
+
+    # --- draft traces cut at the stall ----------------------------------------------------------
+    if sw.timeseries and ok:
+        plots, dats = [], []
+        for r in ok:
+            ts = os.path.join(results, sw.name, "runs", r["name"], "timeseries.csv")
+            if not os.path.exists(ts): continue
+            t = list(csv.DictReader(open(ts)))
+            if not t or "draft_force_N" not in t[0] or max(num(s["draft_force_N"]) for s in t) <= 0: continue
+            moved, cut = False, []
+            for s in t:
+                v = num(s["vehicle_speed_kmh"])
+                if v > STALL_KMH: moved = True
+                elif moved: break
+                cut.append(s)
+            dat = os.path.join(outdir, f"{sw.name}_trace_{r['name']}.dat")
+            with open(dat, "w") as f:
+                for s in cut: f.write(f"{100 * num(s['slip_rear']):g} {100 * num(s['slip_front']):g} {num(s['draft_force_N']) / 1e3:g}\n")
+            lab = case_label(vcols, [r[c] for c in vcols])
+            plots.append(f"'{dat}' using 1:3 with lines title '{lab} rear'")
+            if r.get("hydraulics.config", "none") != "none":
+                plots.append(f"'{dat}' using 2:3 with lines dashtype 2 title '{lab} front'")
+        if plots:
+            png = f"{sw.name}_traces.png"
+            gnuplot(term(os.path.join(outdir, png), 900, 520) + f"""set grid; set key outside right; set yrange [0:*]; set xrange [0:100]
+set xlabel 'wheel slip [%]'; set ylabel 'draft_force_N [kN]'
+set title '{sw.name}: draft vs slip, each run up to its stall (speed < {STALL_KMH} km/h)'
+plot {', '.join(plots)}
+""")
+            md.append(f"![{sw.name} traces]({png})\n")
+
+    # --- configuration comparison ----------------------------------------------------------------
+    if "hydraulics.config" in vcols and ok and not sw.bisect:
+        cfgs = next(v[1] for v in sw.vary if v[0] == "hydraulics.config")
+        keys, groups = sw.cases(ok, exclude=("hydraulics.config",))
+        md.append(f"Configurations side by side ({', '.join(cfgs)}):\n")
+        body = []
+        for k, g in groups.items():
+            by = {r["hydraulics.config"]: r for r in g}
+            for o in sw.outputs:
+                body.append([case_label(keys, k), label(o)] + [fmt(by[c].get(o, ""), o) if c in by else "-" for c in cfgs])
+        md += table(["case", "output"] + cfgs, body, ["case", "output"] + cfgs) + [""]
+    return md
+
+def main(argv):
+    md_path = img = None
+    while argv and argv[0] in ("--md", "--img"):
+        if len(argv) < 2: sys.exit(__doc__)
+        if argv[0] == "--md": md_path = argv[1]
+        else: img = argv[1]
+        argv = argv[2:]
+    if len(argv) < 2: sys.exit(__doc__)
+    results, sweeps = argv[0], argv[1:]
+    md_path = md_path or os.path.join(results, "report.md")
+    md_dir = os.path.dirname(os.path.abspath(md_path))
+    outdir = os.path.abspath(img) if img else md_dir
+    os.makedirs(outdir, exist_ok=True)
+    rel = os.path.relpath(outdir, md_dir)
+    md = ["# grader-sim experiments\n", "Generated by `scenarios/experiments/report.py` (rerun everything: "
+          "`scripts/run_experiments.sh`) from the sweep files and their `sweep.csv` results. Units are in the "
+          "column names; forces are shown in kN and slips in %.\n"]
+    for p in sweeps:
+        sw = Sweep(p)
+        csvp = os.path.join(results, sw.name, "sweep.csv")
+        if not os.path.exists(csvp):
+            md.append(f"## {sw.name}\n\nNo results ({csvp} missing).\n")
+            continue
+        md += report_sweep(sw, list(csv.DictReader(open(csvp))), outdir, results)
+    for f in os.listdir(outdir):
+        if f.endswith(".dat"): os.remove(os.path.join(outdir, f))
+    text = "\n".join(md) + "\n"
+    if rel != ".": text = re.sub(r"\]\(([^)/]+\.png)\)", lambda m: f"]({rel}/{m.group(1)})", text)
+    open(md_path, "w").write(text)
+    print(md_path)
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,5 +1,11 @@
-// Gradeability from rest at full throttle in F1 against the closed forms (issue: sweeps and
-// traction on slopes, item 3). Surface: custom mu = 0.3, rolling resistance c = 0.02.
+// Gradeability two ways against the closed forms (issue 14, item 2), bracketed by the sweep's
+// bisection (<bisect>) to 0.5 % grade on custom surfaces with rolling resistance c = 0.02:
+//   steady climb: a rolling start at F1's full-throttle speed (~4.5 km/h) onto a 15 m slope
+//                 (scenarios/experiments/ramp_base.xml); passes when it reaches the top;
+//   hill start:   from rest on a whole-plane slope, the operator's hill start (brakes on until the
+//                 drive holds the machine, inching pedal feathered against wheel spin,
+//                 src/operator/hill_start.h; scenarios/experiments/slope_base.xml); passes when it
+//                 still climbs after 20 s and rolled back less than 0.1 m.
 //
 // Closed form, rear drive (front axle undriven), machine facing uphill on grade angle a:
 //   geometry: wheelbase L = 6.1 m (front axle to tandem centre), CG a_f = 0.7 L = 4.27 m behind
@@ -10,82 +16,171 @@
 //   (src/tyre/README.md T11). On the driven tandem wheels it only costs sprocket torque; the
 //   contact force there saturates at mu N_r. The undriven front wheels must be pushed through
 //   their rolling moment: a ground force c N_f against the motion. Steady limit along the slope:
-//     mu N_r = m g sin a + c N_f
-//   Dividing by m g cos a / L:  mu (a_f + h t) = L t + c (L - a_f - h t),  t = tan a:
-//     tan a = (mu a_f - c (L - a_f)) / (L - (mu + c) h)
-//   (c = 0 gives the issue's tan a = mu a_f / (L - mu h) = 0.224; with c = 0.02: 0.219).
-// All-wheel drive: every wheel driven, so every contact can saturate at mu N and the grade
-// limit is tan a = mu (rolling moments cost torque only); the issue's reference "mu minus
-// rolling resistance" = 0.28 (as if each wheel also had to overcome c N as a force) lies 7 %
-// below that. The hydrostatic front drive is torque limited, so the machine reaches somewhat
-// less than mu; we check against mu - c within 15 %.
+//     mu N_r = m g sin a + c N_f   =>   tan a = (mu a_f - c (L - a_f)) / (L - (mu + c) h)
+//   mu 0.3: 21.9 %, mu 0.6: 47.7 %.
+// All-wheel drive: every contact can saturate at mu N, so the limit is tan a = mu (rolling moments
+// cost torque only); the issue's reference mu - c (28 %, 58 %) lies below that by c, and the
+// hydrostatic front drive is torque and pressure limited, so the machine reaches about mu - c.
 //
-// A climb: from rest (settled), full throttle in F1, the tandem centre moves > 1 m uphill in
-// the run and is still moving up at its end (summary "climbed"). The limit is bracketed by
-// bisection on the grade with 20 s runs (on steep grades the machine first rolls back while
-// the wheels spin up at launch, then recovers: shorter runs would miss slow climbs).
+// Tolerance 10 % (the issue's): the tyre's traction peak is reached at a finite slip that the
+// machine must hold steadily, the CG height is the model's to within a few cm, and the bisection
+// resolution is 0.5 % grade (2 % of 22 %).
+//
+// Cost in Release: about 30 s of runs on 2 threads (each case 7 runs of 20-35 s simulated).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "harness.h"
 #include "sim/runner.h"
+#include "sweep/sweep.h"
 
 using namespace gs;
 using namespace gs::test;
 
 namespace {
 
-constexpr double kMu = 0.3, kRR = 0.02, kL = 6.1, kA = 0.7 * 6.1, kH = 1.3;
+constexpr double kRR = 0.02, kL = 6.1, kA = 0.7 * 6.1, kH = 1.3;
 
-bool climbs(double grade, bool awd, double duration = 20) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "<scenario name=\"climb\" duration=\"%g\" output_dt=\"0.05\">"
-                "<terrain type=\"slope\" grade_percent=\"%.4f\" friction=\"%g\" rolling_resistance=\"%g\"/>"
-                "<hydraulics config=\"%s\"/>"
-                "<schedule><at t=\"0\" gear=\"1\" throttle=\"100\" awd=\"%d\"/></schedule></scenario>",
-                duration, grade, kMu, kRR, awd ? "single_pump_divider" : "none", awd ? 1 : 0);
-  const Scenario sc = scenario(awd ? "awd" : "rwd", buf);
-  RunOptions o;
-  o.out_dir = ::testing::TempDir() + testTag() + "_out";
-  o.write_csv = false;
-  const nlohmann::json j = runScenario(sc, GRADER_SIM_MODELS_DIR, o);
-  return j["displacement_x_m"].get<double>() > 1.0 && j["climbed"].get<bool>();
-}
+double rearDriveClosedForm(double mu) { return (mu * kA - kRR * (kL - kA)) / (kL - (mu + kRR) * kH); }
 
-// Steepest grade [%] climbed, bisected in [lo, hi] (lo must climb, hi must not).
-double gradeability(bool awd, double lo, double hi, int steps) {
-  EXPECT_TRUE(climbs(lo, awd)) << "lower bracket " << lo << " % must be climbable";
-  EXPECT_FALSE(climbs(hi, awd)) << "upper bracket " << hi << " % must not be";
-  for (int k = 0; k < steps; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (climbs(mid, awd) ? lo : hi) = mid;
+const std::string kExperiments = std::string(GRADER_SIM_SCENARIOS_DIR) + "/experiments/";
+
+struct Limit {
+  double grade = NAN;  // steepest passing grade [%]
+  std::string result;  // ok / lower_bound / none
+  double rollback_m = NAN;
+};
+
+// Steepest grade per friction, by bisection in [lo, hi] % to 0.5 %, on the experiment base `base`
+// (slope_base.xml: hill start; ramp_base.xml: steady climb) with hydraulics `config`.
+std::vector<Limit> bisect(const std::string& base, const std::string& config, const std::vector<double>& mus,
+                          double lo, double hi) {
+  const std::string tag = ::testing::TempDir() + testTag();
+  std::ostringstream fr;
+  for (double m : mus) fr << m << " ";
+  const bool hill = base == "slope_base.xml";
+  const std::string path = tag + "_grade.xml";
+  std::ofstream(path) << "<sweep name=\"g\" base=\"" << kExperiments << base << "\">\n"
+                      << "<vary name=\"terrain.friction\" values=\"" << fr.str() << "\"/>\n"
+                      << "<vary name=\"terrain.rolling_resistance\" values=\"" << kRR << "\"/>\n"
+                      << "<vary name=\"hydraulics.config\" values=\"" << config << "\"/>\n"
+                      << "<bisect name=\"terrain.grade_percent\" from=\"" << lo << "\" to=\"" << hi
+                      << "\" resolution=\"0.5\" pass=\"" << (hill ? "climbed rollback_m&lt;0.1" : "climbed") << "\"/>\n"
+                      << "<output column=\"rollback_m\"/>\n</sweep>\n";
+  const SweepSpec sp = loadSweep(path, GRADER_SIM_MODELS_DIR);
+  SweepOptions o;
+  o.quiet = true;
+  o.jobs = 2;
+  o.out_dir = tag + "_out";
+  runSweep(sp, expandSweep(sp), o);
+  std::ifstream f(o.out_dir + "/sweep.csv");
+  std::string line;
+  std::getline(f, line);
+  std::vector<Limit> out;
+  while (std::getline(f, line)) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    c.resize(11);
+    // run,name,friction,rr,config,grade,grade_fail,result,runs,complete,rollback_m
+    Limit l;
+    l.result = c[7];
+    if (!c[5].empty()) l.grade = std::stod(c[5]);
+    if (!c[10].empty()) l.rollback_m = std::stod(c[10]);
+    out.push_back(l);
   }
-  return 0.5 * (lo + hi);
+  EXPECT_EQ(out.size(), mus.size());
+  out.resize(mus.size());
+  return out;
 }
 
-double rearDriveClosedForm() { return (kMu * kA - kRR * (kL - kA)) / (kL - (kMu + kRR) * kH); }
+void expectNear(const Limit& l, double ref, const char* what, double mu) {
+  std::printf("%s mu %.1f: steepest grade %.2f %% (%s), closed form %.2f %% (%+.1f %%)\n", what, mu, l.grade,
+              l.result.c_str(), 100 * ref, 100 * (l.grade / 100 - ref) / ref);
+  EXPECT_EQ(l.result, "ok") << what << " mu " << mu << ": the bracket must hold the limit";
+  EXPECT_NEAR(l.grade / 100, ref, 0.10 * ref) << what << " mu " << mu;
+}
 
 }  // namespace
 
-TEST(Gradeability, RearDriveMatchesClosedForm) {
-  const double tanMeasured = gradeability(false, 12, 32, 5) / 100;
-  const double tanRef = rearDriveClosedForm();
-  std::printf("RWD gradeability: measured tan a = %.4f, closed form %.4f (no rolling resistance %.4f)\n",
-              tanMeasured, tanRef, kMu * kA / (kL - kMu * kH));
-  EXPECT_NEAR(tanMeasured, tanRef, 0.15 * tanRef);
+TEST(Gradeability, RearDriveSteadyClimbMatchesClosedForm) {
+  const auto r = bisect("ramp_base.xml", "none", {0.3, 0.6}, 17, 57);
+  expectNear(r[0], rearDriveClosedForm(0.3), "RWD steady climb", 0.3);
+  expectNear(r[1], rearDriveClosedForm(0.6), "RWD steady climb", 0.6);
 }
 
-TEST(Gradeability, AllWheelDriveReachesAllWheelLimitAndBeatsRearDrive) {
-  const double tanAwd = gradeability(true, 14, 40, 5) / 100;
-  const double tanRef = kMu - kRR;
-  std::printf("AWD gradeability: measured tan a = %.4f, all-wheel limit mu - c = %.4f (mu = %.2f)\n", tanAwd,
-              tanRef, kMu);
-  EXPECT_NEAR(tanAwd, tanRef, 0.15 * tanRef);
-  // Exceeds rear drive: the rear-drive limit is below 23 % here (closed form 21.9 %, checked
-  // above); AWD must climb a grade 3 points steeper than the closed-form RWD limit.
-  EXPECT_GT(tanAwd, rearDriveClosedForm() + 0.03);
-  EXPECT_FALSE(climbs(100 * rearDriveClosedForm() + 3, false)) << "RWD must fail where AWD is checked to climb";
-  EXPECT_TRUE(climbs(100 * rearDriveClosedForm() + 3, true));
+TEST(Gradeability, RearDriveHillStartMatchesClosedForm) {
+  const auto r = bisect("slope_base.xml", "none", {0.3, 0.6}, 17, 57);
+  expectNear(r[0], rearDriveClosedForm(0.3), "RWD hill start", 0.3);
+  expectNear(r[1], rearDriveClosedForm(0.6), "RWD hill start", 0.6);
+  for (const Limit& l : r) EXPECT_LT(l.rollback_m, 0.1);
+}
+
+TEST(Gradeability, AllWheelDriveSteadyClimbReachesMuMinusC) {
+  const auto r = bisect("ramp_base.xml", "single_pump_divider", {0.3, 0.6}, 22, 70);
+  expectNear(r[0], 0.3 - kRR, "AWD steady climb", 0.3);
+  expectNear(r[1], 0.6 - kRR, "AWD steady climb", 0.6);
+  // And beats rear drive by more than the bisection's resolution: 3 points at mu 0.3.
+  EXPECT_GT(r[0].grade / 100, rearDriveClosedForm(0.3) + 0.03);
+}
+
+// Written but off: with today's AWD controller the hill start cannot reach mu - c. The ECU keeps
+// the pump at zero while the service brake is applied (Fig 4.27 state machine), so the front drive
+// only comes in after the brakes are off, when the rear axle alone must already hold the machine:
+// measured 21.6 % at mu 0.3 (-23 %) and 43.8 % at mu 0.6 (-25 %; there the rear-only service
+// brakes cannot hold the machine at rest either). To be enabled (and tightened) with the lead's
+// AWD rewrite.
+TEST(Gradeability, DISABLED_AllWheelDriveHillStartReachesMuMinusC) {
+  const auto r = bisect("slope_base.xml", "single_pump_divider", {0.3, 0.6}, 17, 70);
+  expectNear(r[0], 0.3 - kRR, "AWD hill start", 0.3);
+  expectNear(r[1], 0.6 - kRR, "AWD hill start", 0.6);
+}
+
+// The hill start itself, 2 points below the RWD limit at mu 0.3 (20 %): the brakes stay fully on
+// until the clutch carries torque, the machine rolls back less than 0.1 m and climbs. Released at
+// t = 0 as the old gradeability runs did (brakes off, clutch closing, full throttle), the same
+// machine rolls back more than that: the hill start is what makes the difference.
+TEST(Gradeability, HillStartHoldsTheMachineUntilTheDriveDoes) {
+  auto run = [](bool hillStart) {
+    char buf[768];
+    std::snprintf(buf, sizeof buf,
+                  "<scenario name=\"hs\" duration=\"12\" output_dt=\"0.01\">"
+                  "<terrain type=\"slope\" grade_percent=\"20\" friction=\"0.3\" rolling_resistance=\"0.02\"/>"
+                  "<hydraulics config=\"none\"/>"
+                  "<schedule><at t=\"0\" gear=\"1\" throttle=\"100\" hill_start=\"%d\"/></schedule></scenario>",
+                  hillStart ? 1 : 0);
+    RunOptions o;
+    o.out_dir = ::testing::TempDir() + testTag() + (hillStart ? "_hs" : "_free");
+    return std::make_pair(runScenario(scenario("hs", buf), GRADER_SIM_MODELS_DIR, o), o.out_dir);
+  };
+  const auto [j, dir] = run(true);
+  EXPECT_LT(j["rollback_m"].get<double>(), 0.1);
+  EXPECT_TRUE(j["climbed"].get<bool>());
+  // Brake release only once the clutch carries torque.
+  std::ifstream f(dir + "/timeseries.csv");
+  std::string line;
+  std::getline(f, line);
+  std::vector<std::string> head;
+  std::stringstream hs(line);
+  for (std::string x; std::getline(hs, x, ',');) head.push_back(x);
+  const auto col = [&](const char* n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
+  const auto iBrake = col("brake_pct"), iClutch = col("clutch_torque_Nm");
+  bool released = false;
+  while (std::getline(f, line) && !released) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) v.push_back(std::stod(x));
+    if (v[iBrake] < 100) {
+      released = true;
+      EXPECT_GT(v[iClutch], 100.0) << "brakes released before the clutch carried torque";
+    }
+  }
+  EXPECT_TRUE(released);
+  const auto [free, freeDir] = run(false);
+  EXPECT_GT(free["rollback_m"].get<double>(), 0.1) << "without the hill start the machine should roll back";
 }

@@ -60,6 +60,21 @@ TEST(Sweep, StrictParsingNamesFileAndLine) {
   EXPECT_NE(errorOf("<output column=\"speed\"/>\n").find(":2: unknown output column (got \"speed\""), std::string::npos);
   EXPECT_NE(errorOf("<vary name=\"x\" values=\"1\" step=\"2\"/>\n").find(":2: give either values or from/to/step"), std::string::npos);
   EXPECT_NE(errorOf("<bogus/>\n").find(":2: unknown element (got <bogus>"), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"schedule.load_speed_kmh\" values=\"2 41\"/>\n").find(":2: schedule.load_speed_kmh out of range (got 41"), std::string::npos);
+  EXPECT_NE(errorOf("<vary name=\"schedule.hill_start\" values=\"1 3\"/>\n").find(":2: schedule.hill_start out of range (got 3"), std::string::npos);
+  // <bisect>: range, resolution, pass columns, one only, not also varied.
+  const char* bis = "<bisect name=\"terrain.grade_percent\" from=\"0\" to=\"30\" resolution=\"0.5\" pass=\"climbed\"/>\n";
+  EXPECT_EQ(errorOf(bis), "");
+  EXPECT_NE(errorOf("<bisect name=\"terrain.grade_percent\" from=\"10\" to=\"5\" resolution=\"0.5\" pass=\"climbed\"/>\n").find(":2: bad bisection (got from=10 to=5"), std::string::npos);
+  EXPECT_NE(errorOf("<bisect name=\"terrain.grade_percent\" from=\"0\" to=\"150\" resolution=\"1\" pass=\"climbed\"/>\n").find(":2: terrain.grade_percent out of range (got 150"), std::string::npos);
+  EXPECT_NE(errorOf("<bisect name=\"terrain.grade_percent\" from=\"0\" to=\"30\" resolution=\"1\" pass=\"climbed speed<3\"/>\n").find(":2: unknown output column (got \"speed\""), std::string::npos);
+  EXPECT_NE(errorOf("<bisect name=\"terrain.grade_percent\" from=\"0\" to=\"30\" resolution=\"1\" pass=\"rollback_m<x\"/>\n").find(":2: "), std::string::npos);
+  EXPECT_NE(errorOf(std::string(bis) + bis).find(":3: duplicate <bisect>"), std::string::npos);
+  EXPECT_NE(errorOf(std::string("<vary name=\"terrain.grade_percent\" values=\"1\"/>\n") + bis).find(":3: the bisected field is also varied"), std::string::npos);
+  // The base has no draft: a load car is accepted, a load car with a fixed draft is not.
+  EXPECT_EQ(errorOf("<vary name=\"schedule.load_speed_kmh\" values=\"2\"/>\n"), "");
+  EXPECT_NE(errorOf("<vary name=\"schedule.load_speed_kmh\" values=\"2\"/>\n<vary name=\"schedule.blade_force_N\" values=\"5000\"/>\n")
+                .find(":3: blade_force_N and load_speed_kmh both set"), std::string::npos);
   // A combination that only fails together: a grade on flat terrain.
   EXPECT_NE(errorOf("<vary name=\"terrain.type\" values=\"slope flat\"/>\n").find("grade_percent needs type slope or ramp"), std::string::npos);
   EXPECT_EQ(errorOf("<vary name=\"terrain.type\" values=\"slope flat\"/>\n<vary name=\"terrain.grade_percent\" values=\"0\"/>\n"), "");
@@ -141,4 +156,47 @@ TEST(Sweep, CliExitCodes) {
   EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " merge " + out + " -o " + out + "_m >/dev/null"), 0);
   EXPECT_EQ(rc(std::string(GRADER_SIM_BIN) + " sweep " + good + " -q -o " + out + "_full"), 0);
   EXPECT_EQ(readAll(out + "_m/sweep.csv"), readAll(out + "_full/sweep.csv"));
+}
+
+// <bisect> against an analytic boundary: in neutral the engine settles at the governor's desired
+// speed 800 + 14 throttle rpm (thesis eq. 3.1, checked to 1 % in the driveline tests), so
+// "final_engine_speed_rpm<1500" passes below throttle 50 % and fails above. The bracket must hold
+// 50 (to 1 %: 15 rpm of the governor's steady error is about 1 % throttle) and be at most the
+// resolution wide; ends that both pass give lower_bound, a first end that fails gives none.
+TEST(Sweep, BisectionBracketsAnAnalyticBoundary) {
+  auto run = [](const std::string& pass) {
+    const SweepSpec sp = loadSweep(writeSweep(
+        "<vary name=\"schedule.gear\" values=\"0\"/>\n"
+        "<bisect name=\"schedule.throttle\" from=\"0\" to=\"100\" resolution=\"2\" pass=\"" + pass + "\"/>\n"
+        "<output column=\"final_engine_speed_rpm\"/>\n"), GRADER_SIM_MODELS_DIR);
+    SweepOptions o;
+    o.quiet = true;
+    o.jobs = 2;
+    o.out_dir = dir() + "_bisect";
+    runSweep(sp, expandSweep(sp), o);
+    std::istringstream is(readAll(o.out_dir + "/sweep.csv"));
+    std::string header, row;
+    std::getline(is, header);
+    std::getline(is, row);
+    EXPECT_EQ(header, "run,name,schedule.gear,schedule.throttle,schedule.throttle_fail,bisect_result,bisect_runs,complete,final_engine_speed_rpm");
+    std::vector<std::string> c;
+    std::stringstream rs(row);
+    for (std::string x; std::getline(rs, x, ',');) c.push_back(x);
+    c.resize(9);
+    return c;
+  };
+  const auto ok = run("final_engine_speed_rpm<1500");
+  EXPECT_EQ(ok[5], "ok");
+  const double lo = std::stod(ok[3]), hi = std::stod(ok[4]);
+  EXPECT_LE(lo, 50.0 + 1.0);
+  EXPECT_GE(hi, 50.0 - 1.0);
+  EXPECT_LE(hi - lo, 2.0);
+  EXPECT_EQ(ok[6], "8");  // both ends, then widths 50, 25, 12.5, 6.25, 3.125, 1.5625: 6 more
+  EXPECT_LT(std::stod(ok[8]), 1500);  // outputs are the passing run's
+  const auto all = run("final_engine_speed_rpm<3000");
+  EXPECT_EQ(all[5], "lower_bound");
+  EXPECT_EQ(all[3], "100");
+  const auto none = run("final_engine_speed_rpm<500");
+  EXPECT_EQ(none[5], "none");
+  EXPECT_EQ(none[3], "");
 }

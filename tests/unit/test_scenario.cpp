@@ -105,6 +105,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"missing required", "<scenario name=\"s\"/>", 1},
         BadCase{"time going back", "<scenario name=\"s\" duration=\"9\"><schedule><at t=\"5\"/>\n<at t=\"2\"/></schedule></scenario>", 2},
         BadCase{"missing params file", "<scenario name=\"s\" duration=\"1\">\n<params file=\"nope.xml\"/></scenario>", 2},
+        BadCase{"load speed 50", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" load_speed_kmh=\"50\"/></schedule></scenario>", 2},
+        BadCase{"hill start 2", "<scenario name=\"s\" duration=\"1\"><schedule>\n<at t=\"0\" hill_start=\"2\"/></schedule></scenario>", 2},
+        // A fixed draft and a load car at once (the second row keeps the first's blade force).
+        BadCase{"draft and load car", "<scenario name=\"s\" duration=\"9\"><schedule><at t=\"0\" blade_force_N=\"1000\"/>\n<at t=\"2\" load_speed_kmh=\"2\"/></schedule></scenario>", 2},
         BadCase{"empty", "", 1}),
     [](const auto& info) {
       std::string n = info.param.what;
