@@ -113,7 +113,7 @@ def report_sweep(sw, rows, outdir, results):
 
     # --- the table of every row -----------------------------------------------------------
     vcols = [v[0] for v in sw.vary]
-    bcols = [sw.bisect["name"], sw.bisect["name"] + "_fail", "bisect_result"] if sw.bisect else []
+    bcols = [sw.bisect["name"], sw.bisect["name"] + "_fail", "bisect_result", "bisect_failed"] if sw.bisect else []
     cols = vcols + bcols + sw.outputs
     body = []
     for r in rows:
@@ -121,12 +121,17 @@ def report_sweep(sw, rows, outdir, results):
         if sw.bisect:
             v, res_ = r.get(sw.bisect["name"], ""), r.get("bisect_result", "")
             shown = f">= {v}" if res_ == "lower_bound" else f"< {sw.bisect['from']}" if res_ == "none" else v
-            cells += [shown, r.get(sw.bisect["name"] + "_fail", ""), res_]
+            cells += [shown, r.get(sw.bisect["name"] + "_fail", ""), res_, r.get("bisect_failed", "-")]
         cells += [fmt(r.get(c, ""), c) for c in sw.outputs]
         body.append(cells)
     md += table(cols, body) + [""]
     if sw.bisect:
         lb = [r for r in rows if r.get("bisect_result") == "lower_bound"]
+        dv = [r for r in rows if num(r.get("bisect_failed")) > 0]
+        if dv:
+            md.append("**Diverged runs** (a run that fails counts as not passing, so these limits may be set by the "
+                      "simulation rather than the machine): " + ", ".join(
+                          f"{case_label(vcols, [r[c] for c in vcols])} ({r['bisect_failed']} of {r['bisect_runs']} runs)" for r in dv) + ".\n")
         md.append(f"Bisection resolution {sw.bisect['resolution']} (the true limit lies between `{sw.bisect['name']}` "
                   f"and `{sw.bisect['name']}_fail`). "
                   + (f"{len(lb)} case(s) passed at the top of the range: lower bounds, marked >=." if lb else

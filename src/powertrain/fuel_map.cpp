@@ -33,26 +33,32 @@ void bracket(const std::vector<double>& x, double xq, std::size_t& k, double& s)
 }
 }  // namespace
 
-double FuelMap::bsfc(double n, double T) const {
+// Fuel per radian q = b T [g/kWh x Nm], bilinear in (speed, torque) on the table's nodes.
+double FuelMap::fuelPerRad(double n, double T) const {
   std::size_t i, j;
   double si, sj;
   bracket(p_.speed_rpm, n, i, si);
   bracket(p_.torque_Nm, T, j, sj);
-  const std::size_t nt = p_.torque_Nm.size();
-  auto b = [&](std::size_t a, std::size_t c) { return p_.bsfc_g_per_kWh[std::min(a, p_.speed_rpm.size() - 1) * nt + std::min(c, nt - 1)]; };
-  const double lo = b(i, j) + sj * (b(i, j + 1) - b(i, j));
-  const double hi = b(i + 1, j) + sj * (b(i + 1, j + 1) - b(i + 1, j));
-  return lo + si * (hi - lo);
+  const std::size_t ns = p_.speed_rpm.size(), nt = p_.torque_Nm.size();
+  auto q = [&](std::size_t a, std::size_t c) {
+    a = std::min(a, ns - 1), c = std::min(c, nt - 1);
+    return p_.bsfc_g_per_kWh[a * nt + c] * p_.torque_Nm[c];
+  };
+  const double lo = q(i, j) + sj * (q(i, j + 1) - q(i, j));
+  const double hi = q(i + 1, j) + sj * (q(i + 1, j + 1) - q(i + 1, j));
+  const double Tc = std::clamp(T, p_.torque_Nm.front(), p_.torque_Nm.back());
+  return (lo + si * (hi - lo)) * (T / Tc);  // beyond the last row: the last BSFC
 }
+
+double FuelMap::bsfc(double n, double T) const { return fuelPerRad(n, T) / T; }
 
 double FuelMap::rateLph(double n, double Ti, double Tf) const {
   if (!(n > 0) || !(Ti > 0)) return 0.0;
   const double noLoad = interpolateTable(p_.speed_rpm, p_.no_load_rate_lph, n);
   const double T = Ti - Tf;
   if (T < 0) return Tf > 0 ? noLoad * Ti / Tf : noLoad;
-  auto rate = [&](double t) {  // g/kWh * kW -> g/h -> l/h
-    const double P_kW = t * n * (2 * M_PI / 60) / 1000;
-    return bsfc(n, t) * P_kW / 1000 / p_.density_kg_per_l;
+  auto rate = [&](double t) {  // g/kWh x Nm x rad/s / 1000 = g/h -> l/h
+    return fuelPerRad(n, t) * n * (2 * M_PI / 60) / 1000 / 1000 / p_.density_kg_per_l;
   };
   const double T1 = p_.torque_Nm.front();
   if (T >= T1) return rate(T);

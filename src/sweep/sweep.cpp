@@ -537,7 +537,7 @@ namespace {
 std::string headerLine(const SweepSpec& sp) {
   std::string h = "run,name";
   for (const SweepVary& v : sp.vary) h += "," + v.name;
-  if (sp.bisect.active()) h += "," + sp.bisect.name + "," + sp.bisect.name + "_fail,bisect_result,bisect_runs";
+  if (sp.bisect.active()) h += "," + sp.bisect.name + "," + sp.bisect.name + "_fail,bisect_result,bisect_runs,bisect_failed";
   h += ",complete";
   for (const std::string& c : sp.outputs) h += "," + c;
   return h;
@@ -600,7 +600,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
           j = simulate(opt.out_dir + "/runs/" + run.name, nullptr);
         } else {
           const SweepBisect& b = sp.bisect;
-          int nRuns = 0;
+          int nRuns = 0, nFailed = 0;
           std::map<double, nlohmann::json> tried;
           auto ok = [&](double x) {
             const std::string v = fmtNum(x);
@@ -608,7 +608,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
             try {
               r = simulate(opt.out_dir + "/runs/" + run.name + "/" + b.name + "=" + v, &v);
             } catch (const SimulationError&) {
-              r = {{"complete", false}};  // a run that diverges does not pass
+              r = {{"complete", false}};  // a run that diverges does not pass (counted)
+              ++nFailed;
             }
             ++nRuns;
             tried[x] = r;
@@ -626,10 +627,10 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
           }
           j = tried[lo];
           row += "," + (result == "none" ? std::string() : fmtNum(lo)) + "," +
-                 (result == "lower_bound" ? std::string() : fmtNum(hi)) + "," + result + "," + std::to_string(nRuns);
+                 (result == "lower_bound" ? std::string() : fmtNum(hi)) + "," + result + "," + std::to_string(nRuns) + "," + std::to_string(nFailed);
         }
       } catch (const std::exception& e) {
-        if (sp.bisect.active() && std::count(row.begin(), row.end(), ',') == 1 + long(run.values.size())) row += ",,,error,0";
+        if (sp.bisect.active() && std::count(row.begin(), row.end(), ',') == 1 + long(run.values.size())) row += ",,,error,0,0";
         rr.failed = true;
         rr.error = e.what();
         std::lock_guard<std::mutex> lk(errMu);

@@ -36,7 +36,9 @@ struct SweepVary {
 // bisection until the bracket is at most `resolution` wide. It assumes one pass/fail boundary
 // (passes below, fails above). One sweep.csv row per combination: NAME (steepest passing value),
 // NAME_fail (lowest failing value tried), bisect_result (ok; lower_bound: `to` itself passed, the
-// limit is at least that; none: `from` failed), bisect_runs; the outputs are the passing run's.
+// limit is at least that; none: `from` failed), bisect_runs, bisect_failed (runs that diverged:
+// they count as failing, so a limit they set is the simulation's, not the machine's); the outputs
+// are the passing run's.
 struct SweepBisect {
   std::string name;
   double from = 0, to = 0, resolution = 0;

@@ -86,12 +86,13 @@ std::vector<Limit> bisect(const std::string& base, const std::string& config, co
     std::vector<std::string> c;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
-    c.resize(11);
-    // run,name,friction,rr,config,grade,grade_fail,result,runs,complete,rollback_m
+    c.resize(12);
+    // run,name,friction,rr,config,grade,grade_fail,result,runs,failed,complete,rollback_m
     Limit l;
     l.result = c[7];
     if (!c[5].empty()) l.grade = std::stod(c[5]);
-    if (!c[10].empty()) l.rollback_m = std::stod(c[10]);
+    if (!c[11].empty()) l.rollback_m = std::stod(c[11]);
+    EXPECT_EQ(c[9], "0") << "a run of the bisection diverged";
     out.push_back(l);
   }
   EXPECT_EQ(out.size(), mus.size());

@@ -178,11 +178,11 @@ TEST(Sweep, BisectionBracketsAnAnalyticBoundary) {
     std::string header, row;
     std::getline(is, header);
     std::getline(is, row);
-    EXPECT_EQ(header, "run,name,schedule.gear,schedule.throttle,schedule.throttle_fail,bisect_result,bisect_runs,complete,final_engine_speed_rpm");
+    EXPECT_EQ(header, "run,name,schedule.gear,schedule.throttle,schedule.throttle_fail,bisect_result,bisect_runs,bisect_failed,complete,final_engine_speed_rpm");
     std::vector<std::string> c;
     std::stringstream rs(row);
     for (std::string x; std::getline(rs, x, ',');) c.push_back(x);
-    c.resize(9);
+    c.resize(10);
     return c;
   };
   const auto ok = run("final_engine_speed_rpm<1500");
@@ -192,7 +192,8 @@ TEST(Sweep, BisectionBracketsAnAnalyticBoundary) {
   EXPECT_GE(hi, 50.0 - 1.0);
   EXPECT_LE(hi - lo, 2.0);
   EXPECT_EQ(ok[6], "8");  // both ends, then widths 50, 25, 12.5, 6.25, 3.125, 1.5625: 6 more
-  EXPECT_LT(std::stod(ok[8]), 1500);  // outputs are the passing run's
+  EXPECT_EQ(ok[7], "0");
+  EXPECT_LT(std::stod(ok[9]), 1500);  // outputs are the passing run's
   const auto all = run("final_engine_speed_rpm<3000");
   EXPECT_EQ(all[5], "lower_bound");
   EXPECT_EQ(all[3], "100");
