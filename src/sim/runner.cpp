@@ -11,6 +11,7 @@
 
 #include "core/input_error.h"
 #include "core/progress.h"
+#include "sim/energy_ledger.h"
 #include "sim/simulation.h"
 #include "sim/timeseries.h"
 
@@ -47,7 +48,7 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
 
 struct RunLog::Stats {
   double max_speed_kmh = 0, max_pressure_bar = 0, max_engine_rpm = 0, min_engine_rpm = 1e9;
-  double x0 = 0, z0 = 0, path_m = 0, last_x = 0, last_y = 0, max_x = -1e9, max_z = -1e9;
+  double x0 = 0, z0 = 0, path_m = 0, last_x = 0, last_y = 0, max_x = -1e9, min_x = 1e9, max_z = -1e9;
   void add(const Signals& s, bool first) {
     if (first) {
       x0 = last_x = s.x_m;
@@ -72,6 +73,9 @@ RunLog::RunLog(const Simulation& sim, const RunOptions& opt) : dir_(opt.out_dir)
   if (opt.write_csv) csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv");
   const double dt = sim.model()->opt.timestep;
   every_ = std::max(1L, std::lround(sc.output_dt_s / dt));
+  dt_ = dt;
+  ledger_ = std::make_unique<EnergyLedger>(sc.params.get("fuel.density_kg_per_l"),
+                                           sc.params.get("fuel.lower_heating_value_MJ_per_kg") * 1e6);
   j_["scenario"] = sc.name;
   j_["file"] = sc.file;
   j_["duration_s"] = sc.duration_s;
@@ -94,6 +98,8 @@ void RunLog::begin(const Simulation& sim) {
 }
 
 void RunLog::onStep(const Simulation& sim) {
+  ledger_->add(sim.signals(), dt_);
+  st_->min_x = std::min(st_->min_x, sim.signals().x_m);  // rollback, every step
   if (sim.steps() % every_ != 0) return;
   if (csv_) csv_->write(sim.signals());
   st_->add(sim.signals(), false);
@@ -134,6 +140,9 @@ nlohmann::json RunLog::finish(const Simulation& sim, double duration_s) {
   double nAll = 0;
   for (double n : s.normal_N) nAll += n;
   j["final_front_share"] = nAll > 0 ? nF / nAll : 0.0;
+  // Rollback: how far the tandem centre went back (-x, downhill on a slope) from where it started.
+  j["rollback_m"] = std::max(0.0, st.x0 - st.min_x);
+  j.update(ledger_->json(st.path_m, duration_s));
   if (sc.terrain.type == TerrainType::Ramp) {
     // Climbed: the tandem centre reached the flat top of the ramp.
     j["climbed"] = st.max_x >= sc.terrain.flat_m + sc.terrain.slope_m;

@@ -35,6 +35,8 @@ class TimeseriesWriter;
 
 // What `run` writes, for any loop that steps a Simulation (runScenario, `drive`): timeseries.csv
 // at the output rate and summary.json at the end.
+class EnergyLedger;
+
 class RunLog {
  public:
   // Makes the directory and opens timeseries.csv (InputError when it cannot).
@@ -52,7 +54,9 @@ class RunLog {
   std::string dir_;
   std::unique_ptr<TimeseriesWriter> csv_;
   std::unique_ptr<Stats> st_;
+  std::unique_ptr<EnergyLedger> ledger_;
   long every_;
+  double dt_ = 0;
   nlohmann::json j_;
   std::chrono::steady_clock::time_point t0_;
 };
