@@ -25,6 +25,7 @@ double wrapPi(double a) { return std::remainder(a, 2 * M_PI); }
 
 CameraRig::CameraRig(const mjModel* m, const std::string& mode) : ids_(m) {
   if (mode == "chase") mode_ = Mode::Chase;
+  else if (mode == "chase_level") mode_ = Mode::ChaseLevel;
   else if (mode == "front") mode_ = Mode::Front;
   else if (mode == "side") mode_ = Mode::Side;
   else if (mode == "top") mode_ = Mode::Top;
@@ -35,7 +36,7 @@ CameraRig::CameraRig(const mjModel* m, const std::string& mode) : ids_(m) {
     if (fixedId_ < 0) {
       std::string names;
       for (int i = 0; i < m->ncam; ++i) names += std::string(", ") + mj_id2name(m, mjOBJ_CAMERA, i);
-      throw FlagError("--camera", "unknown camera (got " + mode + ", expected chase, front, side, top, wheel" + names + ")");
+      throw FlagError("--camera", "unknown camera (got " + mode + ", expected chase, chase_level, front, side, top, wheel" + names + ")");
     }
   }
 }
@@ -64,7 +65,8 @@ void CameraRig::update(const mjModel* m, const mjData* d, double dt, mjvCamera* 
   cam->lookat[2] = lookZ_ + 0.9;
   double az = 0, elev = 0, dist = 0;  // MuJoCo: azimuth = view direction about +z, elevation < 0 looks down
   switch (mode_) {
-    case Mode::Chase: az = heading_ + 40 * kDeg, elev = -15 * kDeg, dist = 14; break;
+    case Mode::Chase:
+    case Mode::ChaseLevel: az = heading_ + 40 * kDeg, elev = -15 * kDeg, dist = 14; break;
     case Mode::Front: az = heading_ + (180 + 35) * kDeg, elev = -16 * kDeg, dist = 11.5; break;
     case Mode::Side: az = heading_ + 90 * kDeg, elev = -6 * kDeg, dist = 13; break;
     case Mode::Top: az = 90 * kDeg, elev = -89.5 * kDeg, dist = 16; break;
@@ -74,7 +76,13 @@ void CameraRig::update(const mjModel* m, const mjData* d, double dt, mjvCamera* 
       break;
     case Mode::Fixed: break;
   }
-  if (mode_ != Mode::Top) {
+  if (mode_ == Mode::ChaseLevel) {
+    // The horizon stays level; only where the ground behind rises above the line of sight (going
+    // down a grade steeper than the 15 deg view) does the camera climb, so it never looks from
+    // inside the slope.
+    const double slope = std::atan(std::tan(pitch_) * std::cos(az - heading_));
+    elev = std::min(elev, slope - 8 * kDeg);
+  } else if (mode_ != Mode::Top) {
     // Keep the same angle to the ground on a slope: tilt by the terrain's slope along the view
     // (the machine pitch projected on the view direction), so downhill the camera rises with the
     // ground behind it instead of sinking into it, and uphill it does not look into the slope.

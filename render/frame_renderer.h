@@ -33,12 +33,15 @@ class FrameRenderer {
   std::string glName() const { return gl_->name(); }
 
  private:
+  void drawHudScaled(mjrRect vp, const HudData& hud);  // frames under 720 lines (see the .cpp)
+
   std::unique_ptr<GlContext> gl_;
   mjModel* model_ = nullptr;  // makeRenderModel() copy; never stepped
   mjrContext con_;
   int w_, h_;
+  int k_;  // HUD drawing scale (1 at >= 720 lines)
   QualityPreset preset_;
-  std::vector<unsigned char> raw_, image_, aa_;
+  std::vector<unsigned char> raw_, image_, aa_, big_;
   Fxaa fxaa_;
 };
 

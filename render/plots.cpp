@@ -5,11 +5,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <set>
+#include <functional>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,132 +21,130 @@ namespace gs::render {
 
 namespace {
 
-struct Curve {
-  const char* expr;   // gnuplot y expression; col(x) is column("x")
-  const char* title;
-  const char* style;  // extra plot style (axis, dash)
+// The run's CSV, columns by name. Values are evaluated here, not in gnuplot, so a curve with
+// nothing to show is known before gnuplot is asked to draw it (gnuplot stops the whole script
+// at "all points y value undefined").
+struct Table {
+  std::map<std::string, int> index;
+  std::vector<std::vector<double>> rows;
+  double at(std::size_t r, const std::string& name) const { return rows[r][index.at(name)]; }
 };
 
+using Row = std::function<double(const Table&, std::size_t)>;
+
+Row col(const std::string& name) {
+  return [name](const Table& t, std::size_t r) { return t.at(r, name); };
+}
+
+struct Curve {
+  Row y;
+  std::vector<std::string> uses;  // columns read by y (checked before anything is drawn)
+  std::string title;
+  std::string style;  // colour, width, dash: lines that may overlap get different ones
+  bool y2 = false;    // on the right axis
+};
+
+Curve curve(const std::string& column, const std::string& title, const std::string& style, bool y2 = false) {
+  return {col(column), {column}, title, style, y2};
+}
+
 struct Panel {
-  const char* ylabel;
+  std::string ylabel, y2label;  // y2label set when some curve uses the right axis
   std::vector<Curve> curves;
-  const char* y2label = nullptr;  // set when some curve uses axes x1y2
 };
 
 struct Figure {
-  const char* file;
-  const char* heading;
+  std::string file, heading;
   std::vector<Panel> panels;  // stacked, sharing the time axis
 };
 
-// The rear torque is the sum of the two tandem drive torques (at the wheels); ratios are left
-// out where the rear torque is too small for the ratio to mean anything.
-const char* kRearTorque = "(col(\"sprocket_torque_left_Nm\")+col(\"sprocket_torque_right_Nm\"))";
+// Line styles: colour-blind-safe colours; the second of two lines that may lie on top of each
+// other is thinner and dashed, so both stay visible.
+const char* kA = "lw 2.5 lc rgb '#0072b2'";
+const char* kB = "lw 1.5 dt (6,4) lc rgb '#d55e00'";
+const char* kC = "lw 1.5 lc rgb '#009e73'";
+const char* kD = "lw 1.5 dt (2,3) lc rgb '#cc79a7'";
 
 std::vector<Figure> figures() {
-  const std::string rear = kRearTorque;
-  static const std::string ratioActual =
-      "(abs(" + rear + ")>200 ? col(\"front_torque_actual_Nm\")/" + rear + " : NaN)";
-  static const std::string ratioDesired =
-      "(abs(" + rear + ")>200 ? col(\"front_torque_desired_Nm\")/" + rear + " : NaN)";
-  static const std::string rearSum = rear;
+  // The rear torque is the sum of the two tandem drive torques (at the wheels); the ratio is left
+  // out where the rear torque is under 200 N m (a ratio to nearly nothing means nothing).
+  const Row rear = [](const Table& t, std::size_t r) {
+    return t.at(r, "sprocket_torque_left_Nm") + t.at(r, "sprocket_torque_right_Nm");
+  };
+  const std::vector<std::string> rearCols = {"sprocket_torque_left_Nm", "sprocket_torque_right_Nm"};
+  auto ratio = [rear, rearCols](const std::string& front, const std::string& title, const char* style) {
+    std::vector<std::string> uses = rearCols;
+    uses.push_back(front);
+    return Curve{[rear, front](const Table& t, std::size_t r) {
+                   const double d = rear(t, r);
+                   return std::fabs(d) > 200 ? t.at(r, front) / d : NAN;
+                 },
+                 uses, title, style};
+  };
   return {
       {"front_torque", "Front wheel torque: desired and actual (cf. thesis Fig. 4.10)",
-       {{"torque [N m]",
-         {{"col(\"front_torque_desired_Nm\")", "desired", "dt 2 lw 2"},
-          {"col(\"front_torque_actual_Nm\")", "actual", "lw 1.5"}}}}},
+       {{"torque [N m]", "",
+         {curve("front_torque_desired_Nm", "desired", kA), curve("front_torque_actual_Nm", "actual", kB)}}}},
       {"pressures", "Hydrostatic circuit pressures (cf. thesis Fig. 4.11)",
-       {{"pressure [bar]",
-         {{"col(\"pressure_high_bar\")", "high side", "lw 1.5"},
-          {"col(\"pressure_low_bar\")", "low side", "lw 1.5"}}}}},
+       {{"pressure [bar]", "",
+         {curve("pressure_high_bar", "high side", kA), curve("pressure_low_bar", "low side", kB)}}}},
       {"speeds", "Engine and wheel speeds (cf. thesis Fig. 4.12)",
-       {{"engine speed [rpm]",
-         {{"col(\"engine_speed_rpm\")", "engine", "lw 1.5"},
-          {"col(\"engine_desired_rpm\")", "engine desired (governor set point)", "dt 2"}}},
-        {"wheel speed [rpm]",
-         {{"col(\"wheel_speed_fl_rpm\")", "front left", "lw 1.5"},
-          {"col(\"wheel_speed_fr_rpm\")", "front right", "lw 1.5 dt 3"},
-          {"col(\"wheel_speed_rear_rpm\")", "rear (mean of 4)", "lw 1.5"}}}}},
+       {{"engine speed [rpm]", "",
+         {curve("engine_speed_rpm", "engine", kA), curve("engine_desired_rpm", "governor set point", kB)}},
+        {"wheel speed [rpm]", "",
+         {curve("wheel_speed_fl_rpm", "front left", kA), curve("wheel_speed_fr_rpm", "front right", kB),
+          curve("wheel_speed_rear_rpm", "rear (mean of 4)", kC)}}}},
       {"displacements", "Pump and wheel-motor displacements (cf. thesis Fig. 4.13)",
-       {{"displacement [cm^3/rev]",
-         {{"col(\"pump_displacement_cc\")", "pump", "lw 1.5"},
-          {"col(\"motor_displacement_left_cc\")", "motor left", "lw 1.5"},
-          {"col(\"motor_displacement_right_cc\")", "motor right", "lw 1.5 dt 2"}}}}},
+       {{"displacement [cm^3/rev]", "",
+         {curve("pump_displacement_cc", "pump", kC), curve("motor_displacement_left_cc", "motor left", kA),
+          curve("motor_displacement_right_cc", "motor right", kB)}}}},
       {"vehicle_speed", "Vehicle speed and gear (cf. thesis Fig. 4.14)",
-       {{"vehicle speed [km/h]",
-         {{"col(\"vehicle_speed_kmh\")", "vehicle speed", "lw 2"},
-          {"col(\"gear_engaged\")", "gear engaged (right axis)", "axes x1y2 lw 1 dt 2"}},
-         "gear [-] (F+, R-, 0 = N)"}}},
+       {{"vehicle speed [km/h]", "gear [-] (F+, R-, 0 = N)",
+         {curve("vehicle_speed_kmh", "vehicle speed", kA),
+          curve("gear_engaged", "gear engaged (right axis)", kB, true)}}}},
       {"torque_ratio", "Front/rear torque split (cf. thesis Fig. 4.15)",
-       {{"torque ratio front/rear [-]",
-         {{ratioDesired.c_str(), "desired front / rear", "dt 2 lw 2"},
-          {ratioActual.c_str(), "actual front / rear", "lw 1.5"}}},
-        {"torque [N m]",
-         {{"col(\"front_torque_actual_Nm\")", "front (hydrostatic)", "lw 1.5"},
-          {rearSum.c_str(), "rear (tandems)", "lw 1.5"}}}}},
+       {{"torque ratio front/rear [-]", "",
+         {ratio("front_torque_desired_Nm", "desired front / rear", kA),
+          ratio("front_torque_actual_Nm", "actual front / rear", kB)}},
+        {"torque [N m]", "",
+         {curve("front_torque_actual_Nm", "front (hydrostatic)", kA),
+          Curve{rear, rearCols, "rear (tandems)", kC}}}}},
       {"operator", "Operator inputs, gear and AWD state",
-       {{"throttle, brake, inching [%]",
-         {{"col(\"throttle_pct\")", "throttle", "lw 1.5"},
-          {"col(\"brake_pct\")", "brake", "lw 1.5"},
-          {"col(\"inching_pct\")", "inching", "lw 1.5 dt 2"}}},
-        {"gear [-]",
-         {{"col(\"gear\")", "gear selected", "lw 2"},
-          {"col(\"gear_engaged\")", "gear engaged", "lw 1.5 dt 2"},
-          {"col(\"awd_button\")", "AWD button (right axis)", "axes x1y2 lw 1.5"},
-          {"col(\"awd_active\")", "AWD active (right axis)", "axes x1y2 lw 1.5 dt 3"}},
-         "AWD [0/1]"}}},
+       {{"throttle, brake, inching [%]", "",
+         {curve("throttle_pct", "throttle", kA), curve("brake_pct", "brake", kC),
+          curve("inching_pct", "inching", kB)}},
+        {"gear [-]", "AWD [0/1]",
+         {curve("gear", "gear selected", kA), curve("gear_engaged", "gear engaged", kB),
+          curve("awd_button", "AWD button (right axis)", kC, true),
+          curve("awd_active", "AWD active (right axis)", kD, true)}}}},
   };
 }
 
-std::set<std::string> csvHeader(const std::string& csvPath) {
+Table readTable(const std::string& csvPath) {
   std::ifstream f(csvPath);
   std::string line;
   if (!f || !std::getline(f, line)) throw std::runtime_error("plots: cannot read " + csvPath);
-  std::set<std::string> cols;
-  std::stringstream ss(line);
-  for (std::string c; std::getline(ss, c, ',');) cols.insert(c);
-  return cols;
-}
-
-void requireColumns(const std::string& expr, const std::set<std::string>& cols, const std::string& csv) {
-  for (size_t p = expr.find("col(\""); p != std::string::npos; p = expr.find("col(\"", p + 1)) {
-    const size_t a = p + 5, b = expr.find('"', a);
-    const std::string name = expr.substr(a, b - a);
-    if (!cols.count(name)) throw std::runtime_error("plots: " + csv + " has no column " + name);
+  Table t;
+  {
+    std::stringstream ss(line);
+    int i = 0;
+    for (std::string c; std::getline(ss, c, ',');) t.index.emplace(c, i++);
   }
-}
-
-std::string quoted(const std::string& t);
-
-std::string gnuplotScript(const std::vector<Figure>& figs, const std::string& csvPath, const std::string& dir,
-                          const std::string& titleText, std::vector<std::string>& tmpFiles) {
-  const std::string csv = quoted(csvPath), title = quoted(titleText);
-  std::ostringstream s;
-  s << "set datafile separator ','\nset datafile columnheaders\n"
-    << "col(n) = column(n)\n"
-    << "set termoption noenhanced\nset grid\nset key top left opaque box\nset xlabel 'time [s]'\n";
-  for (const Figure& f : figs) {
-    const int n = int(f.panels.size());
-    const std::string tmp = dir + "/." + f.file + ".tmp.png";
-    tmpFiles.push_back(tmp);
-    s << "set terminal pngcairo size 1200," << (n == 1 ? 600 : 380 * n) << " font 'sans,11'\n"
-      << "set output '" << quoted(tmp) << "'\n"
-      << "set multiplot layout " << n << ",1 title '" << f.heading << "  -  " << title << "'\n";
-    for (const Panel& p : f.panels) {
-      s << "set ylabel '" << p.ylabel << "'\n";
-      if (p.y2label) s << "set y2label '" << p.y2label << "'\nset y2tics\nset ytics nomirror\n";
-      else s << "unset y2label\nunset y2tics\nset ytics mirror\n";
-      s << "plot ";
-      for (size_t i = 0; i < p.curves.size(); ++i) {
-        const Curve& c = p.curves[i];
-        s << (i ? ", " : "") << "'" << csv << "' using (col(\"t_s\")):(" << c.expr << ") with lines "
-          << c.style << " title '" << c.title << "'";
-      }
-      s << "\n";
+  while (std::getline(f, line)) {
+    std::vector<double> row;
+    row.reserve(t.index.size());
+    const char* p = line.c_str();
+    while (*p) {
+      char* end = nullptr;
+      const double v = std::strtod(p, &end);
+      row.push_back(end == p ? NAN : v);
+      p = end == p ? p + std::strcspn(p, ",") : end;
+      if (*p == ',') ++p;
     }
-    s << "unset multiplot\nset output\n";
+    if (row.size() < t.index.size()) row.resize(t.index.size(), NAN);
+    t.rows.push_back(std::move(row));
   }
-  return s.str();
+  return t;
 }
 
 // gnuplot single-quoted strings: a quote is written twice.
@@ -151,6 +153,23 @@ std::string quoted(const std::string& t) {
   for (char c : t) q += (c == '\'' ? std::string("''") : std::string(1, c));
   return q;
 }
+
+// An axis range around [lo, hi] with 6 % room each side, so a line at the top or bottom of its
+// range (throttle 100 %, gear 3, AWD 1) is drawn inside the frame, not on it.
+std::string paddedRange(double lo, double hi) {
+  double pad = 0.06 * (hi - lo);
+  if (!(pad > 0)) pad = std::max(1.0, 0.06 * std::fabs(hi));  // a constant: a band around it
+  char b[96];
+  std::snprintf(b, sizeof b, "[%.6g:%.6g]", lo - pad, hi + pad);
+  return b;
+}
+
+// One panel after the curves with nothing to show were dropped.
+struct Drawn {
+  const Panel* panel;
+  std::vector<std::size_t> curves;  // indices into panel->curves
+  std::vector<int> dataCol;         // column of each in the figure's data file (1 = time)
+};
 
 std::string lastLine(const std::string& path) {
   std::ifstream f(path);
@@ -186,38 +205,142 @@ std::string runGnuplot(const std::string& script, const std::string& log) {
 
 }  // namespace
 
-std::vector<std::string> writePlots(const std::string& csvPath, const std::string& outDir,
-                                    const std::string& title) {
+bool haveGnuplot() {
+  const char* path = std::getenv("PATH");
+  std::stringstream ss(path ? path : "");
+  for (std::string d; std::getline(ss, d, ':');)
+    if (!d.empty() && ::access((d + "/gnuplot").c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title) {
   const std::vector<Figure> figs = figures();
-  const std::set<std::string> cols = csvHeader(csvPath);
+  const Table table = readTable(csvPath);
   for (const Figure& f : figs)
     for (const Panel& p : f.panels)
-      for (const Curve& c : p.curves) requireColumns(std::string(c.expr) + " col(\"t_s\")", cols, csvPath);
+      for (const Curve& c : p.curves)
+        for (const std::string& u : c.uses)
+          if (!table.index.count(u)) throw std::runtime_error("plots: " + csvPath + " has no column " + u);
+  if (!table.index.count("t_s")) throw std::runtime_error("plots: " + csvPath + " has no column t_s");
+  if (table.rows.size() < 2) throw std::runtime_error("plots: " + csvPath + " has fewer than two rows");
+
+  PlotResult res;
   const std::string dir = outDir + "/plots";
   if (mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
     throw std::runtime_error("plots: cannot create " + dir + " (" + std::strerror(errno) + ")");
-  std::vector<std::string> tmps;
+  std::vector<std::string> tmps, finals, dataFiles;
+  const double t0 = table.at(0, "t_s"), t1 = table.at(table.rows.size() - 1, "t_s");
+  std::ostringstream s;
+  s << "set datafile separator ','\nset datafile missing 'NaN'\nset grid\nset xlabel 'time [s]'\n"
+    << "set xrange " << paddedRange(t0, t1) << "\n"
+    // Fixed margins keep the panels' time axes aligned; the legends sit in the right margin, off
+    // the data.
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.72\n"
+    << "set key at screen 0.80, graph 1 left top Left reverse samplen 3 box opaque\n";
+  for (const Figure& f : figs) {
+    std::vector<Drawn> drawn;
+    std::vector<std::vector<double>> series;  // the figure's data file columns after time
+    for (const Panel& p : f.panels) {
+      Drawn d{&p, {}, {}};
+      for (std::size_t i = 0; i < p.curves.size(); ++i) {
+        std::vector<double> v(table.rows.size());
+        bool any = false;
+        for (std::size_t r = 0; r < v.size(); ++r) any |= std::isfinite(v[r] = p.curves[i].y(table, r));
+        if (!any) continue;
+        series.push_back(std::move(v));
+        d.curves.push_back(i);
+        d.dataCol.push_back(int(series.size()) + 1);
+      }
+      if (d.curves.empty())
+        res.warnings.push_back("plots: " + f.file + ": \"" + p.ylabel + "\" left out (nothing to show: no finite value)");
+      else
+        drawn.push_back(std::move(d));
+    }
+    if (drawn.empty()) {
+      res.warnings.push_back("plots: " + f.file + ".png left out (nothing to show)");
+      continue;
+    }
+    const std::string data = dir + "/." + f.file + ".dat", tmp = dir + "/." + f.file + ".tmp.png";
+    {
+      std::ofstream o(data);
+      char b[64];
+      for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        std::snprintf(b, sizeof b, "%.9g", table.at(r, "t_s"));
+        o << b;
+        for (const auto& v : series) {
+          if (std::isfinite(v[r])) std::snprintf(b, sizeof b, ",%.9g", v[r]);
+          else std::snprintf(b, sizeof b, ",NaN");
+          o << b;
+        }
+        o << '\n';
+      }
+      if (!o) throw std::runtime_error("plots: cannot write " + data);
+    }
+    dataFiles.push_back(data);
+    tmps.push_back(tmp);
+    finals.push_back(dir + "/" + f.file + ".png");
+    const int n = int(drawn.size());
+    s << "set terminal pngcairo noenhanced size 1200," << (n == 1 ? 600 : 380 * n) << " font 'sans,11'\n"
+      << "set output '" << quoted(tmp) << "'\n"
+      << "set multiplot layout " << n << ",1 title '" << quoted(f.heading + "  -  " + title) << "'\n";
+    for (const Drawn& d : drawn) {
+      const Panel& p = *d.panel;
+      double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+      bool usesY2 = false;
+      for (std::size_t k = 0; k < d.curves.size(); ++k) {
+        const int ax = p.curves[d.curves[k]].y2 ? 1 : 0;
+        usesY2 |= ax == 1;
+        for (double v : series[d.dataCol[k] - 2])
+          if (std::isfinite(v)) lo[ax] = std::min(lo[ax], v), hi[ax] = std::max(hi[ax], v);
+      }
+      const int yAxis = std::isfinite(lo[0]) ? 0 : 1;  // only right-axis curves left: share its range
+      s << "set ylabel '" << quoted(p.ylabel) << "'\nset yrange " << paddedRange(lo[yAxis], hi[yAxis]) << "\n";
+      if (usesY2)
+        s << "set y2label '" << quoted(p.y2label) << "'\nset y2tics\nset ytics nomirror\nset y2range "
+          << paddedRange(lo[1], hi[1]) << "\n";
+      else
+        s << "unset y2label\nunset y2tics\nset ytics mirror\n";
+      s << "plot ";
+      for (std::size_t k = 0; k < d.curves.size(); ++k) {
+        const Curve& c = p.curves[d.curves[k]];
+        s << (k ? ", " : "") << "'" << quoted(data) << "' using 1:" << d.dataCol[k] << " with lines "
+          << (c.y2 ? "axes x1y2 " : "") << c.style << " title '" << quoted(c.title) << "'";
+      }
+      s << "\n";
+    }
+    s << "unset multiplot\nset output\n";
+  }
+  auto cleanUp = [&](bool all) {
+    for (const std::string& d : dataFiles) std::remove(d.c_str());
+    if (!all) return;
+    for (const std::string& t : tmps) std::remove(t.c_str());
+    for (const std::string& o : res.files) std::remove(o.c_str());
+    rmdir(dir.c_str());  // only if empty: never removes someone's files
+  };
+  if (finals.empty()) {
+    cleanUp(true);
+    return res;
+  }
   const std::string script = dir + "/.plots.gp", log = dir + "/.plots.log";
   {
     std::ofstream f(script);
-    f << gnuplotScript(figs, csvPath, dir, title, tmps);
-    if (!f) throw std::runtime_error("plots: cannot write " + script);
+    f << s.str();
+    if (!f) {
+      cleanUp(true);
+      throw std::runtime_error("plots: cannot write " + script);
+    }
   }
   const std::string err = runGnuplot(script, log);
   std::remove(script.c_str());
   std::remove(log.c_str());
-  std::vector<std::string> out;
-  for (size_t i = 0; i < figs.size(); ++i) {
-    const std::string final = dir + "/" + figs[i].file + ".png";
-    if (err.empty() && std::rename(tmps[i].c_str(), final.c_str()) == 0) out.push_back(final);
-  }
-  if (!err.empty() || out.size() != figs.size()) {
-    for (const std::string& t : tmps) std::remove(t.c_str());
-    for (const std::string& o : out) std::remove(o.c_str());
-    rmdir(dir.c_str());  // only if empty: never removes someone's files
+  for (std::size_t i = 0; i < finals.size(); ++i)
+    if (err.empty() && std::rename(tmps[i].c_str(), finals[i].c_str()) == 0) res.files.push_back(finals[i]);
+  if (!err.empty() || res.files.size() != finals.size()) {
+    cleanUp(true);
     throw std::runtime_error("plots: " + (err.empty() ? std::string("cannot move the figures into place") : err));
   }
-  return out;
+  cleanUp(false);
+  return res;
 }
 
 }  // namespace gs::render

@@ -6,10 +6,19 @@
 
 namespace gs::render {
 
-// Writes DIR/plots/*.png from `csvPath` and returns their paths. Every figure is drawn under a
-// temporary name and renamed only when gnuplot succeeded: on failure nothing is left and
-// std::runtime_error says why (a missing column, gnuplot not installed, gnuplot's own message).
-std::vector<std::string> writePlots(const std::string& csvPath, const std::string& outDir,
-                                    const std::string& title);
+struct PlotResult {
+  std::vector<std::string> files;     // the PNGs written
+  std::vector<std::string> warnings;  // one line per panel or figure left out (nothing to show)
+};
+
+// Writes DIR/plots/*.png from `csvPath`. A panel whose curves have no finite value (the torque
+// ratio when the rear torque is about zero all run) is left out with a warning, and a figure
+// with no panel left is not drawn. Every figure is drawn under a temporary name and renamed only
+// when gnuplot succeeded: on failure nothing is left and std::runtime_error says why (a missing
+// column, gnuplot not installed, gnuplot's own message).
+PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title);
+
+// Whether a `gnuplot` executable is on PATH (checked before a run that asks for plots).
+bool haveGnuplot();
 
 }  // namespace gs::render

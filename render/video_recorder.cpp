@@ -12,6 +12,7 @@
 #include "core/input_error.h"
 #include "render/frame_renderer.h"
 #include "render/render_model.h"
+#include "sim/scene_builder.h"
 #include "sim/simulation.h"
 
 namespace gs::render {
@@ -104,6 +105,7 @@ void VideoRecorder::capture(const Simulation& sim) {
   capture_->displaySlip(sig, slip);
   capture_->capture(d, slip, sig.in.blade_force_N, nextFrame_ == 0 ? 0.0 : 1.0 / opt_.video.fps, &s->scn);
   s->hud = hudData(sig, slip, opt_.title);
+  s->hud.grade_pct = 100 * std::tan(terrainPitch(sim.scenario().terrain, sig.x_m));
   s->index = nextFrame_++;
   if (opt_.threaded) {
     {
@@ -220,7 +222,7 @@ void VideoRecorder::progressBar(bool final) {
   const double frac = double(done) / totalFrames_;
   char detail[64];
   std::snprintf(detail, sizeof detail, "frame %ld/%ld  %5.1f fps", done, totalFrames_, fps);
-  drawProgress(frac, fps > 0 ? (totalFrames_ - done) / fps : 0.0, detail);
+  drawProgress(frac, fps > 0 ? (totalFrames_ - done) / fps : -1.0, detail);
 }
 
 }  // namespace gs::render

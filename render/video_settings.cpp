@@ -58,7 +58,8 @@ Quality parseQuality(const std::string& text) {
 const char* toString(Quality q) { return q == Quality::Draft ? "draft" : "high"; }
 
 bool isBuiltinCamera(const std::string& name) {
-  return name == "chase" || name == "front" || name == "side" || name == "top" || name == "wheel";
+  return name == "chase" || name == "chase_level" || name == "front" || name == "side" || name == "top" ||
+         name == "wheel";
 }
 
 }  // namespace gs::render

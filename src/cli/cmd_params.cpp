@@ -1,4 +1,5 @@
-// grader-sim params [SCENARIO.xml]: every resolved parameter as JSON (SI units in the names);
+// grader-sim params [SCENARIO.xml]: every resolved parameter as JSON, each name ending in its unit
+// (SI, or the unit the field uses for that quantity: rpm, cc, bar, L/min);
 // grader-sim scene SCENARIO.xml: the MJCF scene the scenario builds.
 #include <iostream>
 #include <memory>
@@ -32,7 +33,7 @@ Command addParamsCommand(CLI::App& app) {
     bool sources = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand("params", "print every resolved parameter (after overrides) as JSON, SI units");
+  CLI::App* sub = app.add_subcommand("params", "print every resolved parameter (after overrides) as JSON; each name ends in its unit (SI, or rpm, cc, bar, L/min as the field writes them)");
   sub->add_option("scenario", a->file, "scenario XML file (defaults only when omitted)");
   sub->add_flag("--sources", a->sources, "also print each parameter's source and where it was set");
   return {sub, [a] {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "core/input_error.h"
 #include "render/camera.h"
 #include "render/plots.h"
 #include "render/video_recorder.h"
@@ -45,6 +46,9 @@ int run(const RunArgs& a) {
     ro.video.camera = a.camera;
   }
   const Scenario sc = loadScenario(a.file, modelsDir());
+  // Before the run, so a missing gnuplot costs no simulation time.
+  if (a.plots && !render::haveGnuplot())
+    throw InputError("--plots", 0, "gnuplot not found on PATH (install it with scripts/setup.sh, or leave out --plots)");
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "out/" + sc.name : a.out;
   opt.progress = !a.quiet;
@@ -58,8 +62,16 @@ int run(const RunArgs& a) {
     opt.progress = false;  // the recorder's bar (frames, fps) replaces the runner's
   }
   const nlohmann::json s = runScenario(sc, modelsDir(), opt);
-  std::vector<std::string> plots;
-  if (a.plots) plots = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, sc.name);
+  // The run is complete and its files are written: a figure that cannot be drawn is a warning,
+  // never a failed run (exit 3 means the simulation failed).
+  render::PlotResult plots;
+  if (a.plots) {
+    try {
+      plots = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, sc.name);
+    } catch (const std::exception& e) {
+      plots.warnings.push_back(std::string(e.what()) + " (no plots written; the run itself is complete)");
+    }
+  }
   if (!a.quiet) {
     std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), %ld steps\n",
                 sc.name.c_str(), s["duration_s"].get<double>(), s["wall_time_s"].get<double>(),
@@ -75,8 +87,10 @@ int run(const RunArgs& a) {
       std::printf("  wrote %s (%ld frames, %dx%d at %g fps, %s, %s camera; %s)\n", a.video.c_str(),
                   rec->framesWritten(), ro.video.width, ro.video.height, ro.video.fps,
                   render::toString(ro.video.quality), a.camera.c_str(), rec->glName().c_str());
-    if (!plots.empty()) std::printf("  wrote %zu plots in %s/plots/\n", plots.size(), opt.out_dir.c_str());
+    if (!plots.files.empty()) std::printf("  wrote %zu plots in %s/plots/\n", plots.files.size(), opt.out_dir.c_str());
   }
+  std::fflush(stdout);
+  for (const std::string& w : plots.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return 0;
 }
 
@@ -90,7 +104,7 @@ Command addRunCommand(CLI::App& app) {
   sub->add_flag("-q,--quiet", a->quiet, "no progress bar or summary");
   CLI::Option* video = sub->add_option("--video", a->video, "render an H.264 MP4 of the run (off-screen, OSMesa)");
   sub->add_option("--camera", a->camera,
-                  "chase (default), front, side, top, wheel, or a camera of the model (track_side, track_iso, track_front)")
+                  "chase (default), chase_level (horizon kept level: slopes show), front, side, top, wheel, or a camera of the model (track_side, track_iso, track_front)")
       ->needs(video);
   sub->add_option("--size", a->size, "frame size WxH (default 1280x720)")->needs(video);
   sub->add_option("--fps", a->fps, "video frame rate (default 30)")->needs(video);

@@ -1,14 +1,29 @@
 #pragma once
 // Bad user input: always reported as one line "FILE:LINE: what (got VALUE, expected ...)", exit 2.
+// Line 0 means the fault is the file (or flag) as a whole (missing, unreadable): "FILE: what".
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace gs {
 
+// A time [s] with the digits that matter: at most 4 decimals (0.1 ms, finer than any timestep
+// a scenario allows), trailing zeros dropped ("2", "0.25", "12.3456").
+inline std::string formatTime(double t_s) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4f", t_s);
+  std::string s = b;
+  if (s.find('.') != std::string::npos) {
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  return s == "-0" ? "0" : s;
+}
+
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, int line, const std::string& what)
-      : std::runtime_error(oneLine(file + ":" + std::to_string(line) + ": " + what)) {}
+      : std::runtime_error(oneLine(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what)) {}
 
  private:
   // Quoted user text may hold newlines or other control bytes: escaped, so the message stays
@@ -36,7 +51,7 @@ bool isRegularFile(const std::string& path);
 class SimulationError : public std::runtime_error {
  public:
   SimulationError(double t_s, const std::string& cause)
-      : std::runtime_error("simulation failed at t=" + std::to_string(t_s) + " s: " + cause),
+      : std::runtime_error("simulation failed at t=" + formatTime(t_s) + " s: " + cause),
         t_s(t_s) {}
   double t_s;
 };

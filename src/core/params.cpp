@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "core/suggest.h"
 #include "core/xml_util.h"
 
 namespace gs {
@@ -98,9 +99,12 @@ void ParamSet::loadDir(const std::string& dir) {
 void ParamSet::set(const std::string& name, const std::string& text, const std::string& file,
                    int line) {
   auto it = params_.find(name);
-  if (it == params_.end())
+  if (it == params_.end()) {
+    std::vector<std::string> names;
+    for (const auto& kv : params_) names.push_back(kv.first);
     throw InputError(file, line, "unknown parameter (got \"" + name +
-                                     "\", expected a name listed by `grader-sim params`)");
+                                     "\", expected a name listed by `grader-sim params`" + didYouMean(name, names) + ")");
+  }
   Param p = it->second;
   p.value = parseNumbers(text, file, line, "value of " + name);
   if (p.value.size() != it->second.value.size())

@@ -5,6 +5,7 @@
 
 #include "core/input_error.h"
 #include "core/params.h"
+#include "core/suggest.h"
 
 namespace gs::xml {
 
@@ -40,10 +41,12 @@ void allowOnly(const tinyxml2::XMLElement* e, std::initializer_list<const char*>
     for (const char* n : names) ok = ok || std::string(a->Name()) == n;
     if (!ok) {
       std::string list;
-      for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+      std::vector<std::string> all;
+      for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string(n), all.push_back(n);
       throw InputError(file, e->GetLineNum(),
                        "unknown attribute of <" + std::string(e->Name()) + "> (got \"" +
-                           a->Name() + "\", expected one of " + list + ")");
+                           a->Name() + "\", expected " + (all.empty() ? "none" : "one of " + list) +
+                           didYouMean(a->Name(), all) + ")");
     }
   }
 }

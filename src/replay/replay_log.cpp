@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/input_error.h"
+#include "core/suggest.h"
 
 namespace gs {
 
@@ -95,7 +96,7 @@ ReplayCsv readReplayCsv(const std::string& path, const std::vector<std::string>&
         if (std::find(known.begin(), known.end(), h) == known.end()) {
           std::string list;
           for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-          throw InputError(path, n, "unknown column (got \"" + h + "\", expected " + list + ")");
+          throw InputError(path, n, "unknown column (got \"" + h + "\", expected " + list + didYouMean(h, known) + ")");
         }
         if (!seen.insert(h).second) throw InputError(path, n, "duplicate column (got \"" + h + "\" twice)");
       }
@@ -184,7 +185,7 @@ HydroLog loadHydroLog(const std::string& path, const ParamSet& p) {
   const double t0 = log.t_s.front();
   // The same bound as a scenario's duration (the replay simulates the whole span).
   if (log.t_s.back() - t0 > 1e6)
-    throw InputError(c.file, c.lines.back(), "log too long (got " + std::to_string(log.t_s.back() - t0) + " s, expected <= 1e6 s)");
+    throw InputError(c.file, c.lines.back(), "log too long (got " + formatTime(log.t_s.back() - t0) + " s, expected <= 1e6 s)");
   for (std::size_t r = 0; r < c.rows.size(); ++r) {
     OperatorInputs in;
     in.gear = 0;

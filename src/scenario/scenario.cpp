@@ -2,12 +2,15 @@
 
 #include <tinyxml2.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <map>
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/suggest.h"
 #include "core/xml_util.h"
 
 namespace gs {
@@ -42,12 +45,16 @@ SurfaceRef surfaceFromParams(const ParamSet& p, const std::string& name, const s
   const std::string base = "surface." + name + ".";
   if (!p.has(base + "mu")) {
     std::string list;
+    std::vector<std::string> names;
     for (const auto& kv : p.all()) {
       const std::string& k = kv.first;
-      if (k.rfind("surface.", 0) == 0 && k.size() > 3 && k.compare(k.size() - 3, 3, ".mu") == 0)
-        list += (list.empty() ? "" : ", ") + k.substr(8, k.size() - 11);
+      if (k.rfind("surface.", 0) == 0 && k.size() > 3 && k.compare(k.size() - 3, 3, ".mu") == 0) {
+        names.push_back(k.substr(8, k.size() - 11));
+        list += (list.empty() ? "" : ", ") + names.back();
+      }
     }
-    throw InputError(file, line, "unknown surface (got \"" + name + "\", expected one of " + list + ")");
+    throw InputError(file, line, "unknown surface (got \"" + name + "\", expected one of " + list +
+                                     didYouMean(name, names) + ")");
   }
   SurfaceRef s;
   s.name = name;
@@ -78,6 +85,30 @@ int integer(const XMLElement* e, const char* attr, const std::string& file, int 
   return static_cast<int>(x);
 }
 
+}  // namespace
+
+int parseGear(const std::string& v, const std::string& file, int line, const std::string& what) {
+  std::string u;
+  for (char c : v) u += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (u == "N") return 0;
+  if (u.size() == 2 && (u[0] == 'F' || u[0] == 'R') && std::isdigit(static_cast<unsigned char>(u[1]))) {
+    const int n = u[1] - '0', max = u[0] == 'F' ? 6 : 3;
+    if (n >= 1 && n <= max) return u[0] == 'F' ? n : -n;
+  }
+  const bool named = !u.empty() && (u[0] == 'F' || u[0] == 'R');
+  double x = NAN;
+  if (!named) {
+    char* end = nullptr;
+    x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end) x = NAN;
+  }
+  if (!(x == std::floor(x) && x >= -3 && x <= 6))
+    throw InputError(file, line, what + " out of range (got " + v + ", expected F1..F6, N, R1..R3 or an integer -3 .. 6)");
+  return static_cast<int>(x);
+}
+
+namespace {
+
 Mode parseMode(const XMLElement* e, const std::string& file) {
   const std::string v = xml::required(e, "mode", file);
   if (v == "park") return Mode::Park;
@@ -102,9 +133,9 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
     if (!xml::hasAttr(e, "t")) throw InputError(file, line, "missing attribute t of <at>");
     if (t < lastT)
       throw InputError(file, line, "schedule times must not decrease (got t=" + std::string(e->Attribute("t")) +
-                                       " after t=" + std::to_string(lastT) + ")");
+                                       " after t=" + formatTime(lastT) + ")");
     if (first && t > 0) out.add({0.0, cur});  // defaults hold until the first row
-    if (xml::hasAttr(e, "gear")) cur.gear = integer(e, "gear", file, -3, 6);
+    if (xml::hasAttr(e, "gear")) cur.gear = parseGear(e->Attribute("gear"), file, line, "gear");
     cur.throttle_pct = xml::number(e, "throttle", file, 0, 100, cur.throttle_pct);
     cur.brake_pct = xml::number(e, "brake", file, 0, 100, cur.brake_pct);
     cur.inching_pct = xml::number(e, "inching", file, 0, 100, cur.inching_pct);

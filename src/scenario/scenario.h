@@ -66,6 +66,9 @@ Scenario loadScenario(const std::string& path, const std::string& modelsDir);
 Scenario loadScenario(const std::string& path, const ParamSet& defaults);
 // The defaults alone (for `grader-sim params` without a scenario).
 ParamSet loadDefaultParams(const std::string& modelsDir);
+// A gear as a number (-3..6: sign = direction, 0 neutral) or as the HUD writes it (F1..F6, N,
+// R1..R3, any case); `what` names the attribute in the error.
+int parseGear(const std::string& v, const std::string& file, int line, const std::string& what);
 // Resolves a surface preset by name from the parameter set; InputError if unknown.
 SurfaceRef surfaceFromParams(const ParamSet& p, const std::string& name, const std::string& file,
                              int line);

@@ -60,8 +60,6 @@ const std::vector<Column>& columns() {
       {"pressure_low_bar", "%.6g", [](const Signals& s) { return s.hyd.pressure_low_bar; }},
       {"front_torque_desired_Nm", "%.6g", [](const Signals& s) { return s.hyd.front_torque_desired_Nm; }},
       {"front_torque_actual_Nm", "%.6g", [](const Signals& s) { return s.hyd.front_torque_actual_Nm; }},
-      {"wheel_speed_fl_rpm", "%.6g", [](const Signals& s) { return s.wheel_speed_rpm[FL]; }},
-      {"wheel_speed_fr_rpm", "%.6g", [](const Signals& s) { return s.wheel_speed_rpm[FR]; }},
       {"wheel_speed_rear_rpm", "%.6g", [](const Signals& s) { return 0.25 * REAR(wheel_speed_rpm); }},
       {"traction_front_N", "%.6g", [](const Signals& s) { return FRONT(traction_N); }},
       {"traction_rear_N", "%.6g", [](const Signals& s) { return REAR(traction_N); }},

@@ -215,21 +215,23 @@ std::string gnuplotScript(const Spec& s, const Result& r, const std::string& csv
   };
   std::ostringstream os;
   os << "# Traction-speed characteristic (thesis Fig 2.3) of sized design " << s.name << "\n"
-     << "set terminal png size 1000,650\n"
+     << "set terminal pngcairo noenhanced size 1000,650 font 'sans,11'\n"
      << "set output " << q(pngPath) << "\n"
      << "set datafile separator ','\n"
      << "set title " << q("Hydrostatic drive characteristic: " + s.name + " (" + f("%.0f", s.power_regulation_kW) +
                            " kW regulation, " + f("%.0f", s.max_dp_bar) + " bar)") << "\n"
      << "set xlabel 'speed [km/h]'\nset ylabel 'traction force [kN]'\nset grid\n"
-     << "set key top right\n"
+     << "set key below\n"  // under the axes: never over the curves
      << "set xrange [0:" << num(r.v_max_kmh * 1.1) << "]\nset yrange [0:" << num(1.15 * std::max(r.F_max_N, r.F_adhesion_N) / 1000) << "]\n"
      << "set label 1 " << q("corner point " + f("%.1f", r.v_corner_kmh) + " km/h, " + f("%.1f", r.F_max_N / 1000) + " kN")
      << " at " << num(r.v_corner_kmh) << "," << num(r.F_max_N / 1000) << " offset 1,1\n"
      << "plot " << q(csvPath) << " using 1:($2/1000) skip 1 with lines lw 2 title 'traction (pressure / power limited)', \\\n"
      << "     '+' using (" << num(r.v_corner_kmh) << "):(" << num(r.F_max_N / 1000)
      << ") every ::0::0 with points pt 7 ps 2 title 'corner point', \\\n"
-     << "     " << num(r.F_adhesion_N / 1000) << " with lines dt 2 title 'front adhesion limit (mu x axle load)', \\\n"
-     << "     " << num(r.F_design_N / 1000) << " with lines dt 3 title 'design traction'\n";
+     // The adhesion and design lines can coincide: a broad translucent band under a thin dashed
+     // line keeps both visible.
+     << "     " << num(r.F_adhesion_N / 1000) << " with lines lw 8 lc rgb '#6000a000' title 'front adhesion limit (mu x axle load)', \\\n"
+     << "     " << num(r.F_design_N / 1000) << " with lines lw 2 dt (8,6) lc rgb '#d00000' title 'design traction'\n";
   return os.str();
 }
 

@@ -23,6 +23,7 @@
 
 #include "core/progress.h"
 #include "core/input_error.h"
+#include "core/suggest.h"
 #include "core/xml_util.h"
 #include "sim/runner.h"
 #include "sim/simulation.h"
@@ -118,7 +119,7 @@ void applySchedule(Scenario& sc, const std::string& ch, const std::string& v, co
   else if (ch == "pump_cmd_pct") { const double x = num(-100, 100); f = [x](OperatorInputs& o) { o.pump_cmd_pct = x; }; }
   else if (ch == "motor_cmd_pct") { const double x = num(0, 100); f = [x](OperatorInputs& o) { o.motor_cmd_pct = x; }; }
   else if (ch == "front_load_Nm") { const double x = num(0, 1e5); f = [x](OperatorInputs& o) { o.front_load_Nm = x; }; }
-  else if (ch == "gear") { const int x = in(-3, 6); f = [x](OperatorInputs& o) { o.gear = x; }; }
+  else if (ch == "gear") { const int x = parseGear(v, file, line, full); f = [x](OperatorInputs& o) { o.gear = x; }; }
   else if (ch == "awd") { const bool x = in(0, 1) == 1; f = [x](OperatorInputs& o) { o.awd = x; }; }
   else if (ch == "diff_lock") { const bool x = in(0, 1) == 1; f = [x](OperatorInputs& o) { o.diff_lock = x; }; }
   else if (ch == "divider_pos") { const int x = in(0, 2); f = [x](OperatorInputs& o) { o.divider_pos = x; }; }
@@ -127,9 +128,12 @@ void applySchedule(Scenario& sc, const std::string& ch, const std::string& v, co
     if (x == 0) throw InputError(file, line, "direction must be 1 or -1 (got 0)");
     f = [x](OperatorInputs& o) { o.direction = x; };
   } else if (ch == "mode") { const Mode m = parseModeValue(v, file, line); f = [m](OperatorInputs& o) { o.mode = m; }; }
-  else
+  else {
+    std::string words = kScheduleChannels;
+    std::replace(words.begin(), words.end(), ',', ' ');
     throw InputError(file, line, "unknown schedule channel (got \"" + full + "\", expected schedule. + one of " +
-                                     kScheduleChannels + ")");
+                                     kScheduleChannels + didYouMean(ch, splitWords(words)) + ")");
+  }
   Schedule out;
   for (ScheduleRow r : sc.schedule.rows()) {
     f(r.in);
@@ -327,11 +331,17 @@ void applySubstitution(Scenario& sc, const std::string& name, const std::string&
     else if (v == "manual") sc.hydraulics_control = HydraulicsControl::Manual;
     else throw InputError(file, line, "unknown hydraulics control (got \"" + v + "\", expected ecu or manual)");
   } else {
+    const std::vector<std::string> fields = {
+        "terrain.type", "terrain.grade_percent", "terrain.flat_m", "terrain.slope_m", "terrain.top_m",
+        "terrain.surface", "terrain.surface_right", "terrain.friction", "terrain.rolling_resistance",
+        "terrain.friction_right", "terrain.rolling_resistance_right", "initial.heading_deg", "duration",
+        "timestep", "output_dt", "hydraulics.config", "hydraulics.control"};
     throw InputError(file, line, "unknown sweep field (got \"" + name +
                                      "\", expected param:NAME, schedule.CHANNEL, terrain.{type, grade_percent, "
                                      "flat_m, slope_m, top_m, surface, surface_right, friction, rolling_resistance, "
                                      "friction_right, rolling_resistance_right}, initial.heading_deg, duration, "
-                                     "timestep, output_dt, hydraulics.config or hydraulics.control)");
+                                     "timestep, output_dt, hydraulics.config or hydraulics.control" +
+                                     didYouMean(name, fields) + ")");
   }
 }
 
@@ -395,7 +405,8 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
       if (std::find(k.begin(), k.end(), c) == k.end()) {
         std::string l;
         for (const auto& s : k) l += (l.empty() ? "" : ", ") + s;
-        throw InputError(path, line, "unknown output column (got \"" + c + "\", expected one of " + l + ")");
+        throw InputError(path, line, "unknown output column (got \"" + c + "\", expected one of " + l +
+                                         didYouMean(c, std::vector<std::string>(k.begin(), k.end())) + ")");
       }
       if (!seenOut.insert(c).second) throw InputError(path, line, "duplicate output column (got \"" + c + "\" twice)");
       sp.outputs.push_back(c);
@@ -477,7 +488,7 @@ std::string headerLine(const SweepSpec& sp) {
 void progressBar(std::size_t done, std::size_t total, double elapsed) {
   char detail[48];
   std::snprintf(detail, sizeof detail, "%zu/%zu runs", done, total);
-  drawProgress(total ? double(done) / total : 1.0, done ? elapsed * (total - done) / done : 0.0, detail);
+  drawProgress(total ? double(done) / total : 1.0, done ? elapsed * (total - done) / done : -1.0, detail);
 }
 
 struct RowResult {

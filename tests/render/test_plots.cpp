@@ -26,7 +26,8 @@ TEST(Plots, EveryFigureIsANonTrivialPng) {
   RunOptions opt;
   opt.out_dir = dir + "/out";
   runScenario(scenario(dir, 1.0), GRADER_SIM_MODELS_DIR, opt);
-  const auto files = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, "render_test");
+  const auto res = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, "render_test");
+  const auto& files = res.files;
   ASSERT_EQ(files.size(), 7u);
   for (const std::string& f : files) {
     const std::string png = readAll(f);
