@@ -135,4 +135,28 @@ if(RENDER_TESTS)
   add_dependencies(render_tests grader-sim)
   gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
+# Every shipped scenario runs with --plots, and every sizing spec with --plot, as a new user would
+# (tests/tools/check_outputs.sh; named Plots* so the sanitizer pass, which leaves out gnuplot and
+# rendering, skips them).
+file(GLOB SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.xml)
+foreach(sc ${SHIPPED_SCENARIOS})
+  get_filename_component(n ${sc} NAME_WE)
+  add_test(NAME PlotsScenario.${n} COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/check_outputs.sh run $<TARGET_FILE:grader-sim> ${sc})
+endforeach()
+file(GLOB SHIPPED_SPECS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/sizing/*.xml)
+foreach(spec ${SHIPPED_SPECS})
+  get_filename_component(n ${spec} NAME_WE)
+  add_test(NAME PlotsSizing.${n} COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/check_outputs.sh size $<TARGET_FILE:grader-sim> ${spec})
+endforeach()
 # --- end rendering ---
+
+# `cmake --install build [--prefix P]`: P/bin/grader-sim, P/share/grader-sim/{models,scenarios},
+# P/share/doc/grader_sim. The installed binary finds its models at ../share/grader-sim/models
+# relative to itself (src/cli/main.cpp), unless GRADER_SIM_MODELS says otherwise.
+include(GNUInstallDirs)
+install(TARGETS grader-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/grader-sim)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+target_compile_definitions(grader-sim PRIVATE
+  GRADER_SIM_INSTALLED_MODELS_REL="${CMAKE_INSTALL_DATADIR}/grader-sim/models")

@@ -38,10 +38,11 @@ inline void writeFile(const std::string& path, const uint8_t* data, size_t size)
   std::fclose(f);
 }
 
-// The message contract of InputError: one line, "FILE:LINE: text".
+// The message contract of InputError: one line, "FILE:LINE: text" ("FILE: text" for the file as
+// a whole).
 inline void checkMessage(const gs::InputError& e) {
   const std::string m = e.what();
-  static const std::regex form(R"(^[^\n]+:[0-9]+: [^\n]+$)");
+  static const std::regex form(R"(^[^\n]+: [^\n]+$)");
   if (!std::regex_match(m, form)) {
     std::fprintf(stderr, "bad InputError message: [%s]\n", m.c_str());
     std::abort();

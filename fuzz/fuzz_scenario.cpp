@@ -1,4 +1,4 @@
-// Scenario files (DESIGN.md section 4): loadScenario, then the schedule queried across the run.
+// Scenario files (docs/design.md section 4): loadScenario, then the schedule queried across the run.
 #include "fuzz/fuzz_common.h"
 #include "scenario/scenario.h"
 

@@ -4,7 +4,7 @@
 
   Frame: x forward, y left, z up. rear_frame origin = tandem centre (midpoint of the two tandem
   pivots, at pivot = wheel-centre height), placed so the tyres start 5 mm above z = 0.
-  Parameters: DESIGN.md section 6 (16 000 kg, front share 30 %, wheelbase 6.1 m, tandem spacing
+  Parameters: docs/design.md section 6 (16 000 kg, front share 30 %, wheelbase 6.1 m, tandem spacing
   1.52 m, track 2.5 m, CG height ~1.3 m, tyre 14.00-24: rolling radius 0.66 m, width 0.37 m).
 
   Names of bodies, joints, tendons, equalities, actuators, sites and tyre geoms are a contract
@@ -421,7 +421,7 @@
 
   <tendon>
     <!-- drive through wheel + bogie pivot: the reaction goes into the rear frame at the pivot,
-         as the tandem's input sprocket does (DESIGN.md section 7) -->
+         as the tandem's input sprocket does (docs/design.md section 7) -->
     <fixed name="drive_left">
       <joint joint="wheel_rl_f" coef="1"/>
       <joint joint="tandem_left_pivot" coef="1"/>

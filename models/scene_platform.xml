@@ -4,7 +4,7 @@
 <mujoco model="grader_platform">
   <include file="grader.xml"/>
 
-  <!-- 2 ms implicit step; elliptic cone: friction is heading-independent (DESIGN.md section 7) -->
+  <!-- 2 ms implicit step; elliptic cone: friction is heading-independent (docs/design.md section 7) -->
   <option timestep="0.002" integrator="implicit" cone="elliptic"/>
   <size nuserdata="0"/>
   <statistic center="2.5 0 1.2" extent="12"/>

@@ -4,7 +4,7 @@
 <mujoco model="grader_slope">
   <include file="grader.xml"/>
 
-  <!-- 2 ms implicit step; elliptic cone: friction is heading-independent (DESIGN.md section 7).
+  <!-- 2 ms implicit step; elliptic cone: friction is heading-independent (docs/design.md section 7).
        noslip_iterations 10: with the file's condim 3 tyres a wheel-locked machine crept down the
        grade at 42 mm/s without it, 0 with it (no effect on condim-1 contacts: no friction rows) -->
   <option timestep="0.002" integrator="implicit" cone="elliptic" noslip_iterations="10"/>

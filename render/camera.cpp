@@ -1,7 +1,9 @@
 #include "render/camera.h"
 
 #include <cmath>
+#include <vector>
 
+#include "core/suggest.h"
 #include "render/flag_error.h"
 #include "render/video_settings.h"
 
@@ -35,8 +37,13 @@ CameraRig::CameraRig(const mjModel* m, const std::string& mode) : ids_(m) {
     fixedId_ = mj_name2id(m, mjOBJ_CAMERA, mode.c_str());
     if (fixedId_ < 0) {
       std::string names;
-      for (int i = 0; i < m->ncam; ++i) names += std::string(", ") + mj_id2name(m, mjOBJ_CAMERA, i);
-      throw FlagError("--camera", "unknown camera (got " + mode + ", expected chase, chase_level, front, side, top, wheel" + names + ")");
+      std::vector<std::string> all = {"chase", "chase_level", "front", "side", "top", "wheel"};
+      for (int i = 0; i < m->ncam; ++i) {
+        names += std::string(", ") + mj_id2name(m, mjOBJ_CAMERA, i);
+        all.push_back(mj_id2name(m, mjOBJ_CAMERA, i));
+      }
+      throw FlagError("--camera", "unknown camera (got " + mode + ", expected chase, chase_level, front, side, top, wheel" +
+                                      names + didYouMean(mode, all) + ")");
     }
   }
 }

@@ -101,7 +101,7 @@ std::vector<Figure> figures() {
       {"vehicle_speed", "Vehicle speed and gear (cf. thesis Fig. 4.14)",
        {{"vehicle speed [km/h]", "gear [-] (F+, R-, 0 = N)",
          {curve("vehicle_speed_kmh", "vehicle speed", kA),
-          curve("gear_engaged", "gear engaged (right axis)", kB, true)}}}},
+          curve("gear_engaged", "gear engaged (right)", kB, true)}}}},
       {"torque_ratio", "Front/rear torque split (cf. thesis Fig. 4.15)",
        {{"torque ratio front/rear [-]", "",
          {ratio("front_torque_desired_Nm", "desired front / rear", kA),
@@ -115,8 +115,8 @@ std::vector<Figure> figures() {
           curve("inching_pct", "inching", kB)}},
         {"gear [-]", "AWD [0/1]",
          {curve("gear", "gear selected", kA), curve("gear_engaged", "gear engaged", kB),
-          curve("awd_button", "AWD button (right axis)", kC, true),
-          curve("awd_active", "AWD active (right axis)", kD, true)}}}},
+          curve("awd_button", "AWD button (right)", kC, true),
+          curve("awd_active", "AWD active (right)", kD, true)}}}},
   };
 }
 
@@ -156,8 +156,8 @@ std::string quoted(const std::string& t) {
 
 // An axis range around [lo, hi] with 6 % room each side, so a line at the top or bottom of its
 // range (throttle 100 %, gear 3, AWD 1) is drawn inside the frame, not on it.
-std::string paddedRange(double lo, double hi) {
-  double pad = 0.06 * (hi - lo);
+std::string paddedRange(double lo, double hi, double room = 0.06) {
+  double pad = room * (hi - lo);
   if (!(pad > 0)) pad = std::max(1.0, 0.06 * std::fabs(hi));  // a constant: a band around it
   char b[96];
   std::snprintf(b, sizeof b, "[%.6g:%.6g]", lo - pad, hi + pad);
@@ -235,8 +235,8 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
     << "set xrange " << paddedRange(t0, t1) << "\n"
     // Fixed margins keep the panels' time axes aligned; the legends sit in the right margin, off
     // the data.
-    << "set lmargin at screen 0.08\nset rmargin at screen 0.72\n"
-    << "set key at screen 0.80, graph 1 left top Left reverse samplen 3 box opaque\n";
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n"
+    << "set key at screen 0.775, graph 1 left top Left reverse samplen 3 box opaque\n";
   for (const Figure& f : figs) {
     std::vector<Drawn> drawn;
     std::vector<std::vector<double>> series;  // the figure's data file columns after time
@@ -297,7 +297,8 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
       s << "set ylabel '" << quoted(p.ylabel) << "'\nset yrange " << paddedRange(lo[yAxis], hi[yAxis]) << "\n";
       if (usesY2)
         s << "set y2label '" << quoted(p.y2label) << "'\nset y2tics\nset ytics nomirror\nset y2range "
-          << paddedRange(lo[1], hi[1]) << "\n";
+          << paddedRange(lo[1], hi[1], 0.25) << "\n";  // more room than the left axis: a right-axis
+                                                    // line at its top does not hide one at the left's
       else
         s << "unset y2label\nunset y2tics\nset ytics mirror\n";
       s << "plot ";
@@ -338,6 +339,96 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
   if (!err.empty() || res.files.size() != finals.size()) {
     cleanUp(true);
     throw std::runtime_error("plots: " + (err.empty() ? std::string("cannot move the figures into place") : err));
+  }
+  cleanUp(false);
+  return res;
+}
+
+PlotResult writeComparePlots(const std::vector<std::string>& csvPaths, const std::vector<std::string>& labels,
+                             const std::vector<std::string>& columns, const std::string& dir) {
+  static const char* styles[] = {kA, kB, kC, kD};
+  std::vector<Table> tables;
+  for (const std::string& p : csvPaths) tables.push_back(readTable(p));
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    for (const std::string& c : columns)
+      if (!tables[i].index.count(c)) throw std::runtime_error("compare: " + csvPaths[i] + " has no column " + c);
+    if (!tables[i].index.count("t_s")) throw std::runtime_error("compare: " + csvPaths[i] + " has no column t_s");
+  }
+  PlotResult res;
+  if (mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
+    throw std::runtime_error("compare: cannot create " + dir + " (" + std::strerror(errno) + ")");
+  std::ostringstream s;
+  std::vector<std::string> tmps, finals, dataFiles;
+  for (const std::string& c : columns) {
+    double lo = INFINITY, hi = -INFINITY, t0 = INFINITY, t1 = -INFINITY;
+    const std::string data = dir + "/." + c + ".dat";
+    {
+      std::ofstream o(data);
+      char b[64];
+      for (std::size_t i = 0; i < tables.size(); ++i) {
+        const Table& t = tables[i];
+        for (std::size_t r = 0; r < t.rows.size(); ++r) {
+          const double x = t.at(r, "t_s"), y = t.at(r, c);
+          if (!std::isfinite(x)) continue;
+          t0 = std::min(t0, x), t1 = std::max(t1, x);
+          if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+          std::snprintf(b, sizeof b, "%.9g,", x);
+          o << b;
+          if (std::isfinite(y)) std::snprintf(b, sizeof b, "%.9g\n", y);
+          else std::snprintf(b, sizeof b, "NaN\n");
+          o << b;
+        }
+        o << "\n\n";  // gnuplot data block per run: `index i`
+      }
+    }
+    dataFiles.push_back(data);
+    if (!std::isfinite(lo)) {
+      res.warnings.push_back("compare: " + c + ".png left out (nothing to show: no finite value)");
+      continue;
+    }
+    const std::string tmp = dir + "/." + c + ".tmp.png";
+    tmps.push_back(tmp);
+    finals.push_back(dir + "/" + c + ".png");
+    s << "set terminal pngcairo noenhanced size 1200,600 font 'sans,11'\nset output '" << quoted(tmp) << "'\n"
+      << "set title '" << quoted(c + ": " + [&] {
+           std::string l;
+           for (const std::string& x : labels) l += (l.empty() ? "" : " vs ") + x;
+           return l;
+         }()) << "'\n"
+      << "set ylabel '" << quoted(c) << "'\nset xrange " << paddedRange(t0, t1) << "\nset yrange " << paddedRange(lo, hi)
+      << "\nplot ";
+    for (std::size_t i = 0; i < tables.size(); ++i)
+      s << (i ? ", " : "") << "'" << quoted(data) << "' index " << i << " using 1:2 with lines " << styles[i % 4]
+        << (i >= 4 ? " lw 1" : "") << " title '" << quoted(labels[i]) << "'";
+    s << "\nset output\n";
+  }
+  auto cleanUp = [&](bool all) {
+    for (const std::string& d : dataFiles) std::remove(d.c_str());
+    if (!all) return;
+    for (const std::string& t : tmps) std::remove(t.c_str());
+    for (const std::string& o : res.files) std::remove(o.c_str());
+    rmdir(dir.c_str());
+  };
+  if (finals.empty()) {
+    cleanUp(true);
+    return res;
+  }
+  const std::string script = dir + "/.compare.gp", log = dir + "/.compare.log";
+  {
+    std::ofstream f(script);
+    f << "set datafile separator ','\nset datafile missing 'NaN'\nset grid\nset xlabel 'time [s]'\n"
+      << "set lmargin at screen 0.08\nset rmargin at screen 0.72\n"
+      << "set key at screen 0.75, graph 1 left top Left reverse samplen 3 box opaque\n"
+      << s.str();
+  }
+  const std::string err = runGnuplot(script, log);
+  std::remove(script.c_str());
+  std::remove(log.c_str());
+  for (std::size_t i = 0; i < finals.size(); ++i)
+    if (err.empty() && std::rename(tmps[i].c_str(), finals[i].c_str()) == 0) res.files.push_back(finals[i]);
+  if (!err.empty() || res.files.size() != finals.size()) {
+    cleanUp(true);
+    throw std::runtime_error("compare: " + (err.empty() ? std::string("cannot move the figures into place") : err));
   }
   cleanUp(false);
   return res;

@@ -18,6 +18,13 @@ struct PlotResult {
 // column, gnuplot not installed, gnuplot's own message).
 PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title);
 
+// `grader-sim compare --plots DIR`: one PNG per column, DIR/<column>.png, the runs' curves of
+// that column overlaid on shared axes (labels[i] names csvPaths[i] in the legend). Every column
+// must be in every CSV (std::runtime_error otherwise); a column with no finite value in any run
+// is left out with a warning.
+PlotResult writeComparePlots(const std::vector<std::string>& csvPaths, const std::vector<std::string>& labels,
+                             const std::vector<std::string>& columns, const std::string& dir);
+
 // Whether a `gnuplot` executable is on PATH (checked before a run that asks for plots).
 bool haveGnuplot();
 

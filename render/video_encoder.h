@@ -1,6 +1,6 @@
 #pragma once
 // H.264 MP4 through an ffmpeg child process fed raw RGB frames over a socket. ffmpeg's libx264 is
-// the best-kept H.264 encoder on Debian and a pipe costs ~3 ms per 720p frame (DESIGN.md sec. 7),
+// the best-kept H.264 encoder on Debian and a pipe costs ~3 ms per 720p frame (docs/design.md sec. 7),
 // so linking libav would add API churn for no speed. The file is written under a temporary name
 // next to the target and renamed only when ffmpeg finished cleanly: no partial videos, ever.
 #include <sys/types.h>

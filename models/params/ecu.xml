@@ -6,17 +6,17 @@
 <params>
   <!-- Plant knowledge (eq. 4.3-4.19) -->
   <param name="ecu.pump_max_displacement_cc" value="56" min="1" max="1000"
-         source="= pump.max_displacement_cc; DESIGN.md 6: A4VG 56 class, 56 cc/rev"/>
+         source="= pump.max_displacement_cc; docs/design.md 6: A4VG 56 class, 56 cc/rev"/>
   <param name="ecu.pump_volumetric_efficiency" value="0.96" min="0.5" max="1"
-         source="eq. 4.4 eta_p; = pump.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
+         source="eq. 4.4 eta_p; = pump.volumetric_efficiency, docs/design.md 6 (0.96)"/>
   <param name="ecu.motor_max_displacement_cc" value="75" min="1" max="1000"
          source="= motor.max_displacement_cc; thesis sec. 2.6.3: 75 cc/rev"/>
   <param name="ecu.motor_min_displacement_cc" value="18" min="1" max="1000"
-         source="= motor.min_displacement_cc; DESIGN.md 6: 18 cc/rev [est] so the AWD reaches ~27 km/h"/>
+         source="= motor.min_displacement_cc; docs/design.md 6: 18 cc/rev [est] so the AWD reaches ~27 km/h"/>
   <param name="ecu.motor_volumetric_efficiency" value="0.96" min="0.5" max="1"
-         source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
+         source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, docs/design.md 6 (0.96)"/>
   <param name="ecu.front_torque_efficiency" value="0.88" min="0.5" max="1"
-         source="motor hydromechanical 0.92 x hub 0.96 (DESIGN.md 6, hub.efficiency): wheel torque per ideal V dp"/>
+         source="motor hydromechanical 0.92 x hub 0.96 (docs/design.md 6, hub.efficiency): wheel torque per ideal V dp"/>
   <param name="ecu.divider_loss_a_bar" value="0" min="0" max="50"
          source="eq. 4.12 a; = divider.loss_a_bar (the ECU's copy of the valve curve; zeroed by the binding for dual_pump_pto)"/>
   <param name="ecu.divider_loss_b_bar_per_lpm" value="0.03" min="0" max="10"
@@ -24,21 +24,21 @@
   <param name="ecu.divider_loss_c_bar_per_lpm2" value="6e-4" min="0" max="1"
          source="eq. 4.12 c; = divider.loss_c_bar_per_lpm2"/>
   <param name="ecu.hub_ratio" value="30" min="1" max="200"
-         source="N_F of eq. 4.14; = hub.ratio, DESIGN.md 6: 30 [est]"/>
+         source="N_F of eq. 4.14; = hub.ratio, docs/design.md 6: 30 [est]"/>
   <param name="ecu.rear_ratio_forward" value="121.6 73.0 47.6 31.3 21.1 13.7" min="1" max="1000"
-         source="g of eq. 4.14 for F1..F6; = transmission.ratio_forward, DESIGN.md 6"/>
+         source="g of eq. 4.14 for F1..F6; = transmission.ratio_forward, docs/design.md 6"/>
   <param name="ecu.rear_ratio_reverse" value="121.6 47.6 21.1" min="1" max="1000"
-         source="g for R1..R3 = F1, F3, F5; = transmission.ratio_reverse, DESIGN.md 6"/>
+         source="g for R1..R3 = F1, F3, F5; = transmission.ratio_reverse, docs/design.md 6"/>
   <param name="ecu.driveline_efficiency" value="0.88" min="0.1" max="1"
-         source="= driveline.efficiency, DESIGN.md 6: 0.88 [est]"/>
+         source="= driveline.efficiency, docs/design.md 6: 0.88 [est]"/>
   <param name="ecu.wheel_radius_m" value="0.66" min="0.1" max="3"
-         source="DESIGN.md 6: rolling radius 0.66 m (14.00-24)"/>
+         source="docs/design.md 6: rolling radius 0.66 m (14.00-24)"/>
   <param name="ecu.bulk_modulus_Pa" value="1.0e9" min="1e7" max="3e9"
-         source="B of eq. 4.11, 4.26; = fluid.bulk_modulus_Pa, DESIGN.md 6: 1 GPa effective"/>
+         source="B of eq. 4.11, 4.26; = fluid.bulk_modulus_Pa, docs/design.md 6: 1 GPa effective"/>
   <param name="ecu.line_volume_m3" value="1.5e-3" min="1e-6" max="0.1"
-         source="V of eq. 3.20 (dp/dt = B/V sum Q); = line.volume_m3, DESIGN.md 6: 1.5 L [est]"/>
+         source="V of eq. 3.20 (dp/dt = B/V sum Q); = line.volume_m3, docs/design.md 6: 1.5 L [est]"/>
   <param name="ecu.max_pressure_bar" value="400" min="10" max="1000"
-         source="desired-torque and creep pressure cap; DESIGN.md 6: A4VG nominal 400 bar (relief 420)"/>
+         source="desired-torque and creep pressure cap; docs/design.md 6: A4VG nominal 400 bar (relief 420)"/>
   <param name="ecu.max_hydraulic_power_kW" value="60" min="0.1" max="1000"
          source="[est] P = dp Q / 600 cap: ~46 % of the 130 kW engine so the rear keeps the larger share; pump corner 400 bar x 118 L/min = 79 kW"/>
   <param name="ecu.engine_reference_torque_Nm" value="838" min="1" max="10000"
@@ -46,9 +46,9 @@
 
   <!-- AWD control law (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
   <param name="ecu.front_torque_share" value="0.30" min="0" max="1"
-         source="power regulation: front share of engine torque at the wheels = front axle load share, DESIGN.md 6 (30 %)"/>
+         source="power regulation: front share of engine torque at the wheels = front axle load share, docs/design.md 6 (30 %)"/>
   <param name="ecu.front_lead" value="0.015" min="0" max="0.1"
-         source="thesis 4.1.6 lead factor; DESIGN.md 6: front leads rear by 1-2 %"/>
+         source="thesis 4.1.6 lead factor; docs/design.md 6: front leads rear by 1-2 %"/>
   <param name="ecu.torque_error_gain_per_s" value="15" min="0.1" max="1000"
          source="[est] Fig 4.8 error coefficient k: on the machine the tyres' slip compliance slows the torque loop well below k (k = 5 took ~0.7 s to settle after activation in simulation 1; 15 settles within 1 s; 1/k = 0.067 s on the ideal plant)"/>
   <param name="ecu.torque_integral_gain_per_s" value="2" min="0" max="100"

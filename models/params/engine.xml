@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Diesel engine, throttle map and governor (thesis ch. 3.1-3.2, eq. 3.1-3.3; DESIGN.md 6).
+<!-- Diesel engine, throttle map and governor (thesis ch. 3.1-3.2, eq. 3.1-3.3; docs/design.md 6).
      Speeds at this interface are in rpm as in the thesis; the code works in rad/s internally. -->
 <params>
   <!-- eq. 3.1: desired engine speed = idle + slope * throttle% -->
@@ -9,9 +9,9 @@
          source="thesis eq. 3.1: 14 rpm per % throttle (800..2200 rpm over 0..100 %)"/>
 
   <param name="engine.inertia_kgm2" value="1.2" min="0.01" max="100"
-         source="[est] engine + flywheel, DESIGN.md 6"/>
+         source="[est] engine + flywheel, docs/design.md 6"/>
   <param name="engine.rated_power_W" value="130000" min="1000" max="2000000"
-         source="DESIGN.md 6: 130 kW at 2200 rpm (net flywheel power; documents the curve below, not used by the model)"/>
+         source="docs/design.md 6: 130 kW at 2200 rpm (net flywheel power; documents the curve below, not used by the model)"/>
 
   <!-- Indicated (governor) torque limit. The governor torque is the J1939 'indicated' torque and
        eq. 3.3 friction is subtracted from it (thesis Fig 3.5), so this curve = brake spec + eq. 3.3
@@ -20,7 +20,7 @@
        high-idle droop cuts fuel to zero by 2350 rpm; below 600 rpm it falls to zero at standstill. -->
   <param name="engine.max_torque_curve_rpm"
          value="0 600 800 1000 1200 1400 1600 1800 2000 2200 2300 2350" min="0" max="5000"
-         source="[est] Deere 6068-class 130 kW shape; DESIGN.md 6 (rated 2200, peak at 1400 rpm)"/>
+         source="[est] Deere 6068-class 130 kW shape; docs/design.md 6 (rated 2200, peak at 1400 rpm)"/>
   <param name="engine.max_torque_curve_Nm"
          value="0 557 644 731 798 838 831 798 750 696 350 0" min="0" max="10000"
          source="[est] brake torque (peak 733 Nm = 1.3 x rated 564 Nm) + eq. 3.3 friction; droop to 0 by 2350 rpm"/>

@@ -1,18 +1,18 @@
 <?xml version="1.0"?>
 <!-- Powershift transmission, clutch/inching, driveline coupling, differential and service brakes
-     (thesis sec. 3.3, eq. 3.4-3.5; DESIGN.md 6). -->
+     (thesis sec. 3.3, eq. 3.4-3.5; docs/design.md 6). -->
 <params>
   <!-- eq. 3.4: total ratio i_total = i_tm * i_d * i_t (transmission x differential x tandem) -->
   <param name="transmission.ratio_forward" value="121.6 73.0 47.6 31.3 21.1 13.7" min="1" max="1000"
-         source="DESIGN.md 6: total ratios F1..F6, fitted to Cat 140M speeds (4.5..40 km/h at 2200 rpm)"/>
+         source="docs/design.md 6: total ratios F1..F6, fitted to Cat 140M speeds (4.5..40 km/h at 2200 rpm)"/>
   <param name="transmission.ratio_reverse" value="121.6 47.6 21.1" min="1" max="1000"
-         source="DESIGN.md 6: R1..R3 = F1, F3, F5 (magnitudes; reverse sign applied in code)"/>
+         source="docs/design.md 6: R1..R3 = F1, F3, F5 (magnitudes; reverse sign applied in code)"/>
   <param name="transmission.shift_time_s" value="0.4" min="0" max="5"
          source="[est] powershift 0.3-0.5 s; thesis models the shift as an open gear on a timer"/>
 
   <!-- eq. 3.5, applied in the direction of power flow -->
   <param name="driveline.efficiency" value="0.88" min="0.1" max="1"
-         source="[est] DESIGN.md 6: transmission + differential + tandem 0.85-0.90"/>
+         source="[est] docs/design.md 6: transmission + differential + tandem 0.85-0.90"/>
   <param name="driveline.efficiency_blend_power_W" value="500" min="1" max="100000"
          source="[est] power band over which eta switches between driving and overrun (avoids chatter at standstill)"/>
 

@@ -2,7 +2,7 @@
 <!-- Tyre-ground force model (src/tyre/README.md). 14.00-24 grader tyre, 1.37 m diameter. -->
 <params>
   <param name="tyre.rolling_radius_m" value="0.66" min="0.1" max="2"
-         source="DESIGN.md 6: 14.00-24 tyre, rolling radius 0.66 m [est] from 1.37 m diameter"/>
+         source="docs/design.md 6: 14.00-24 tyre, rolling radius 0.66 m [est] from 1.37 m diameter"/>
   <param name="tyre.tread_stiffness_N_per_m" value="2000000" min="1e4" max="1e8"
          source="[est] tread (carcass + tread) stiffness between rim and patch, a tyre property (TMeasy: Rill, First order tire dynamics, 2006; Road Vehicle Dynamics 2011, ch. 3, where c_x is a tyre datum). Chosen so that the small-slip relaxation length sigma = N k0 / c is 0.12 m on dry clay loam at 27 kN and 0.42 m on concrete at 30 kN (Pacejka ch. 7-8: sigma_kappa = C_Fkappa / C_Fx, of the order of the contact length); 2 MN/m equals the old concrete spring, so omega*dt = 0.24 at 2 ms (README 4). Physical max deflection mu_p N / c = 7 mm on clay loam, 13 mm on concrete"/>
   <param name="tyre.initial_slope_ratio" value="2.5" min="2" max="4"

@@ -30,6 +30,12 @@
 //   motor_speed_right_rpm, wheel_speed_fl_rpm, wheel_speed_fr_rpm, front_torque_actual_Nm,
 //   pump_flow_lpm.
 //
+// Both also read a grader-sim timeseries.csv (`run -o DIR` writes DIR/timeseries.csv): ecu-replay
+// rebuilds the J1939 frames and sensors from its signals (src/sim/timeseries_replay.h),
+// hydro-replay takes the pump and motor commands from the logged displacements
+// (src/replay/replay_log.cpp). Sample logs: tests/data/ecu_replay_sim1.csv,
+// tests/data/hydro_replay_rig.csv.
+//
 // Both logs: '#' comment lines and blank lines are skipped; a column not listed here, or one
 // given twice, is an error (a misspelt optional column would otherwise silently default).
 // Bad logs: one line FILE:LINE: ..., exit 2, nothing written (output is built in memory first).
@@ -45,6 +51,7 @@
 #include "replay/replay_log.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
+#include "sim/timeseries_replay.h"
 
 namespace gs::cli {
 
@@ -69,8 +76,10 @@ void write(const std::string& out, const std::string& text) {
 }
 
 std::string ecuReplay(const std::string& path, double fixedDt) {
-  const EcuLog log = loadEcuLog(path);  // a bad row anywhere: no output at all
-  return runEcuReplay(log, ecu::loadEcuParams(loadDefaultParams(modelsDir())), fixedDt);
+  const ParamSet p = loadDefaultParams(modelsDir());
+  // A bad row anywhere: no output at all.
+  const EcuLog log = fileIsGraderTimeseries(path) ? ecuLogFromTimeseries(path, p) : loadEcuLog(path);
+  return runEcuReplay(log, ecu::loadEcuParams(p), fixedDt);
 }
 
 std::string hydroReplay(const std::string& path, const std::string& config) {
@@ -119,7 +128,7 @@ struct ReplayArgs {
 Command addEcuReplayCommand(CLI::App& app) {
   auto args = std::make_shared<ReplayArgs>();
   CLI::App* sub = app.add_subcommand("ecu-replay", "run the AWD controller alone on a recorded J1939/sensor log (CSV)");
-  sub->add_option("log", args->log, "log CSV (t_s, eec1, eec2, etc2, ccvs1 as hex, awd_button, mode, direction, sensors)")->required();
+  sub->add_option("log", args->log, "log CSV (t_s, eec1, eec2, etc2, ccvs1 as hex, awd_button, mode, direction, sensors), or a grader-sim timeseries.csv")->required();
   sub->add_option("-o,--out", args->out, "output CSV (default stdout)");
   sub->add_option("--dt", args->dt, "fixed controller cycle [s] (default: the t_s spacing; a simulation's own log: its timestep)")
       ->check(CLI::PositiveNumber);
@@ -133,7 +142,7 @@ Command addEcuReplayCommand(CLI::App& app) {
 Command addHydroReplayCommand(CLI::App& app) {
   auto args = std::make_shared<ReplayArgs>();
   CLI::App* sub = app.add_subcommand("hydro-replay", "feed a recorded engine speed and pump command to the hydrostatic drive on the platform rig");
-  sub->add_option("log", args->log, "log CSV (t_s, engine_speed_rpm, pump_cmd_pct[, motor_cmd_pct, awd, front_load_Nm])")->required();
+  sub->add_option("log", args->log, "log CSV (t_s, engine_speed_rpm, pump_cmd_pct[, motor_cmd_pct, awd, front_load_Nm]), or a grader-sim timeseries.csv")->required();
   sub->add_option("-o,--out", args->out, "output CSV (default stdout)");
   sub->add_option("--config", args->config, "single_pump_divider (default) or dual_pump_pto");
   return {sub, [args] {

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "core/input_error.h"
 #include "render/camera.h"
+#include "render/hud.h"
 #include "render/plots.h"
 #include "render/video_recorder.h"
 #include "sim/runner.h"
@@ -76,9 +77,10 @@ int run(const RunArgs& a) {
     std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), %ld steps\n",
                 sc.name.c_str(), s["duration_s"].get<double>(), s["wall_time_s"].get<double>(),
                 s["real_time_factor"].get<double>(), s["steps"].get<long>());
-    std::printf("  distance %.1f m, max speed %.2f km/h, final speed %.2f km/h, engine %.0f rpm\n",
-                s["distance_m"].get<double>(), s["max_speed_kmh"].get<double>(),
-                s["final_speed_kmh"].get<double>(), s["final_engine_speed_rpm"].get<double>());
+    auto num = [&](const char* key, int decimals) { return render::fixed(s[key].get<double>(), decimals); };
+    std::printf("  distance %s m, max speed %s km/h, final speed %s km/h, engine %s rpm\n",
+                num("distance_m", 1).c_str(), num("max_speed_kmh", 2).c_str(), num("final_speed_kmh", 2).c_str(),
+                num("final_engine_speed_rpm", 0).c_str());
     if (s.contains("front_drive_note"))
       std::printf("  note: %s\n", s["front_drive_note"].get<std::string>().c_str());
     std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", opt.out_dir.c_str(),

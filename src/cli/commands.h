@@ -14,7 +14,7 @@ struct Command {
   std::function<int()> run;
 };
 
-std::string modelsDir();  // $GRADER_SIM_MODELS or the source tree's models/
+std::string modelsDir();  // $GRADER_SIM_MODELS, the installed models beside the binary, or the source tree's models/
 
 Command addRunCommand(CLI::App& app);
 Command addParamsCommand(CLI::App& app);
@@ -24,5 +24,7 @@ Command addEcuReplayCommand(CLI::App& app);   // cmd_replay.cpp
 Command addHydroReplayCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 Command addMergeCommand(CLI::App& app);
+Command addColumnsCommand(CLI::App& app);     // cmd_columns.cpp
+Command addCompareCommand(CLI::App& app);     // cmd_compare.cpp
 
 }  // namespace gs::cli

@@ -1,5 +1,7 @@
-// grader-sim: command-line entry point (DESIGN.md section 4).
+// grader-sim: command-line entry point (docs/design.md section 4).
 // Exit codes: 0 success, 2 bad input, 3 simulation failed.
+#include <unistd.h>
+
 #include <cstdio>
 #include <algorithm>
 #include <cstdlib>
@@ -12,9 +14,20 @@
 
 namespace gs::cli {
 
+// $GRADER_SIM_MODELS; else, for an installed binary (cmake --install), the models installed
+// beside it (BIN/../share/grader-sim/models); else the source tree's models/ it was built from.
 std::string modelsDir() {
   const char* env = std::getenv("GRADER_SIM_MODELS");
-  return env && *env ? env : GRADER_SIM_MODELS_DIR;
+  if (env && *env) return env;
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    std::string dir(exe, static_cast<std::size_t>(n));
+    dir = dir.substr(0, dir.find_last_of('/'));
+    const std::string installed = dir + "/../" GRADER_SIM_INSTALLED_MODELS_REL;
+    if (gs::isRegularFile(installed + "/grader.xml")) return installed;
+  }
+  return GRADER_SIM_MODELS_DIR;
 }
 
 }  // namespace gs::cli
@@ -26,7 +39,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {addRunCommand(app), addParamsCommand(app),
                                          addSceneCommand(app), addSizeCommand(app),
                                          addEcuReplayCommand(app), addHydroReplayCommand(app),
-                                         addSweepCommand(app), addMergeCommand(app)};
+                                         addSweepCommand(app), addMergeCommand(app),
+                                         addCompareCommand(app), addColumnsCommand(app)};
   // The first word that is not an option must be a subcommand: CLI11 alone would only say "A
   // subcommand is required" for a misspelt one.
   std::vector<std::string> names;

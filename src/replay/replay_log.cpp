@@ -61,6 +61,11 @@ j1939::CanFrame frame(const ReplayCsv& c, std::size_t r, int col, std::uint32_t 
 
 }  // namespace
 
+bool isGraderTimeseries(const std::vector<std::string>& header) {
+  const auto has = [&](const char* n) { return std::find(header.begin(), header.end(), n) != header.end(); };
+  return has("t_s") && has("gear_engaged") && has("vehicle_speed_kmh");
+}
+
 int ReplayCsv::col(const std::string& name, bool required) const {
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name) return static_cast<int>(i);
@@ -91,7 +96,9 @@ ReplayCsv readReplayCsv(const std::string& path, const std::vector<std::string>&
     auto f = split(line);
     if (c.header.empty()) {
       std::set<std::string> seen;
-      for (const std::string& h : f) {
+      // grader-sim's own timeseries.csv: every column is known (the caller takes what it needs),
+      // and files written before 2026-12 have wheel_speed_fl/fr_rpm twice (col() takes the first).
+      for (const std::string& h : isGraderTimeseries(f) ? std::vector<std::string>{} : f) {
         if (h.empty()) throw InputError(path, n, "empty column name in the header");
         if (std::find(known.begin(), known.end(), h) == known.end()) {
           std::string list;
@@ -175,8 +182,43 @@ std::string runEcuReplay(const EcuLog& log, const ecu::EcuParams& p, double fixe
   return out;
 }
 
+namespace {
+
+// A grader-sim timeseries.csv as a hydro-replay log: the manual commands from what the run
+// logged. pump_cmd_pct = pump displacement / pump.max_displacement_cc (the actual stroke, so the
+// replay adds the swashplate lag once more); motor_cmd_pct from the left motor's displacement
+// between motor.min/max_displacement_cc; awd = awd_active; front_load_Nm 0 (a rig load is not
+// logged). Columns named like the log's own (pump_cmd_pct, ...) win where a run has them.
+ReplayCsv hydroColumnsFromTimeseries(const ReplayCsv& ts, const ParamSet& p) {
+  ReplayCsv c;
+  c.file = ts.file;
+  c.header_line = ts.header_line;
+  c.lines = ts.lines;
+  c.header = {"t_s", "engine_speed_rpm", "pump_cmd_pct", "motor_cmd_pct", "awd", "front_load_Nm"};
+  const int ct = ts.col("t_s", true), cn = ts.col("engine_speed_rpm", true);
+  const int cp = ts.col("pump_cmd_pct", false), cpd = cp >= 0 ? -1 : ts.col("pump_displacement_cc", true);
+  const int cm = ts.col("motor_cmd_pct", false), cmd = cm >= 0 ? -1 : ts.col("motor_displacement_left_cc", true);
+  const int ca = ts.col("awd_active", true), cl = ts.col("front_load_Nm", false);
+  const double vp = p.get("pump.max_displacement_cc");
+  const double vmin = p.get("motor.min_displacement_cc"), vmax = p.get("motor.max_displacement_cc");
+  char b[64];
+  auto f = [&](double v) {
+    std::snprintf(b, sizeof b, "%.9g", v + 0.0);
+    return std::string(b);
+  };
+  for (std::size_t r = 0; r < ts.rows.size(); ++r) {
+    const double pump = cp >= 0 ? ts.num(r, cp) : std::clamp(100 * ts.num(r, cpd) / vp, -100.0, 100.0);
+    const double motor = cm >= 0 ? ts.num(r, cm) : std::clamp(100 * (ts.num(r, cmd) - vmin) / (vmax - vmin), 0.0, 100.0);
+    c.rows.push_back({ts.rows[r][ct], ts.rows[r][cn], f(pump), f(motor), ts.rows[r][ca], cl >= 0 ? ts.rows[r][cl] : "0"});
+  }
+  return c;
+}
+
+}  // namespace
+
 HydroLog loadHydroLog(const std::string& path, const ParamSet& p) {
-  const ReplayCsv c = readReplayCsv(path, {"t_s", "engine_speed_rpm", "pump_cmd_pct", "motor_cmd_pct", "awd", "front_load_Nm"});
+  ReplayCsv c = readReplayCsv(path, {"t_s", "engine_speed_rpm", "pump_cmd_pct", "motor_cmd_pct", "awd", "front_load_Nm"});
+  if (isGraderTimeseries(c.header)) c = hydroColumnsFromTimeseries(c, p);
   HydroLog log;
   log.t_s = times(c);
   const int cn = c.col("engine_speed_rpm", true), cp = c.col("pump_cmd_pct", true);

@@ -23,6 +23,9 @@ struct ReplayCsv {
   // Finite number in row r, column c; InputError naming the line otherwise.
   double num(std::size_t r, int c) const;
 };
+// Whether a header is grader-sim's own timeseries.csv (both replays read one: `known` is then not
+// checked, the replay takes the columns it needs).
+bool isGraderTimeseries(const std::vector<std::string>& header);
 // `known`: the columns the log may have (any other is an InputError: a misspelt optional column
 // would otherwise be silently replaced by its default).
 ReplayCsv readReplayCsv(const std::string& path, const std::vector<std::string>& known);
@@ -43,7 +46,8 @@ struct HydroLog {
   std::vector<double> engine_speed_rpm;    // as logged
   Schedule schedule;                       // times from the first row (t_s - t_s[0])
 };
-// `p` gives the throttle map (eq 3.1 inverse: throttle = (n - idle) / speed_per_pct).
+// `p` gives the throttle map (eq 3.1 inverse: throttle = (n - idle) / speed_per_pct). A grader-sim
+// timeseries.csv is read too (pump and motor commands from the logged displacements).
 HydroLog loadHydroLog(const std::string& path, const ParamSet& p);
 
 }  // namespace gs

@@ -1,5 +1,5 @@
 #pragma once
-// A scenario file (DESIGN.md section 4): terrain, hydraulic configuration, parameter overrides and
+// A scenario file (docs/design.md section 4): terrain, hydraulic configuration, parameter overrides and
 // the operator's input schedule. Parsing is strict: any unknown element, attribute or bad value is
 // an InputError naming file and line.
 #include <string>

@@ -10,7 +10,7 @@ namespace gs {
 enum Wheel { FL = 0, FR, RL_F, RL_B, RR_F, RR_B, kWheels };
 inline bool isFront(int w) { return w == FL || w == FR; }
 
-// What the hydrostatic front drive reports each step (DESIGN.md section 4 columns).
+// What the hydrostatic front drive reports each step (docs/design.md section 4 columns).
 struct HydraulicSignals {
   bool awd_active = false;
   double pump_displacement_cc = 0, motor_displacement_left_cc = 0, motor_displacement_right_cc = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// timeseries.csv (DESIGN.md section 4): one header row, one row per output sample; every column
+// timeseries.csv (docs/design.md section 4): one header row, one row per output sample; every column
 // name carries its unit. Fixed printf formats keep reruns byte-identical.
 #include <cstdio>
 #include <string>

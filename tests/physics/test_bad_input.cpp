@@ -1,6 +1,6 @@
 // Bad input, every class in every input format, through the command line a user runs
 // (tests/README.md has the table): exit code 2, exactly one line on stderr that starts with
-// "FILE:LINE: " naming the file and line at fault, and no output file or directory left behind.
+// "FILE:LINE: " naming the file and line at fault ("FILE: " for the file as a whole), and no output file or directory left behind.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -59,7 +59,8 @@ TEST_P(BadInput, ExitTwoOneLineFileLineNoOutput) {
   const auto r = runCli(cmd + " " + input + " -o " + out + (cmd == "run" || cmd == "sweep" ? " -q" : ""));
   const std::string& err = r.err;
   EXPECT_EQ(r.rc, 2) << err;
-  const std::string where = (c.faultInOther ? other : input) + ":" + std::to_string(c.line) + ": ";
+  // Line 0: the file as a whole (missing, unreadable, empty): named without a line number.
+  const std::string where = (c.faultInOther ? other : input) + (c.line > 0 ? ":" + std::to_string(c.line) : "") + ": ";
   EXPECT_EQ(err.rfind(where, 0), 0u) << "expected " << where << "...\ngot " << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(exists(out)) << "output left behind: " << out;
@@ -200,7 +201,7 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) { return info.p
 INSTANTIATE_TEST_SUITE_P(Classes, BadInput, ::testing::ValuesIn(kCases), caseName);
 
 // The MJCF and parameter files the simulator loads from the models directory ($GRADER_SIM_MODELS):
-// missing or broken, they are bad input too, named by their path (line 0: MuJoCo's own message,
+// missing or broken, they are bad input too, named by their path (no line: MuJoCo's own message,
 // quoted in the line, gives the XML line).
 TEST(BadInput, ModelsDirectory) {
   const std::string models = dir() + "_models", out = dir() + "_outdir";
@@ -211,7 +212,7 @@ TEST(BadInput, ModelsDirectory) {
     const auto r = runCli("run " + sc + " -q -o " + out, "GRADER_SIM_MODELS='" + models + "' ");
     const std::string& err = r.err;
     EXPECT_EQ(r.rc, 2) << err;
-    EXPECT_EQ(err.rfind(expectFile + ":0: ", 0), 0u) << err;
+    EXPECT_EQ(err.rfind(expectFile + ": ", 0), 0u) << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
     EXPECT_FALSE(exists(out));
   };

@@ -1,5 +1,5 @@
 // The command line as a user meets it: exit codes, one-line errors, no partial output,
-// byte-identical reruns (DESIGN.md section 4).
+// byte-identical reruns (docs/design.md section 4).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 

@@ -1,6 +1,6 @@
 // A simulation that diverges stops with exit code 3 and one line giving the simulated time and
 // the cause; what was written is closed cleanly (whole rows) and summary.json says complete:
-// false with the failure's time and cause (DESIGN.md section 4, exit codes).
+// false with the failure's time and cause (docs/design.md section 4, exit codes).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -126,7 +126,7 @@ TEST(HydroRig, MaximumSpeedIsPumpFlowOverMinimumDisplacement) {
 // Thesis 2.6.1: differential-lock valve. Equal loads: equal speeds (1 %, the bound; the
 // circuit is symmetric, so any gap is numerical). One wheel at 20 % of the other's load:
 // position 1 is a differential (the light wheel takes the flow, the loaded one stalls); position
-// 2 keeps the speeds within the division error (3 %, DESIGN.md 6) plus the leakage difference.
+// 2 keeps the speeds within the division error (3 %, docs/design.md 6) plus the leakage difference.
 TEST(HydroRig, DifferentialLockPositions) {
   const double heavy = 75.0 * 30 * 0.96;
   {
@@ -182,7 +182,7 @@ TEST(HydroRig, FlushingFlowRisesWithLoadAndNeedsItsOrifice) {
     if (orifice) {
       EXPECT_LT(qNoLoad, 0.5) << "valve should stay centred without load";
       EXPECT_GT(q[1], qNoLoad + 3.0);
-      EXPECT_NEAR(q[1], 6.0, 1.5) << "DESIGN.md 6: ~6 L/min";
+      EXPECT_NEAR(q[1], 6.0, 1.5) << "docs/design.md 6: ~6 L/min";
       EXPECT_GE(r.h().pressure_b_bar, 0.9 * r.p().get("charge.pressure_bar"));
     }
     std::printf("[flushing] orifice %d: no load %.2f L/min, loaded %.2f L/min, low side %.2f bar, wheel %.2f rpm\n",

@@ -30,8 +30,8 @@ void on_warning(const char* msg) {
 }
 
 const char* kWheels[6] = {"fl", "fr", "rl_f", "rl_b", "rr_f", "rr_b"};
-constexpr double kMassTarget = 16000.0;      // DESIGN.md section 6
-constexpr double kFrontShareTarget = 0.30;   // DESIGN.md section 6
+constexpr double kMassTarget = 16000.0;      // docs/design.md section 6
+constexpr double kFrontShareTarget = 0.30;   // docs/design.md section 6
 constexpr double kWheelbase = 6.1;           // front axle to tandem centre, m
 constexpr double kRadius = 0.66;             // tyre rolling radius, m
 

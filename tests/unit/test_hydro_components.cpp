@@ -27,7 +27,7 @@ TEST(HydroOrifice, TurbulentAndLaminarLimits) {
   const double dp = 20e5;
   const double turb = f.discharge_coefficient * o.area() * std::sqrt(2 * dp / f.density_kgm3);
   EXPECT_NEAR(o.flow(dp).v / turb, 1.0, 1e-3);
-  // ~6 L/min at charge pressure (DESIGN.md 6 sizing of the flushing orifice): 10 %.
+  // ~6 L/min at charge pressure (docs/design.md 6 sizing of the flushing orifice): 10 %.
   EXPECT_NEAR(o.flow(22e5).v * kLpmPerM3ps, 6.0, 0.6);
   // Far below p_crit: linear in dp, odd.
   const double tiny = 1e-3 * o.criticalPressurePa();

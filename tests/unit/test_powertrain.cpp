@@ -90,7 +90,7 @@ TEST(EngineCurve, RatedPowerPeakTorqueAndDroop) {
   // the indicated-torque table.
   const double p_rated = ps.get("engine.rated_power_W");
   EXPECT_NEAR(net(2200) * 2200 * kRadpsPerRpm, p_rated, 2e-3 * p_rated);
-  // Peak net torque 1.3 x rated torque at 1400 rpm (DESIGN.md 6), 0.5 % for table rounding.
+  // Peak net torque 1.3 x rated torque at 1400 rpm (docs/design.md 6), 0.5 % for table rounding.
   const double t_rated = p_rated / (2200 * kRadpsPerRpm);
   EXPECT_NEAR(net(1400), 1.3 * t_rated, 5e-3 * 1.3 * t_rated);
   for (double n = 800; n <= 2200; n += 10) EXPECT_LE(net(n), net(1400) + 1e-9) << n;
@@ -483,7 +483,7 @@ TEST(Transmission, ShiftOpensForShiftTimeThenEngages) {
 
 TEST(Transmission, RatiosAndReverseSign) {
   Transmission tr(TransmissionParams::from(defaults()));
-  const double fwd[] = {121.6, 73.0, 47.6, 31.3, 21.1, 13.7};  // DESIGN.md 6
+  const double fwd[] = {121.6, 73.0, 47.6, 31.3, 21.1, 13.7};  // docs/design.md 6
   for (int g = 1; g <= 6; ++g) EXPECT_DOUBLE_EQ(tr.ratioOf(g), fwd[g - 1]);
   EXPECT_DOUBLE_EQ(tr.ratioOf(-1), -121.6);  // R1 = F1
   EXPECT_DOUBLE_EQ(tr.ratioOf(-2), -47.6);   // R2 = F3

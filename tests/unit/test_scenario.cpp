@@ -1,4 +1,4 @@
-// Scenario parsing and schedule semantics (DESIGN.md section 4).
+// Scenario parsing and schedule semantics (docs/design.md section 4).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -52,7 +52,7 @@ TEST(Scenario, TerrainSurfacesAndOverrides) {
   EXPECT_EQ(sc.terrain.type, gs::TerrainType::Ramp);
   EXPECT_DOUBLE_EQ(sc.terrain.grade_percent, 12);
   EXPECT_TRUE(sc.terrain.split);
-  EXPECT_DOUBLE_EQ(sc.terrain.left.mu, 0.45);   // DESIGN.md 6: wet clay loam
+  EXPECT_DOUBLE_EQ(sc.terrain.left.mu, 0.45);   // docs/design.md 6: wet clay loam
   EXPECT_DOUBLE_EQ(sc.terrain.right.mu, 0.12);  // ice
   EXPECT_EQ(sc.hydraulics, gs::HydraulicsConfig::DualPumpPto);
   EXPECT_DOUBLE_EQ(sc.params.get("vehicle.mass_kg"), 18000);

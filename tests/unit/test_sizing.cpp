@@ -144,7 +144,7 @@ TEST(SizingSpec, ThesisDesignNumbers) {
   EXPECT_NEAR(r.V_motor_req_cc, 49.17, 0.01);
   EXPECT_EQ(r.pump.size_cc, 56);
   EXPECT_EQ(r.motor.size_cc, 55);
-  // Full pump flow 118.27 l/min reaches 27 km/h at Vg min 17.4 cc (DESIGN.md 6 chose 18 cc).
+  // Full pump flow 118.27 l/min reaches 27 km/h at Vg min 17.4 cc (docs/design.md 6 chose 18 cc).
   EXPECT_NEAR(r.Q_pump_max_lpm, 118.272, 1e-9);
   EXPECT_NEAR(r.V_motor_min_cc, 118.272 * 0.96 * 1000 / 2 / 3255.4, 0.01);
   EXPECT_NEAR(r.V_motor_min_cc, 17.44, 0.01);

@@ -84,7 +84,7 @@ TEST(TyreParamsFile, LoadsTyreAndTenSurfaces) {
   const ParamSet ps = loadParams();
   const TyreParams t = TyreParams::from(ps);
   EXPECT_DOUBLE_EQ(t.rolling_radius_m, 0.66);
-  // Caterpillar Performance Handbook traction factors (DESIGN.md 6).
+  // Caterpillar Performance Handbook traction factors (docs/design.md 6).
   const std::vector<std::pair<std::string, double>> cat = {
       {"concrete", 0.90},     {"dry_clay_loam", 0.55}, {"dry_sand", 0.20}, {"ice", 0.12},
       {"loose_gravel", 0.36}, {"packed_snow", 0.20},   {"quarry", 0.65},   {"rutted_clay", 0.40},
@@ -304,7 +304,7 @@ TEST(TyreRig, ForceAbovePeakSlidesBelowHolds) {
 // ---------------------------------------------------------------------------------------------
 // Heading independence: rotating the sliding-velocity vector in the contact plane rotates the
 // force and keeps its magnitude, step by step (transient included); at full slide with slip at
-// 45 deg the force is mu_slide*N, not mu/sqrt(2) (the pyramidal-cone failure, DESIGN.md 7).
+// 45 deg the force is mu_slide*N, not mu/sqrt(2) (the pyramidal-cone failure, docs/design.md 7).
 TEST(TyreHeading, RotatedSlipGivesRotatedForceOfSameMagnitude) {
   const ParamSet ps = loadParams();
   const TyreParams t = TyreParams::from(ps);

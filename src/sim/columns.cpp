@@ -1,0 +1,147 @@
+#include "sim/columns.h"
+
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/timeseries.h"
+
+namespace gs {
+
+namespace {
+
+// Meanings by column name. Per-wheel columns (fl, fr, rl_f, rl_b, rr_f, rr_b) are described
+// once per quantity below.
+const std::map<std::string, std::string>& meanings() {
+  static const std::map<std::string, std::string> m = [] {
+    std::map<std::string, std::string> d = {
+        {"t_s", "simulated time from the end of the settling phase"},
+        {"throttle_pct", "throttle pedal (schedule)"},
+        {"brake_pct", "service brake pedal (schedule)"},
+        {"inching_pct", "inching pedal; 100 = clutch fully open (schedule)"},
+        {"gear", "gear selected: sign = direction, 0 = neutral (F3 = 3, R1 = -1)"},
+        {"gear_engaged", "gear actually engaged; 0 while a shift has the gear open"},
+        {"mode", "operating mode: 0 park, 1 work & travel, 2 travel, 3 creep"},
+        {"awd_button", "AWD button (0/1)"},
+        {"awd_active", "AWD controller driving the front wheels (0/1)"},
+        {"engine_speed_rpm", "engine speed"},
+        {"engine_desired_rpm", "governor set point from the throttle (thesis eq. 3.1)"},
+        {"engine_torque_Nm", "governor torque, gross (indicated), before friction (thesis eq. 3.2)"},
+        {"engine_friction_Nm", "engine friction torque (thesis eq. 3.3)"},
+        {"clutch_torque_Nm", "torque through the modulated clutch into the transmission"},
+        {"pump_load_torque_Nm", "hydrostatic pump load on the engine shaft"},
+        {"vehicle_speed_kmh", "forward speed of the rear frame (signed)"},
+        {"pump_displacement_cc", "pump displacement, signed with the flow direction (cm^3/rev)"},
+        {"motor_displacement_left_cc", "left front wheel-motor displacement (cm^3/rev)"},
+        {"motor_displacement_right_cc", "right front wheel-motor displacement (cm^3/rev)"},
+        {"pressure_high_bar", "high-side line pressure of the front-drive circuit"},
+        {"pressure_low_bar", "low-side line pressure of the front-drive circuit"},
+        {"front_torque_desired_Nm", "front-axle wheel torque the AWD controller asks for (sum of both wheels)"},
+        {"front_torque_actual_Nm", "front-axle wheel torque delivered by the wheel motors (sum)"},
+        {"wheel_speed_rear_rpm", "mean spin of the four tandem wheels"},
+        {"traction_front_N", "longitudinal ground force on the front tyres (sum, + forward)"},
+        {"traction_rear_N", "longitudinal ground force on the tandem tyres (sum, + forward)"},
+        {"normal_front_N", "contact normal force on the front tyres (sum)"},
+        {"normal_rear_N", "contact normal force on the tandem tyres (sum)"},
+        {"slip_front", "mean longitudinal slip of the front tyres (-1..1)"},
+        {"slip_rear", "mean longitudinal slip of the tandem tyres (-1..1)"},
+        {"diff_lock", "flow divider in the locked (equal split) position (0/1)"},
+        {"pump_flow_lpm", "pump delivery into the high side"},
+        {"relief_flow_lpm", "flow over the cross-port relief valves"},
+        {"flushing_flow_lpm", "flow out through the flushing valve"},
+        {"hydraulic_power_in_kW", "hydraulic power the pump delivers (p dQ)"},
+        {"hydraulic_power_out_kW", "hydraulic power the wheel motors take"},
+        {"x_m", "tandem centre, world x (the terrain rises along +x)"},
+        {"y_m", "tandem centre, world y"},
+        {"z_m", "tandem centre, world z"},
+        {"pitch_deg", "rear-frame pitch, + nose up"},
+        {"heading_deg", "rear-frame heading from +x"},
+        {"articulation_deg", "frame articulation angle"},
+        {"steer_cmd_deg", "articulation command (schedule)"},
+        {"blade_force_N", "draft force at the blade edge (schedule)"},
+        {"rear_diff_lock", "rear differential lock (schedule, 0/1)"},
+        {"sprocket_torque_left_Nm", "drive torque into the left tandem (at the wheels)"},
+        {"sprocket_torque_right_Nm", "drive torque into the right tandem (at the wheels)"},
+        {"pressure_a_bar", "pump port A pressure"},
+        {"pressure_b_bar", "pump port B pressure"},
+        {"pressure_motor_left_bar", "left wheel-motor port pressure"},
+        {"pressure_motor_right_bar", "right wheel-motor port pressure"},
+        {"pressure_charge_bar", "charge circuit pressure"},
+        {"clutch_pressure_bar", "hub clutch actuation pressure"},
+        {"motor_speed_left_rpm", "left wheel-motor shaft speed"},
+        {"motor_speed_right_rpm", "right wheel-motor shaft speed"},
+        {"motor_torque_left_Nm", "left wheel-motor shaft torque"},
+        {"motor_torque_right_Nm", "right wheel-motor shaft torque"},
+        {"wheel_torque_fl_Nm", "front-left wheel torque after the hub planetary"},
+        {"wheel_torque_fr_Nm", "front-right wheel torque after the hub planetary"},
+        {"pump_torque_engine_Nm", "pump torque on the engine shaft"},
+        {"pump_flow_ideal_lpm", "pump geometric flow (displacement x speed)"},
+        {"leakage_flow_lpm", "internal leakage of pump and motors"},
+        {"charge_flow_lpm", "charge pump delivery"},
+        {"charge_relief_flow_lpm", "flow over the charge relief valve"},
+        {"makeup_flow_lpm", "make-up flow through the check valves into the low side"},
+        {"divider_flow_left_lpm", "flow divider output to the left motor"},
+        {"divider_flow_right_lpm", "flow divider output to the right motor"},
+        {"cavitation_flow_lpm", "flow the low side lacks (cavitation)"},
+        {"divider_position", "flow divider valve position: 1 differential, 2 locked split"},
+        {"pump_shaft_power_kW", "mechanical power into the pump shaft"},
+        {"motor_shaft_power_kW", "mechanical power out of the motor shafts"},
+        {"loss_leakage_kW", "power lost to leakage"},
+        {"loss_relief_kW", "power lost over the relief valves"},
+        {"loss_charge_relief_kW", "power lost over the charge relief valve"},
+        {"loss_makeup_kW", "power lost in the make-up checks"},
+        {"loss_flushing_kW", "power lost through the flushing valve"},
+        {"loss_divider_kW", "power lost in the flow divider"},
+        {"loss_friction_kW", "mechanical friction loss of pump and motors"},
+        {"loss_hub_kW", "power lost in the hub planetaries"},
+        {"stored_power_kW", "rate of energy stored in the line compressibility"},
+    };
+    const char* wheels[][2] = {{"fl", "front left"},      {"fr", "front right"},    {"rl_f", "left tandem, front"},
+                               {"rl_b", "left tandem, back"}, {"rr_f", "right tandem, front"}, {"rr_b", "right tandem, back"}};
+    for (const auto& w : wheels) {
+      const std::string id = w[0], where = w[1];
+      d["normal_" + id + "_N"] = "contact normal force, " + where;
+      d["traction_" + id + "_N"] = "longitudinal ground force, " + where + " (+ forward)";
+      d["slip_" + id] = "longitudinal slip, " + where;
+      d["wheel_speed_" + id + "_rpm"] = "wheel spin about its axle, " + where;
+    }
+    return d;
+  }();
+  return m;
+}
+
+}  // namespace
+
+std::string unitOfColumn(const std::string& name) {
+  static const std::vector<std::pair<std::string, std::string>> suffix = {
+      {"_kmh", "km/h"}, {"_rpm", "rpm"}, {"_pct", "%"}, {"_deg", "deg"}, {"_bar", "bar"}, {"_lpm", "L/min"},
+      {"_kW", "kW"},    {"_Nm", "N m"},  {"_cc", "cm^3/rev"}, {"_N", "N"}, {"_m", "m"},   {"_s", "s"}};
+  for (const auto& [s, u] : suffix)
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) return u;
+  return "-";
+}
+
+std::vector<ColumnDoc> timeseriesColumns() {
+  std::vector<ColumnDoc> out;
+  std::stringstream ss(TimeseriesWriter::header());
+  for (std::string c; std::getline(ss, c, ',');) {
+    const auto it = meanings().find(c);
+    if (it == meanings().end()) throw std::logic_error("timeseries column " + c + " has no meaning in src/sim/columns.cpp");
+    out.push_back({c, unitOfColumn(c), it->second});
+  }
+  return out;
+}
+
+std::string columnsMarkdown() {
+  std::ostringstream os;
+  os << "# timeseries.csv columns\n\n"
+     << "Generated by `grader-sim columns` from the writer's column list (src/sim/timeseries.cpp) and\n"
+     << "src/sim/columns.cpp; a test fails when this file is out of date. One row per `output_dt`;\n"
+     << "columns are looked up by name (new ones are appended), and every name appears once. The unit is\n"
+     << "the name's suffix; `-` is a count, flag or ratio.\n\n"
+     << "| column | unit | meaning |\n|---|---|---|\n";
+  for (const ColumnDoc& c : timeseriesColumns()) os << "| `" << c.name << "` | " << c.unit << " | " << c.meaning << " |\n";
+  return os.str();
+}
+
+}  // namespace gs

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# A new user's first commands on every shipped file (CMakeLists.txt globs scenarios/ and
+# scenarios/sizing/, so a file added later is checked too):
+#   check_outputs.sh run  GRADER_SIM SCENARIO.xml  -- `run --plots` exits 0, prints nothing on
+#       stderr but "warning: plots: ..." lines, writes PNG figures, and timeseries.csv names
+#       every column once
+#   check_outputs.sh size GRADER_SIM SPEC.xml      -- `size --plot` exits 0 and writes a PNG
+set -u
+kind=$1 bin=$2 file=$3
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL ($file): $*"; sed 's/^/  stderr: /' "$out/err"; exit 1; }
+isPng() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+if [ "$kind" = run ]; then
+  "$bin" run "$file" -q --plots -o "$out/run" 2> "$out/err"
+  rc=$?
+  [ $rc -eq 0 ] || fail "exit $rc"
+  grep -v '^warning: plots: ' "$out/err" && fail "unexpected stderr"
+  n=0
+  for p in "$out"/run/plots/*.png; do
+    [ -e "$p" ] || continue
+    isPng "$p" || fail "$p is not a PNG"
+    n=$((n + 1))
+  done
+  [ $n -ge 6 ] || fail "only $n figures"
+  dup=$(head -1 "$out/run/timeseries.csv" | tr ',' '\n' | sort | uniq -d)
+  [ -z "$dup" ] || fail "columns named twice in timeseries.csv: $dup"
+  echo "ok: $n figures, $(head -1 "$out/run/timeseries.csv" | tr ',' '\n' | wc -l) unique columns"
+else
+  "$bin" size "$file" -o "$out/design.xml" --plot "$out/fig.png" > /dev/null 2> "$out/err"
+  rc=$?
+  [ $rc -eq 0 ] || fail "exit $rc"
+  isPng "$out/fig.png" || fail "no PNG figure"
+  echo "ok"
+fi
