@@ -6,10 +6,26 @@
 
 namespace gs::render {
 
-// Writes DIR/plots/*.png from `csvPath` and returns their paths. Every figure is drawn under a
-// temporary name and renamed only when gnuplot succeeded: on failure nothing is left and
-// std::runtime_error says why (a missing column, gnuplot not installed, gnuplot's own message).
-std::vector<std::string> writePlots(const std::string& csvPath, const std::string& outDir,
-                                    const std::string& title);
+struct PlotResult {
+  std::vector<std::string> files;     // the PNGs written
+  std::vector<std::string> warnings;  // one line per panel or figure left out (nothing to show)
+};
+
+// Writes DIR/plots/*.png from `csvPath`. A panel whose curves have no finite value (the torque
+// ratio when the rear torque is about zero all run) is left out with a warning, and a figure
+// with no panel left is not drawn. Every figure is drawn under a temporary name and renamed only
+// when gnuplot succeeded: on failure nothing is left and std::runtime_error says why (a missing
+// column, gnuplot not installed, gnuplot's own message).
+PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title);
+
+// `grader-sim compare --plots DIR`: one PNG per column, DIR/<column>.png, the runs' curves of
+// that column overlaid on shared axes (labels[i] names csvPaths[i] in the legend). Every column
+// must be in every CSV (std::runtime_error otherwise); a column with no finite value in any run
+// is left out with a warning.
+PlotResult writeComparePlots(const std::vector<std::string>& csvPaths, const std::vector<std::string>& labels,
+                             const std::vector<std::string>& columns, const std::string& dir);
+
+// Whether a `gnuplot` executable is on PATH (checked before a run that asks for plots).
+bool haveGnuplot();
 
 }  // namespace gs::render

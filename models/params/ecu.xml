@@ -6,21 +6,21 @@
 <params>
   <!-- Plant knowledge (eq. 4.3-4.19) -->
   <param name="ecu.pump_max_displacement_cc" value="56" min="1" max="1000"
-         source="= pump.max_displacement_cc; DESIGN.md 6: A4VG 56 class, 56 cc/rev"/>
+         source="= pump.max_displacement_cc; docs/design.md 6: A4VG 56 class, 56 cc/rev"/>
   <param name="ecu.pump_volumetric_efficiency" value="0.96" min="0.5" max="1"
-         source="eq. 4.4 eta_p; = pump.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
+         source="eq. 4.4 eta_p; = pump.volumetric_efficiency, docs/design.md 6 (0.96)"/>
   <param name="ecu.motor_max_displacement_cc" value="75" min="1" max="1000"
          source="= motor.max_displacement_cc; thesis sec. 2.6.3: 75 cc/rev"/>
   <param name="ecu.motor_min_displacement_cc" value="18" min="1" max="1000"
-         source="= motor.min_displacement_cc; DESIGN.md 6: 18 cc/rev [est] so the AWD reaches ~27 km/h"/>
+         source="= motor.min_displacement_cc; docs/design.md 6: 18 cc/rev [est] so the AWD reaches ~27 km/h"/>
   <param name="ecu.motor_volumetric_efficiency" value="0.96" min="0.5" max="1"
-         source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, DESIGN.md 6 (0.96)"/>
+         source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, docs/design.md 6 (0.96)"/>
   <param name="ecu.pump_leakage_lpm_per_bar" value="0.0123" min="0" max="10"
          source="eq. 2.11: the pump's leakage is linear in dp, (1 - 0.96) x 56 cc x 2200 rpm = 4.93 L/min at its nominal 400 bar (pump.* in hydraulics.xml)"/>
   <param name="ecu.motor_leakage_lpm_per_bar" value="0.0117" min="0" max="10"
          source="eq. 2.11 for each motor: (1/0.96 - 1) x 75 cc x 1500 rpm = 4.69 L/min at 400 bar (motor.* in hydraulics.xml)"/>
   <param name="ecu.front_torque_efficiency" value="0.88" min="0.5" max="1"
-         source="motor hydromechanical 0.92 x hub 0.96 (DESIGN.md 6, hub.efficiency): wheel torque per ideal V dp"/>
+         source="motor hydromechanical 0.92 x hub 0.96 (docs/design.md 6, hub.efficiency): wheel torque per ideal V dp"/>
   <param name="ecu.front_friction_torque_Nm" value="120" min="0" max="100000"
          source="both motors' no-load friction at the wheels: 2 x motor.friction_noload_Nm (2 Nm) x hub.ratio (30); subtracted from the pressure's torque while the motors turn"/>
   <param name="ecu.divider_loss_a_bar" value="0" min="0" max="50"
@@ -30,25 +30,25 @@
   <param name="ecu.divider_loss_c_bar_per_lpm2" value="6e-4" min="0" max="1"
          source="eq. 4.12 c; = divider.loss_c_bar_per_lpm2"/>
   <param name="ecu.hub_ratio" value="30" min="1" max="200"
-         source="N_F of eq. 4.14; = hub.ratio, DESIGN.md 6: 30 [est]"/>
+         source="N_F of eq. 4.14; = hub.ratio, docs/design.md 6: 30 [est]"/>
   <param name="ecu.rear_ratio_forward" value="121.6 73.0 47.6 31.3 21.1 13.7" min="1" max="1000"
-         source="g of eq. 4.14 for F1..F6; = transmission.ratio_forward, DESIGN.md 6"/>
+         source="g of eq. 4.14 for F1..F6; = transmission.ratio_forward, docs/design.md 6"/>
   <param name="ecu.rear_ratio_reverse" value="121.6 47.6 21.1" min="1" max="1000"
-         source="g for R1..R3 = F1, F3, F5; = transmission.ratio_reverse, DESIGN.md 6"/>
+         source="g for R1..R3 = F1, F3, F5; = transmission.ratio_reverse, docs/design.md 6"/>
   <param name="ecu.driveline_efficiency" value="0.88" min="0.1" max="1"
-         source="= driveline.efficiency, DESIGN.md 6: 0.88 [est]"/>
+         source="= driveline.efficiency, docs/design.md 6: 0.88 [est]"/>
   <param name="ecu.wheel_radius_m" value="0.66" min="0.1" max="3"
-         source="DESIGN.md 6: rolling radius 0.66 m (14.00-24)"/>
+         source="docs/design.md 6: rolling radius 0.66 m (14.00-24)"/>
   <param name="ecu.bulk_modulus_Pa" value="1.0e9" min="1e7" max="3e9"
-         source="B of eq. 4.11, 4.26; = fluid.bulk_modulus_Pa, DESIGN.md 6: 1 GPa effective"/>
+         source="B of eq. 4.11, 4.26; = fluid.bulk_modulus_Pa, docs/design.md 6: 1 GPa effective"/>
   <param name="ecu.line_volume_m3" value="1.5e-3" min="1e-6" max="0.1"
-         source="V of eq. 3.20 (dp/dt = B/V sum Q); = line.volume_m3, DESIGN.md 6: 1.5 L [est]"/>
+         source="V of eq. 3.20 (dp/dt = B/V sum Q); = line.volume_m3, docs/design.md 6: 1.5 L [est]"/>
   <param name="ecu.max_pressure_bar" value="400" min="10" max="1000"
-         source="desired-torque and creep pressure cap; DESIGN.md 6: A4VG nominal 400 bar (relief 420)"/>
+         source="desired-torque and creep pressure cap; docs/design.md 6: A4VG nominal 400 bar (relief 420)"/>
   <param name="ecu.max_hydraulic_power_kW" value="60" min="0.1" max="1000"
          source="[est] P = dp Q / 600 cap: ~46 % of the 130 kW engine so the rear keeps the larger share; pump corner 400 bar x 118 L/min = 79 kW"/>
   <param name="ecu.pump_hydromechanical_efficiency" value="0.92" min="0.5" max="1"
-         source="= pump.hydromechanical_efficiency, DESIGN.md 6 (0.92): the pump's load on the engine, V_p dp / eta, for the net engine torque"/>
+         source="= pump.hydromechanical_efficiency, docs/design.md 6 (0.92): the pump's load on the engine, V_p dp / eta, for the net engine torque"/>
   <param name="ecu.pump_drag_torque_Nm" value="8" min="0" max="1000"
          source="each pump's load on the engine at zero stroke: charge pump 11.6 cc/rev x 22 bar (4.1 Nm ideal, RE 92003) plus the pump's no-load drag; 7.9-8.1 Nm measured in this simulation (engine power, AWD off vs configuration none, F1-F3)"/>
   <param name="ecu.engine_reference_torque_Nm" value="838" min="1" max="10000"
@@ -57,11 +57,11 @@
   <!-- AWD control law (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
   <!-- Machine, for the load-share estimate and the turn geometry (the ECU's own copy) -->
   <param name="ecu.machine_mass_kg" value="16000" min="100" max="300000"
-         source="= vehicle.mass_kg, DESIGN.md 6: 16 000 kg operating mass"/>
+         source="= vehicle.mass_kg, docs/design.md 6: 16 000 kg operating mass"/>
   <param name="ecu.cg_height_m" value="1.3" min="0.1" max="10"
-         source="DESIGN.md 6: CG height 1.3 m [est] (load transfer by grade and acceleration, h / L)"/>
+         source="docs/design.md 6: CG height 1.3 m [est] (load transfer by grade and acceleration, h / L)"/>
   <param name="ecu.wheelbase_m" value="6.1" min="0.5" max="30"
-         source="DESIGN.md 6: front axle to tandem centre 6.1 m (Cat 140H 6 086 mm)"/>
+         source="docs/design.md 6: front axle to tandem centre 6.1 m (Cat 140H 6 086 mm)"/>
   <param name="ecu.draft_height_m" value="0.05" min="0" max="5"
          source="height of the draft's line of action above the ground: the blade's cutting edge, 5 cm (models/grader.xml moldboard); a drawbar hitch would be higher"/>
   <param name="ecu.rolling_resistance" value="0.03" min="0" max="0.5"
@@ -71,11 +71,11 @@
   <param name="ecu.articulation_to_front_axle_m" value="5.1" min="0.1" max="30"
          source="models/grader.xml: front axle 5.1 m ahead of the articulation pin (wheelbase 6.1 m)"/>
   <param name="ecu.front_track_m" value="2.5" min="0.1" max="10"
-         source="DESIGN.md 6: track 2.5 m (front wheels at y = +-1.25 m in models/grader.xml)"/>
+         source="docs/design.md 6: track 2.5 m (front wheels at y = +-1.25 m in models/grader.xml)"/>
 
   <!-- AWD control law: allocation (README.md "Allocation"), inner torque loop (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
   <param name="ecu.front_torque_share" value="0.30" min="0" max="1"
-         source="static front axle load share s0 on level ground at rest (DESIGN.md 6: 30 %; Cat 140H 28.7 %): the allocation asks T_r s / (1 - s) of the front"/>
+         source="static front axle load share s0 on level ground at rest (docs/design.md 6: 30 %; Cat 140H 28.7 %): the allocation asks T_r s / (1 - s) of the front"/>
   <param name="ecu.share_min" value="0.10" min="0" max="1"
          source="[est] the estimated share never leaves share_min..share_max (a grade of 60 % gives 0.17 with h/L = 0.21)"/>
   <param name="ecu.share_max" value="0.45" min="0" max="1"
@@ -83,7 +83,7 @@
   <param name="ecu.share_filter_time_s" value="0.3" min="0.001" max="10"
          source="[est] low-pass on the share estimate: the draft and acceleration terms come from derivatives and torques that ring at the tyres' ~3 Hz"/>
   <param name="ecu.front_lead" value="0" min="-0.1" max="0.1"
-         source="rolling-radius calibration r_rear / r_front - 1 of the synchronous speed: 0 for equal 14.00-24 tyres front and rear (DESIGN.md 6). The thesis' 1.5 % lead (4.1.6) is an outcome of the torque split, not a target (README.md)"/>
+         source="rolling-radius calibration r_rear / r_front - 1 of the synchronous speed: 0 for equal 14.00-24 tyres front and rear (docs/design.md 6). The thesis' 1.5 % lead (4.1.6) is an outcome of the torque split, not a target (README.md)"/>
   <param name="ecu.slip_band" value="0.04" min="0" max="1"
          source="[est] slip limiter: the front wheels may turn this much faster than the rear reference (x geometry) before their torque is cut (issue bound: front slip <= rear + 3 % plus the tyres' spread)"/>
   <param name="ecu.slip_cut_width" value="0.04" min="0.001" max="1"
@@ -180,7 +180,7 @@
          source="[est] creep pressure cut-off: pump destrokes fully over this band above max_pressure_bar"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
   <param name="ecu_link.ccvs1_wheel_radius_m" value="0.66" min="0.1" max="3"
-         source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, DESIGN.md 6 (0.66 m)"/>
+         source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>
   <param name="ecu_link.brake_switch_pct" value="5" min="0" max="100"
          source="[est] service brake switch (CCVS1 SPN 597) closes above this pedal travel: pedal free play, so a resting foot does not cut the AWD"/>
 </params>

@@ -14,7 +14,7 @@ struct Command {
   std::function<int()> run;
 };
 
-std::string modelsDir();  // $GRADER_SIM_MODELS or the source tree's models/
+std::string modelsDir();  // $GRADER_SIM_MODELS, the installed models beside the binary, or the source tree's models/
 
 Command addRunCommand(CLI::App& app);
 Command addParamsCommand(CLI::App& app);
@@ -25,5 +25,7 @@ Command addHydroReplayCommand(CLI::App& app);
 Command addSweepCommand(CLI::App& app);       // cmd_sweep.cpp
 Command addMergeCommand(CLI::App& app);
 Command addDriveCommand(CLI::App& app);       // cmd_drive.cpp
+Command addColumnsCommand(CLI::App& app);     // cmd_columns.cpp
+Command addCompareCommand(CLI::App& app);     // cmd_compare.cpp
 
 }  // namespace gs::cli

@@ -1,17 +1,33 @@
-// grader-sim: command-line entry point (DESIGN.md section 4).
+// grader-sim: command-line entry point (docs/design.md section 4).
 // Exit codes: 0 success, 2 bad input, 3 simulation failed.
+#include <unistd.h>
+
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "cli/commands.h"
 #include "core/input_error.h"
+#include "core/suggest.h"
 
 namespace gs::cli {
 
+// $GRADER_SIM_MODELS; else, for an installed binary (cmake --install), the models installed
+// beside it (BIN/../share/grader-sim/models); else the source tree's models/ it was built from.
 std::string modelsDir() {
   const char* env = std::getenv("GRADER_SIM_MODELS");
-  return env && *env ? env : GRADER_SIM_MODELS_DIR;
+  if (env && *env) return env;
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    std::string dir(exe, static_cast<std::size_t>(n));
+    dir = dir.substr(0, dir.find_last_of('/'));
+    const std::string installed = dir + "/../" GRADER_SIM_INSTALLED_MODELS_REL;
+    if (gs::isRegularFile(installed + "/grader.xml")) return installed;
+  }
+  return GRADER_SIM_MODELS_DIR;
 }
 
 }  // namespace gs::cli
@@ -24,7 +40,26 @@ int main(int argc, char** argv) {
                                          addSceneCommand(app), addSizeCommand(app),
                                          addEcuReplayCommand(app), addHydroReplayCommand(app),
                                          addSweepCommand(app), addMergeCommand(app),
-                                         addDriveCommand(app)};
+                                         addDriveCommand(app), addCompareCommand(app), addColumnsCommand(app)};
+  // The first word that is not an option must be a subcommand: CLI11 alone would only say "A
+  // subcommand is required" for a misspelt one.
+  std::vector<std::string> names;
+  std::string list;
+  for (const Command& c : commands) {
+    names.push_back(c.sub->get_name());
+    list += (list.empty() ? "" : ", ") + names.back();
+  }
+  if (argc == 1) {
+    std::fprintf(stderr, "grader-sim: a subcommand is required (expected one of %s; grader-sim --help lists them)\n",
+                 list.c_str());
+    return 2;
+  }
+  const std::string first = argv[1];
+  if (!first.empty() && first[0] != '-' && std::find(names.begin(), names.end(), first) == names.end()) {
+    std::fprintf(stderr, "grader-sim: unknown subcommand (got \"%s\", expected one of %s%s)\n", first.c_str(),
+                 list.c_str(), gs::didYouMean(first, names).c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

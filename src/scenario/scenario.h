@@ -1,5 +1,5 @@
 #pragma once
-// A scenario file (DESIGN.md section 4): terrain, hydraulic configuration, parameter overrides and
+// A scenario file (docs/design.md section 4): terrain, hydraulic configuration, parameter overrides and
 // the operator's input schedule. Parsing is strict: any unknown element, attribute or bad value is
 // an InputError naming file and line.
 #include <string>
@@ -72,6 +72,9 @@ ParamSet loadDefaultParams(const std::string& modelsDir);
 // A schedule state may demand a fixed draft (blade_force_N) or a load car (load_speed_kmh), not
 // both; InputError naming file:line otherwise.
 void checkDraftChannels(const OperatorInputs& in, const std::string& file, int line);
+// A gear as a number (-3..6: sign = direction, 0 neutral) or as the HUD writes it (F1..F6, N,
+// R1..R3, any case); `what` names the attribute in the error.
+int parseGear(const std::string& v, const std::string& file, int line, const std::string& what);
 // Resolves a surface preset by name from the parameter set; InputError if unknown.
 SurfaceRef surfaceFromParams(const ParamSet& p, const std::string& name, const std::string& file,
                              int line);
