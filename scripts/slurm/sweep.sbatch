@@ -81,8 +81,9 @@ SELF=$(readlink -f "$0")
 
 # Every run validated here, on the login node, rather than as N failing tasks.
 LIST=$("$BIN" sweep "$SWEEP" --dry-run) || exit $?
-RUNS=$(printf '%s\n' "$LIST" | tail -n1 | awk '{ print $1 }')
-NAME=$(printf '%s\n' "$LIST" | head -n1 | awk '{ sub(/_[0-9]+$/, "", $2); print $2 }')
+# (awk reads the whole list: `head` would leave printf a broken pipe on a long one.)
+RUNS=$(awk 'END { print $1 }' <<<"$LIST")
+NAME=$(awk 'NR == 1 { sub(/_[0-9]+$/, "", $2); print $2 }' <<<"$LIST")
 [ -n "$SHARDS" ] || SHARDS=$((RUNS < 100 ? RUNS : 100))
 [[ "$SHARDS" =~ ^[0-9]+$ ]] && [ "$SHARDS" -ge 1 ] && [ "$SHARDS" -le "$RUNS" ] ||
   die "bad --shards (got $SHARDS, expected 1 .. $RUNS, the number of runs)"
