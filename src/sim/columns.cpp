@@ -95,6 +95,15 @@ const std::map<std::string, std::string>& meanings() {
         {"loss_friction_kW", "mechanical friction loss of pump and motors"},
         {"loss_hub_kW", "power lost in the hub planetaries"},
         {"stored_power_kW", "rate of energy stored in the line compressibility"},
+        {"load_speed_kmh", "load car set speed (schedule; 0 = no load car)"},
+        {"draft_demand_N", "draft asked of the blade or load car (schedule or load-car controller)"},
+        {"draft_force_N", "draft actually applied: a resistance, zero at standstill (models/params/vehicle.xml blade.*)"},
+        {"draft_power_kW", "draft force x travel speed: the drawbar work rate"},
+        {"fuel_rate_lph", "engine fuel flow from the BSFC map at this speed and torque (models/params/engine.xml)"},
+        {"awd_state", "AWD controller state: 0 off, 1 standby, 2 active, 3 creep, 4 fault, 5 sync, 6 engage, 7 ramp, 8 release (plugins/hydrostatic/ecu/README.md)"},
+        {"ecu_load_share", "the controller's estimate of the front axle's share of the normal load"},
+        {"ecu_rear_torque_Nm", "the controller's estimate of the rear wheels' torque (net engine torque x gear x efficiency)"},
+        {"ecu_slip_relative", "front motor speed over the expected (rear wheels x turn geometry), minus 1"},
     };
     const char* wheels[][2] = {{"fl", "front left"},      {"fr", "front right"},    {"rl_f", "left tandem, front"},
                                {"rl_b", "left tandem, back"}, {"rr_f", "right tandem, front"}, {"rr_b", "right tandem, back"}};
@@ -121,7 +130,7 @@ std::string unitOfColumn(const std::string& name) {
   return "-";
 }
 
-std::vector<ColumnDoc> timeseriesColumns() {
+std::vector<ColumnDoc> timeseriesColumnDocs() {
   std::vector<ColumnDoc> out;
   std::stringstream ss(TimeseriesWriter::header());
   for (std::string c; std::getline(ss, c, ',');) {
@@ -140,7 +149,7 @@ std::string columnsMarkdown() {
      << "columns are looked up by name (new ones are appended), and every name appears once. The unit is\n"
      << "the name's suffix; `-` is a count, flag or ratio.\n\n"
      << "| column | unit | meaning |\n|---|---|---|\n";
-  for (const ColumnDoc& c : timeseriesColumns()) os << "| `" << c.name << "` | " << c.unit << " | " << c.meaning << " |\n";
+  for (const ColumnDoc& c : timeseriesColumnDocs()) os << "| `" << c.name << "` | " << c.unit << " | " << c.meaning << " |\n";
   return os.str();
 }
 

@@ -12,7 +12,7 @@ struct ColumnDoc {
 
 // One entry per column of TimeseriesWriter::header(), in its order. Throws std::logic_error
 // naming a column that has no meaning here (a column added without documentation).
-std::vector<ColumnDoc> timeseriesColumns();
+std::vector<ColumnDoc> timeseriesColumnDocs();
 
 // The unit a column name ends in ("_Nm" -> "N m", "_pct" -> "%", none -> "-").
 std::string unitOfColumn(const std::string& name);

@@ -33,9 +33,16 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
   const int cv = c.col("vehicle_speed_kmh", true), cml = c.col("motor_speed_left_rpm", true);
   const int cmr = c.col("motor_speed_right_rpm", true), cpa = c.col("pressure_a_bar", true);
   const int cpb = c.col("pressure_b_bar", true), cpd = c.col("pump_displacement_cc", true);
+  // What the controller also reads (EEC3 friction, CCVS1 from the rear wheels, articulation and
+  // inclination sensors); optional, so an older run's CSV still replays.
+  const int cfr = c.col("engine_friction_Nm", false), cart = c.col("articulation_deg", false);
+  const int cpitch = c.col("pitch_deg", false);
+  const int crw[4] = {c.col("wheel_speed_rl_f_rpm", false), c.col("wheel_speed_rl_b_rpm", false),
+                      c.col("wheel_speed_rr_f_rpm", false), c.col("wheel_speed_rr_b_rpm", false)};
   EcuLinkParams lp;
   lp.engine_reference_torque_Nm = ecu::loadEcuParams(p).engine_reference_torque_Nm;
   lp.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
+  lp.ccvs1_wheel_radius_m = p.get("ecu_link.ccvs1_wheel_radius_m");
   const double vp = p.get("pump.max_displacement_cc");
   EcuLog log;
   Signals prev;
@@ -62,6 +69,13 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
     now.engine_torque_Nm = c.num(r, cq);
     now.gear_engaged = integer(cge, -3, 6);
     now.vehicle_speed_kmh = c.num(r, cv);
+    if (cfr >= 0) now.engine_friction_Nm = c.num(r, cfr);
+    if (cart >= 0) now.articulation_deg = c.num(r, cart);
+    if (cpitch >= 0) now.pitch_deg = c.num(r, cpitch);
+    const int rear[4] = {RL_F, RL_B, RR_F, RR_B};
+    for (int k = 0; k < 4; ++k)  // without the rear wheel speeds: the speed through the tyre radius
+      now.wheel_speed_rpm[rear[k]] = crw[k] >= 0 ? c.num(r, crw[k])
+                                                 : now.vehicle_speed_kmh / 3.6 / lp.ccvs1_wheel_radius_m * 30 / 3.14159265358979323846;
     in.direction = now.vehicle_speed_kmh < 0 ? -1 : 1;
     if (r == 0) prev = now;
     const int latched = leverDirection(in);
@@ -70,9 +84,9 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
     prev = now;
     sensors.motor_speed_left_rpm = c.num(r, cml);
     sensors.motor_speed_right_rpm = c.num(r, cmr);
-    sensors.port_a_bar = c.num(r, cpa);
-    sensors.port_b_bar = c.num(r, cpb);
-    sensors.swash_position = std::clamp(c.num(r, cpd) / vp, -1.0, 1.0);
+    sensors.port_a_bar[0] = c.num(r, cpa);
+    sensors.port_b_bar[0] = c.num(r, cpb);
+    sensors.swash_position[0] = std::clamp(c.num(r, cpd) / vp, -1.0, 1.0);
   }
   return log;
 }

@@ -57,7 +57,7 @@ std::string runDir(const std::string& name) { return ::testing::TempDir() + test
 TEST(Columns, EveryNameOnceWithUnitAndMeaning) {
   const auto cols = split(TimeseriesWriter::header());
   EXPECT_EQ(std::set<std::string>(cols.begin(), cols.end()).size(), cols.size()) << TimeseriesWriter::header();
-  const auto docs = timeseriesColumns();  // throws for a column without a meaning
+  const auto docs = timeseriesColumnDocs();  // throws for a column without a meaning
   ASSERT_EQ(docs.size(), cols.size());
   EXPECT_EQ(unitOfColumn("front_torque_actual_Nm"), "N m");
   EXPECT_EQ(unitOfColumn("blade_force_N"), "N");

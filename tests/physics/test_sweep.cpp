@@ -258,6 +258,8 @@ TEST(Sweep, MergeRefusesKilledShardsAndReportsRewrites) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("base scenario changed between shards"), std::string::npos) << e.what();
   }
+}
+
 // <bisect> against an analytic boundary: in neutral the engine settles at the governor's desired
 // speed 800 + 14 throttle rpm (thesis eq. 3.1, checked to 1 % in the driveline tests), so
 // "final_engine_speed_rpm<1500" passes below throttle 50 % and fails above. The bracket must hold
