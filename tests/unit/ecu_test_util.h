@@ -36,13 +36,23 @@ struct Machine {
   bool awd_button = true;
   Mode mode = Mode::WorkTravel;
   int lever = 1;
-  // Front motor speeds; negative = the synchronous speed for speed_kmh (the wheels rolling at the
-  // rear's speed, the clutches holding), the default, so the engagement sequence completes.
+  // Front motor speeds; negative = the synchronous speed for speed_kmh straight ahead (the wheels
+  // rolling at the rear's speed, the clutches holding), the default, so the engagement completes.
   double nL_rpm = -1, nR_rpm = -1;
   double p_high_bar = 0, p_low_bar = 0;
   double swash = 0;
+  double p2_high_bar = 0, p2_low_bar = 0, swash2 = 0;  // second loop (pump_loops 2)
+  double articulation_deg = 0, wheel_steer_deg = 0, inclination_deg = 0;
   bool eec1_present = true;
+  bool eec3_present = true;
+  double friction_pct = 0;  // EEC3 nominal friction % torque (SPN 514)
 };
+
+// Motor speed [rpm] at which the front wheels roll at `kmh` (v / r x N_F), and its inverse.
+inline double syncRpm(const EcuParams& p, double kmh) {
+  return kmh / 3.6 / p.wheel_radius_m * p.hub_ratio * 60 / (2 * kPi);
+}
+inline double kmhAtMotorRpm(const EcuParams& p, double rpm) { return rpm / syncRpm(p, 1.0); }
 
 inline EcuInput inputs(const Machine& m) {
   using namespace j1939;
@@ -50,6 +60,7 @@ inline EcuInput inputs(const Machine& m) {
   if (m.eec1_present)
     in.eec1 = encode(Eec1{valid(m.demand_pct), valid(m.torque_pct), valid(m.engine_rpm)});
   in.eec2 = encode(Eec2{valid(m.pedal_pct)});
+  if (m.eec3_present) in.eec3 = encode(Eec3{valid(m.friction_pct)});
   in.etc2 = encode(Etc2{m.park ? parkGear() : gear(m.selected_gear),
                         m.park ? parkGear() : gear(m.current_gear)});
   Ccvs1 c;
@@ -60,13 +71,18 @@ inline EcuInput inputs(const Machine& m) {
   in.awd_button = m.awd_button;
   in.mode = m.mode;
   in.direction = m.lever;
-  const EcuParams& p = defaultParams();
-  const double n_sync = m.speed_kmh / 3.6 / p.wheel_radius_m * p.hub_ratio * 60 / (2 * kPi);
+  const double n_sync = syncRpm(defaultParams(), m.speed_kmh);
   in.motor_speed_left_rpm = m.nL_rpm < 0 ? n_sync : m.nL_rpm;
   in.motor_speed_right_rpm = m.nR_rpm < 0 ? n_sync : m.nR_rpm;
   in.pump_pressure_high_bar = m.p_high_bar;
   in.pump_pressure_low_bar = m.p_low_bar;
   in.swash_position = m.swash;
+  in.pump2_pressure_high_bar = m.p2_high_bar;
+  in.pump2_pressure_low_bar = m.p2_low_bar;
+  in.swash2_position = m.swash2;
+  in.articulation_deg = m.articulation_deg;
+  in.wheel_steer_deg = m.wheel_steer_deg;
+  in.inclination_deg = m.inclination_deg;
   return in;
 }
 
@@ -78,6 +94,20 @@ inline EcuOutput run(const EcuParams& p, EcuState& s, const Machine& m, double s
   const int n = static_cast<int>(seconds / dt + 0.5);
   for (int i = 0; i < n; ++i) o = ecuStep(p, s, in, dt);
   return o;
+}
+
+// Steps the ECU with the same machine until it reports `state` (at most max_s); returns the time
+// taken, or -1 if it never did. *out gets the output of the last step.
+inline double runUntil(const EcuParams& p, EcuState& s, const Machine& m, AwdState state,
+                       double max_s, EcuOutput* out = nullptr, double dt = 0.002) {
+  const EcuInput in = inputs(m);
+  const int n = static_cast<int>(max_s / dt + 0.5);
+  for (int i = 1; i <= n; ++i) {
+    const EcuOutput o = ecuStep(p, s, in, dt);
+    if (out) *out = o;
+    if (o.state == state) return i * dt;
+  }
+  return -1;
 }
 
 }  // namespace gs::ecu::test
