@@ -2,13 +2,17 @@
 // first-order with the chosen gain k, i.e. time constant 1/k.
 //
 // The plant is written here, independently of the controller, in the thesis' units:
-//   pump flow     Q_p = eta_p x V_p n_e / 1000                 [L/min, cc, rpm]   (eq. 4.4)
-//   motor flow    Q_M = 2 V_m n_M / (1000 eta_M)                                  (eq. 4.5-4.8)
-//   pressure      d(dp)/dt = B/V (Q_p - Q_M)                    [Pa/s, SI]        (eq. 3.20, 4.11)
-//   wheel torque  T = N_F eta_f 2 V_m dp / (20 pi)              [Nm, cc, bar]     (eq. 2.27, 4.3)
-// with the motors turning at a given speed (the machine's speed is held) and an ideal swashplate
-// and motor actuator (displacements follow the commands at once). The controller sees the plant
-// only through its inputs (pressures, speeds, swash position, J1939 frames).
+//   pump flow     Q_p = x V_p n_e / 1000 - k_p dp               [L/min, cc, rpm, bar] (eq. 2.11)
+//   motor flow    Q_M = 2 V_m n_M / 1000 + 2 k_m dp                                   (eq. 2.11, 4.9)
+//   pressure      d(dp)/dt = B/V (Q_p - Q_M)                    [Pa/s, SI]            (eq. 3.20, 4.11)
+//   wheel torque  T = N_F eta_f 2 V_m dp / (20 pi) - T_friction [Nm, cc, bar]         (eq. 2.27, 4.3)
+// i.e. the same linear leakage law (k_p per pump, k_m per motor, L/min per bar) the ECU's
+// calibration describes, with the motors turning at a given speed (the machine's speed is held)
+// and an ideal swashplate and motor actuator (displacements follow the commands at once; the
+// swash sensor reads the stroke the plant has). The controller sees the plant only through its
+// inputs (pressures, speeds, swash position, J1939 frames). The pressure is integrated with an
+// explicit step, the flows evaluated at the pressure the sensors read at the step's start (dt =
+// 1 ms against the leakage's own time constant V / (B k) = 0.25 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,58 +24,86 @@
 namespace gs::ecu {
 namespace {
 
-// The ideal plant below has the pump feeding the motors directly (no divider valve), so the
-// ECU's copy of the valve loss (eq. 4.12) is zero here.
-EcuParams plantParams() {
-  EcuParams p = test::defaultParams();
-  p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;
-  return p;
-}
-
-using test::defaultParams;
 using test::kPi;
 using test::Machine;
 
-struct Trace {
-  std::vector<double> t, err;  // T* - T
-  double T_des = 0, T_final = 0;
+struct Plant {
+  double pump_leak_lpm_per_bar = 0, motor_leak_lpm_per_bar = 0;
+  double friction_Nm = 0;  // both motors' no-load friction at the wheels
 };
 
-// Runs the closed loop for `seconds`, stepping the engine torque from pct0 to pct1 at t = 0
-// after `settle` seconds at pct0; the pressure is integrated exactly over each step (the flows
-// are constant within a step).
-Trace closedLoop(const EcuParams& p, double dt, double pct0, double pct1, double settle,
+// The plant as the ECU's calibration describes it.
+Plant calibratedPlant(const EcuParams& p) {
+  return Plant{p.pump_leakage_lpm_per_bar, p.motor_leakage_lpm_per_bar, p.front_friction_torque_Nm};
+}
+
+// The ideal plant has the pump feeding the motors directly (no divider valve, so the ECU's copy
+// of the valve loss, eq. 4.12, is zero) and an ideal swashplate (no lag, so the ECU's lead for
+// one, pump_time_constant_s, is zero).
+EcuParams plantParams() {
+  EcuParams p = test::defaultParams();
+  p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;
+  p.pump_time_constant_s = 0;
+  return p;
+}
+
+// The inner loop alone: the torque target T* held fixed through the transient. T* depends on the
+// plant's state through two couplings of the allocation, both cut here:
+//  - the pump's load on the engine, |x| V_p dp / eta_hm + drag, subtracted from the rear's
+//    torque: more front torque -> more pump load -> less T* (dT*/dT = -0.28 in F3 at 1800 rpm, an
+//    outer loop that would make the decay 1/(1.28 k)). eta_hm = 1e12 makes the estimate < 1e-6
+//    Nm, drag 0; the swash sensor still reads the plant's stroke.
+//  - the draft estimate (the wheels' traction includes T): draft_height_m = 0.
+// The motors' friction is zero in both the plant and the ECU (front_friction_torque_Nm = 0).
+EcuParams innerLoopParams() {
+  EcuParams p = plantParams();
+  p.pump_hydromechanical_efficiency = 1e12;
+  p.pump_drag_torque_Nm = 0;
+  p.draft_height_m = 0;
+  p.front_friction_torque_Nm = 0;
+  return p;
+}
+
+struct Trace {
+  std::vector<double> t, T, T_des;  // plant torque at each step's start, the ECU's target
+  std::vector<AwdState> state;
+  double err0() const { return T_des[0] - T[0]; }
+};
+
+// Runs the closed loop at 5 km/h (a whole number of CCVS1 counts, 1280) in F3 at 1800 rpm,
+// stepping the engine torque from pct0 to pct1 at t = 0 after `settle` seconds at pct0 (from
+// power-on: the engagement included); records from t = 0.
+Trace closedLoop(const EcuParams& p, const Plant& pl, double dt, double pct0, double pct1, double settle,
                  double seconds) {
-  const double VpMax_cc = p.pump_max_displacement_cc;
   EcuState s{};
   Machine mc;
   mc.engine_rpm = 1800;
-  mc.speed_kmh = 5;  // rear speed (clutch slipping a little: below the F3 kinematic speed)
+  mc.speed_kmh = 5;
   mc.torque_pct = pct0;
-  // The motors turn at the synchronous speed the controller aims for: front wheel speed =
-  // (1 + lead) x rear speed, the lead being the front's slip on the ground.
-  const double n_M = (1 + p.front_lead) * (5 / 3.6) / p.wheel_radius_m * p.hub_ratio * 60 / (2 * kPi);
+  // The motors turn at the synchronous speed (front wheels rolling with the rear, no lead).
+  const double n_M = (1 + p.front_lead) * test::syncRpm(p, mc.speed_kmh);
   mc.nL_rpm = mc.nR_rpm = n_M;
-  double dp_Pa = 0;
+  double dp_Pa = 0, x = 0;
   Trace tr;
   const int n_settle = static_cast<int>(settle / dt + 0.5), n = static_cast<int>(seconds / dt + 0.5);
   for (int i = -n_settle; i <= n; ++i) {
     if (i == 0) mc.torque_pct = pct1;
     mc.p_high_bar = dp_Pa / 1e5;
+    mc.swash = x;  // the stroke the plant has had over the last step
     const EcuOutput o = ecuStep(p, s, test::inputs(mc), dt);
-    const double x = std::fabs(o.cmd.pump_cmd);
-    mc.swash = o.cmd.pump_cmd;
+    x = o.cmd.pump_cmd;
     const double Vm_cc = p.motor_min_displacement_cc +
                          o.cmd.motor_cmd_left * (p.motor_max_displacement_cc - p.motor_min_displacement_cc);
-    const double T = p.hub_ratio * p.front_torque_efficiency * 2 * Vm_cc * (dp_Pa / 1e5) / (20 * kPi);
+    const double dp_bar = dp_Pa / 1e5;
+    const double T = p.hub_ratio * p.front_torque_efficiency * 2 * Vm_cc * dp_bar / (20 * kPi) - pl.friction_Nm;
     if (i >= 0) {
       tr.t.push_back(i * dt);
-      tr.err.push_back(o.cmd.front_torque_desired_Nm - T);
-      tr.T_des = o.cmd.front_torque_desired_Nm;
-      tr.T_final = T;
+      tr.T.push_back(T);
+      tr.T_des.push_back(o.cmd.front_torque_desired_Nm);
+      tr.state.push_back(o.state);
     }
-    const double Qp_lpm = p.pump_volumetric_efficiency * x * VpMax_cc * mc.engine_rpm / 1000;
-    const double QM_lpm = 2 * Vm_cc * n_M / (1000 * p.motor_volumetric_efficiency);
+    const double Qp_lpm = std::fabs(x) * p.pump_max_displacement_cc * mc.engine_rpm / 1000 - pl.pump_leak_lpm_per_bar * dp_bar;
+    const double QM_lpm = 2 * Vm_cc * n_M / 1000 + 2 * pl.motor_leak_lpm_per_bar * dp_bar;
     dp_Pa += dt * p.bulk_modulus_Pa / p.line_volume_m3 * (Qp_lpm - QM_lpm) / 60000;
   }
   return tr;
@@ -79,51 +111,106 @@ Trace closedLoop(const EcuParams& p, double dt, double pct0, double pct1, double
 
 // Time at which |err| first falls to e0 / e.
 double timeConstant(const Trace& tr) {
-  const double target = tr.err[0] / std::exp(1.0);
-  for (std::size_t i = 1; i < tr.err.size(); ++i)
-    if (std::fabs(tr.err[i]) <= std::fabs(target)) {
+  const double target = std::fabs(tr.err0()) / std::exp(1.0);
+  for (std::size_t i = 1; i < tr.t.size(); ++i) {
+    const double b = std::fabs(tr.T_des[i] - tr.T[i]);
+    if (b <= target) {
       // linear interpolation between the samples around the crossing
-      const double a = std::fabs(tr.err[i - 1]), b = std::fabs(tr.err[i]), c = std::fabs(target);
-      return tr.t[i - 1] + (tr.t[i] - tr.t[i - 1]) * (a - c) / (a - b);
+      const double a = std::fabs(tr.T_des[i - 1] - tr.T[i - 1]);
+      return tr.t[i - 1] + (tr.t[i] - tr.t[i - 1]) * (a - target) / (a - b);
     }
+  }
   return -1;
 }
 
 TEST(EcuPlant, TorqueErrorDecaysFirstOrderWithTheGain) {
   for (double k : {2.0, 5.0, 20.0}) {
     for (bool ideal : {true, false}) {
-      EcuParams p = plantParams();
+      EcuParams p = innerLoopParams();
       p.torque_error_gain_per_s = k;
-      p.torque_integral_gain_per_s = 0;  // the pure eq. 4.26 law (the integral: next test)
-      if (ideal) p.pump_volumetric_efficiency = p.motor_volumetric_efficiency = p.front_torque_efficiency = 1;
+      p.torque_integral_gain_per_s = 0;  // the pure eq. 4.26 law (the integral: its own test)
+      if (ideal) {  // no leakage and no torque loss anywhere
+        p.pump_leakage_lpm_per_bar = p.motor_leakage_lpm_per_bar = 0;
+        p.front_torque_efficiency = 1;
+      }
       const double dt = 0.001;
-      // 2 s at 40 % (motor ramp done, torque settled), then a step to 60 % engine torque.
-      const Trace tr = closedLoop(p, dt, 40, 60, 2.0, 8.0 / k);
-      ASSERT_GT(std::fabs(tr.err[0]), 500.0) << "the step must be a real one";
+      // 2 s at 40 % (engaged, motor ramp done, torque settled), then a step to 60 %.
+      const Trace tr = closedLoop(p, calibratedPlant(p), dt, 40, 60, 2.0, 8.0 / k);
+      ASSERT_EQ(tr.state.front(), AwdState::Active);
+      ASSERT_GT(std::fabs(tr.err0()), 500.0) << "the step must be a real one";
+      // The isolation holds: the target does not move during the transient (1e-6 of the step).
+      for (double T_des : tr.T_des) ASSERT_NEAR(T_des, tr.T_des[0], 1e-6 * std::fabs(tr.err0()));
       const double tau = timeConstant(tr);
-      std::printf("k = %4.1f /s %-17s: tau = %.5f s (1/k = %.5f s, %+.2f %%), step %.0f Nm\n", k,
-                  ideal ? "ideal" : "with efficiencies", tau, 1 / k, (tau * k - 1) * 100, tr.err[0]);
+      std::printf("k = %4.1f /s %-14s: tau = %.5f s (1/k = %.5f s, %+.2f %%), step %.0f Nm\n", k,
+                  ideal ? "ideal" : "with leakage", tau, 1 / k, (tau * k - 1) * 100, tr.err0());
       // Requirement: within 10 % of 1/k. The sampled loop is e_{n+1} = (1 - k dt) e_n (exact
       // cancellation, explicit step), so tau = -dt / ln(1 - k dt) = 1/k - dt/2 - ...: -1 % at
       // k = 20 /s, dt = 1 ms; the second check pins that discrete value to 0.1 %.
-      EXPECT_NEAR(tau, 1 / k, 0.10 / k) << "k " << k << (ideal ? " ideal" : " with efficiencies");
+      EXPECT_NEAR(tau, 1 / k, 0.10 / k) << "k " << k << (ideal ? " ideal" : " with leakage");
       EXPECT_NEAR(tau, -dt / std::log(1 - k * dt), 1e-3 / k) << "k " << k;
       // The whole curve is the exponential, not just its 1/e point (2 % of the step).
       for (std::size_t i = 0; i < tr.t.size(); ++i)
-        ASSERT_NEAR(tr.err[i] / tr.err[0], std::pow(1 - k * dt, static_cast<double>(i)), 0.02) << i;
+        ASSERT_NEAR((tr.T_des[i] - tr.T[i]) / tr.err0(), std::pow(1 - k * dt, static_cast<double>(i)), 0.02) << i;
       // After 8 time constants the error is e^-8 = 3e-4 of the step.
-      EXPECT_LT(std::fabs(tr.T_des - tr.T_final), 1e-3 * std::fabs(tr.err[0]));
+      EXPECT_LT(std::fabs(tr.T_des.back() - tr.T.back()), 1e-3 * std::fabs(tr.err0()));
     }
   }
 }
 
+// With the allocation's couplings in (pump load on the engine, draft estimate, the motors'
+// friction in plant and ECU alike) the target moves with the front torque, but the linearized
+// loop is still dT/dt = k (T* - T) step by step: T_{n+1} - T_n = k dt (T*_n - T_n), where T*_n is
+// the target of step n. Tolerance 1e-6 of the torque change per step plus round-off.
+TEST(EcuPlant, ExactLinearizationWithTheAllocationCoupled) {
+  EcuParams p = plantParams();
+  p.torque_integral_gain_per_s = 0;
+  const double dt = 0.001, k = p.torque_error_gain_per_s;
+  const Trace tr = closedLoop(p, calibratedPlant(p), dt, 40, 70, 2.0, 1.0);
+  ASSERT_EQ(tr.state.front(), AwdState::Active);
+  double moved = 0;
+  for (std::size_t i = 0; i + 1 < tr.t.size(); ++i) {
+    const double step = k * dt * (tr.T_des[i] - tr.T[i]);
+    ASSERT_NEAR(tr.T[i + 1] - tr.T[i], step, 1e-6 * std::fabs(step) + 1e-9) << i;
+    moved = std::fmax(moved, std::fabs(tr.T_des[i] - tr.T_des[0]));
+  }
+  EXPECT_GT(moved, 100.0) << "the coupling must be a real one (T* moves with the pump load)";
+}
+
 TEST(EcuPlant, SettlesOnTheDesiredTorqueFromRest) {
-  // From zero pressure, motors ramping from minimum: the loop ends on the desired torque and the
-  // pressure stays below the cap throughout.
+  // From zero pressure through the engagement (motors ramping from minimum), with the integral
+  // and every coupling in: the loop ends on the desired torque, below the pressure cap throughout.
   const EcuParams p = plantParams();
-  const Trace tr = closedLoop(p, 0.002, 50, 50, 0, 3.0);
-  EXPECT_GT(tr.T_des, 0);
-  EXPECT_NEAR(tr.T_final, tr.T_des, 1e-3 * tr.T_des);
+  const Trace tr = closedLoop(p, calibratedPlant(p), 0.002, 50, 50, 0, 3.0);
+  EXPECT_EQ(tr.state.back(), AwdState::Active);
+  EXPECT_GT(tr.T_des.back(), 0);
+  EXPECT_NEAR(tr.T.back(), tr.T_des.back(), 1e-3 * tr.T_des.back());
+  const double T_max = p.hub_ratio * p.front_torque_efficiency * 2 * p.motor_max_displacement_cc *
+                       p.max_pressure_bar / (20 * kPi);
+  for (double T : tr.T) ASSERT_LT(T, T_max);
+}
+
+// A leakage the ECU does not know (the plant's 50 % above its calibration): the proportional law
+// leaves the steady error where the feedback's flow, (V/B) k e / (c V_M), equals the unknown
+// leakage dk dp; with T = c V_M dp (no friction) that is e = a T, a = dk B / (V k), i.e.
+// e = a / (1 + a) T*. The integral removes it.
+TEST(EcuPlant, IntegralRemovesTheErrorOfAnUnknownLeakage) {
+  EcuParams p = innerLoopParams();
+  Plant pl = calibratedPlant(p);
+  pl.pump_leak_lpm_per_bar *= 1.5;
+  pl.motor_leak_lpm_per_bar *= 1.5;
+  const double dk_SI = 0.5 * (p.pump_leakage_lpm_per_bar + 2 * p.motor_leakage_lpm_per_bar) / 60000 / 1e5;
+  const double a = dk_SI * p.bulk_modulus_Pa / (p.line_volume_m3 * p.torque_error_gain_per_s);
+  ASSERT_GT(a, 0.05) << "the error must be a measurable one";
+
+  p.torque_integral_gain_per_s = 0;
+  Trace tr = closedLoop(p, pl, 0.001, 50, 50, 0, 4.0);  // 4 s: 60 time constants of the P loop
+  const double Ts = tr.T_des.back();
+  // Tolerance 0.5 % of the error: the exact fixed point (explicit step and all) is this one.
+  EXPECT_NEAR(tr.T_des.back() - tr.T.back(), a / (1 + a) * Ts, 5e-3 * a / (1 + a) * Ts);
+
+  p.torque_integral_gain_per_s = test::defaultParams().torque_integral_gain_per_s;
+  tr = closedLoop(p, pl, 0.001, 50, 50, 0, 10.0);  // the integral's zero at 2 /s: 20 of its time constants
+  EXPECT_LT(std::fabs(tr.T_des.back() - tr.T.back()), 1e-3 * tr.T_des.back());
 }
 
 }  // namespace
