@@ -1,7 +1,7 @@
 // The ECU step allocates nothing: every global operator new/delete of this test binary is
 // replaced by a counting version (forwarding to malloc/free), and 10 000 steps through every
-// state (active, shift, direction change, skid, deceleration, creep, fault, off) must count
-// zero. The replacement is legal C++ (one per program) and harmless to the other tests in the
+// state (the engagement and release states, active, shift, direction change, skid, turn,
+// deceleration, creep, fault, off) must count zero. The replacement is legal C++ (one per program) and harmless to the other tests in the
 // same binary; the counter only counts while `g_counting` is set.
 #include <gtest/gtest.h>
 
@@ -65,17 +65,19 @@ TEST(EcuAlloc, CounterSeesAnAllocation) {  // the hook works (a vector must coun
 
 TEST(EcuAlloc, TenThousandStepsAllocateNothing) {
   const EcuParams& p = test::defaultParams();
-  // Inputs prepared beforehand (the frames are built by the host, outside the ECU).
+  // Inputs prepared beforehand (the frames are built by the host, outside the ECU). The motors
+  // turn at the synchronous speed (the Machine default) so every engagement completes.
   std::vector<EcuInput> script;
   Machine m;
-  m.nL_rpm = m.nR_rpm = 1000;
   auto add = [&](int steps) { for (int i = 0; i < steps; ++i) script.push_back(test::inputs(m)); };
-  add(1000);                                       // active in F3
+  add(1000);                                       // sync, engage, ramp, active in F3
   m.selected_gear = 4; m.current_gear = 0; add(200);  // shift
   m.current_gear = 4; add(500);
-  m.nR_rpm = 1300; add(500);                       // skid -> lock
-  m.nR_rpm = 1000; add(800);                       // release
-  m.torque_pct = 5;                                // deceleration in overrun
+  m.nR_rpm = 1.3 * test::syncRpm(p, m.speed_kmh); add(500);  // skid -> lock
+  m.nR_rpm = -1; add(800);                         // skid over
+  m.articulation_deg = 25; m.wheel_steer_deg = 10; add(300);  // a turn (geometry in the laws)
+  m.articulation_deg = m.wheel_steer_deg = 0;
+  m.torque_pct = 5;                                // deceleration in overrun -> release
   for (int i = 0; i < 1000; ++i) { m.speed_kmh = 8 - 0.004 * i; script.push_back(test::inputs(m)); }
   m.selected_gear = -1; m.current_gear = 0; m.speed_kmh = 0.2; add(500);  // direction change
   m.current_gear = -1; m.lever = -1; m.torque_pct = 50; add(1000);
@@ -86,19 +88,23 @@ TEST(EcuAlloc, TenThousandStepsAllocateNothing) {
   m.mode = Mode::WorkTravel; m.selected_gear = m.current_gear = 2; m.lever = 1; add(2000);
   ASSERT_GE(script.size(), 10000u);
 
+  constexpr int kStates = static_cast<int>(AwdState::Release) + 1;
   EcuState s{};
-  bool seen[5] = {};
+  bool seen[kStates] = {};
+  bool locked = false;
   double sum = 0;
   g_allocations = 0;
   g_counting = true;
   for (const EcuInput& in : script) {
     const EcuOutput o = ecuStep(p, s, in, 0.002);
     seen[static_cast<int>(o.state)] = true;
+    locked = locked || o.cmd.divider_position == 2;
     sum += o.cmd.pump_cmd;
   }
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0) << "allocations in " << script.size() << " steps";
-  for (int st = 0; st < 5; ++st) EXPECT_TRUE(seen[st]) << toString(static_cast<AwdState>(st));
+  for (int st = 0; st < kStates; ++st) EXPECT_TRUE(seen[st]) << toString(static_cast<AwdState>(st));
+  EXPECT_TRUE(locked) << "the skid never locked the divider";
   EXPECT_TRUE(std::isfinite(sum));
 }
 
