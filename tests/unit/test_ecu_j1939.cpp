@@ -128,6 +128,26 @@ TEST(EcuJ1939, Eec2KnownBytes) {
   EXPECT_EQ(d.accelerator_pedal_pct.v, 100.0);  // 250 x 0.4
 }
 
+TEST(EcuJ1939, Eec3KnownBytes) {
+  // Identifier: priority 6 << 26 = 0x18000000 | PGN 0xFEDF << 8 | engine 0x00 = 0x18FEDF00.
+  EXPECT_EQ(kPgnEec3, 0xFEDFu);
+  EXPECT_EQ(kIdEec3, 0x18FEDF00u);
+  // Nominal friction 12 % + 125 = 137 = 0x89 in byte 1; the rest not available.
+  const CanFrame f = encode(Eec3{valid(12)});
+  EXPECT_EQ(f.id, 0x18FEDF00u);
+  expectBytes(f, {0x89, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF});
+  Eec3 d;
+  ASSERT_TRUE(decode(frame(0x18FEDF00u, {0x64, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}), &d));
+  EXPECT_EQ(d.nominal_friction_pct.v, -25.0);  // 0x64 = 100 - 125
+  EXPECT_TRUE(d.nominal_friction_pct.valid());
+  ASSERT_TRUE(decode(frame(0x18FEDF00u, {0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}), &d));
+  EXPECT_EQ(d.nominal_friction_pct.status, Status::Error);
+  expectBytes(encode(Eec3{}), {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF});  // not available
+  // EEC1 bytes under the EEC3 decoder: wrong PGN.
+  EXPECT_FALSE(decode(encode(Eec1{valid(0), valid(0), valid(1000)}), &d));
+  EXPECT_FALSE(d.nominal_friction_pct.valid());
+}
+
 TEST(EcuJ1939, NotAvailableAndErrorIndicators) {
   // Encoding: not available = all ones, error = 0xFE / 0xFE00 (low byte 0x00, high 0xFE).
   expectBytes(encode(Eec1{Value{}, Value{0, Status::Error}, Value{0, Status::Error}}),
@@ -190,6 +210,9 @@ TEST(EcuJ1939, RoundTripsWithinHalfACount) {
     Eec2 p;
     ASSERT_TRUE(decode(encode(Eec2{valid(a)}), &p));
     EXPECT_NEAR(p.accelerator_pedal_pct.v, a, 0.2 + 1e-9);
+    Eec3 e3;
+    ASSERT_TRUE(decode(encode(Eec3{valid(t)}), &e3));
+    EXPECT_NEAR(e3.nominal_friction_pct.v, t, 0.5 + 1e-9);
   }
   for (int g = -125; g <= 125; ++g) {  // gears: exact, the whole range
     Etc2 d;
