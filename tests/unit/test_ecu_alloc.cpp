@@ -1,8 +1,9 @@
 // The ECU step allocates nothing: every global operator new/delete of this test binary is
 // replaced by a counting version (forwarding to malloc/free), and 10 000 steps through every
 // state (the engagement and release states, active, shift, direction change, skid, turn,
-// deceleration, creep, fault, off) must count zero. The replacement is legal C++ (one per program) and harmless to the other tests in the
-// same binary; the counter only counts while `g_counting` is set.
+// deceleration, creep, fault, off) must count zero. The replacement is legal C++ (one per
+// program) and harmless to the other tests in the same binary; the counter only counts while
+// `g_counting` is set.
 #include <gtest/gtest.h>
 
 #include <atomic>
