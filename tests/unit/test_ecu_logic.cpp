@@ -539,6 +539,51 @@ TEST(EcuLogic, FeedforwardIsTheMeasuredMotorFlowPlusLeakage) {
   }
 }
 
+// Dual pumps (pump_loops 2, dual_pump_pto): one loop per motor, each with its own pressure, speed
+// and synchronous speed from the turn geometry (left / right front wheel), and half the target.
+TEST(EcuLogic, DualPumpsRunOneLoopPerMotor) {
+  EcuParams p = defaultParams();
+  p.pump_loops = 2;
+  p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;  // no divider
+  const double n = syncRpm(p, 5.0), Vmin = p.motor_min_displacement_cc;
+  {  // Sync in a left turn, wheels straight on the front frame: loop k at n (R_f -+ t/2) / R_r.
+    const double g = 20 * kPi / 180, ar = p.geometry.articulation_to_rear_axle_m,
+                 af = p.geometry.articulation_to_front_axle_m, t = p.geometry.front_track_m;
+    const double Rr = (af + ar * std::cos(g)) / std::sin(g), Rf = (ar + af * std::cos(g)) / std::sin(g);
+    EcuState s{};
+    Machine mc;
+    mc.articulation_deg = 20;
+    const EcuOutput o = run(p, s, mc, kDt);
+    ASSERT_EQ(o.state, AwdState::Sync);
+    const double xL = Vmin * n * (Rf - t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
+    const double xR = Vmin * n * (Rf + t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
+    EXPECT_NEAR(o.cmd.pump_cmd, xL, 1e-6 * xL);
+    EXPECT_NEAR(o.cmd.pump_cmd_2, xR, 1e-6 * xR);
+  }
+  // Active, straight: each loop's feedforward from its own motor's measured speed and pressure
+  // (one motor's displacement, the pump's leakage plus one motor's).
+  p.torque_error_gain_per_s = 0;
+  p.torque_integral_limit = 0;
+  EcuState s{};
+  Machine mc;
+  engage(p, s, mc);
+  mc.nL_rpm = 0.9 * n;
+  mc.nR_rpm = 1.05 * n;
+  mc.p_high_bar = 150;
+  mc.p2_high_bar = 60;
+  const EcuOutput o = run(p, s, mc, 0.1);
+  ASSERT_TRUE(o.cmd.active);
+  const double Vm = motorCc(p, 3, mc.engine_rpm, mc.speed_kmh);
+  const double k = p.pump_leakage_lpm_per_bar + p.motor_leakage_lpm_per_bar;
+  const double xL = (Vm * mc.nL_rpm / 1000 + k * 150) * 1000 / (p.pump_max_displacement_cc * mc.engine_rpm);
+  const double xR = (Vm * mc.nR_rpm / 1000 + k * 60) * 1000 / (p.pump_max_displacement_cc * mc.engine_rpm);
+  EXPECT_NEAR(o.cmd.pump_cmd, xL, 1e-9 * xL);
+  EXPECT_NEAR(o.cmd.pump_cmd_2, xR, 1e-9 * xR);
+  // Torque estimate: both loops, each c V_m dp less half the friction.
+  const double T = torqueAt(p, Vm, 150) + torqueAt(p, Vm, 60) - p.front_friction_torque_Nm;
+  EXPECT_NEAR(o.front_torque_estimate_Nm, T, 1e-9 * T);
+}
+
 // Torque estimate (eq. 4.3, 4.13): T = N_F eta_f V_M dp_motor less the motors' no-load friction
 // while they turn (scaled down below skid_speed_floor_rpm); dp_motor = the pump's dp less the
 // divider valve's loss dp_v = a + b Q + c Q^2 at the pump flow Q = |x| V_p n_e eta_p (eq. 4.12),
