@@ -84,7 +84,7 @@ int compare(const CompareArgs& a) {
   for (const auto& k : keys) kw = std::max(kw, k.size());
   std::printf("%-*s", int(kw), "key");
   for (const auto& l : labels) std::printf("  %14s", l.size() > 14 ? l.substr(l.size() - 14).c_str() : l.c_str());
-  for (std::size_t i = 1; i < labels.size(); ++i) std::printf("  %14s", ("d" + std::to_string(i) + " vs 1").c_str());
+  for (std::size_t i = 1; i < labels.size(); ++i) std::printf("  %14s", ("diff " + std::to_string(i + 1) + "-1").c_str());
   std::printf("\n");
   for (const auto& k : keys) {
     std::printf("%-*s", int(kw), k.c_str());

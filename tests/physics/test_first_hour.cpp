@@ -99,10 +99,10 @@ TEST(HydroReplay, ReadsARunsOwnTimeseries) {
 }
 
 // ecu-replay of an ECU run's timeseries.csv: the controller rebuilt from the logged signals asks
-// for the front torque the machine's controller asked for. 10 %: the log holds one sample per
-// 10 ms of a 2 ms controller, and the engine torque in its frames is the sample before (not the
-// step before), so the replayed demand is a filtered copy; the thesis' tracking criterion for the
-// torque is 10 % as well.
+// for the front torque the machine's controller asked for. 2 % on the mean over 7-9 s: the log
+// holds one sample per 10 ms of a 2 ms controller and the engine torque in its frames is the
+// sample before (not the step before), so the replayed demand is a resampled copy (measured
+// within 0.05 % on sim1).
 TEST(EcuReplay, ReadsARunsOwnTimeseries) {
   const std::string sc = writeScenario("awd", R"(<scenario name="awd" duration="9">
   <terrain type="flat" surface="dry_clay_loam"/>
@@ -121,7 +121,7 @@ TEST(EcuReplay, ReadsARunsOwnTimeseries) {
   ASSERT_EQ(rep.at("t_s").size(), run.at("t_s").size());
   const double a = mean(run, "front_torque_desired_Nm", 7, 9), b = mean(rep, "front_torque_desired_Nm", 7, 9);
   EXPECT_GT(a, 500) << "the run's controller asked for no front torque";
-  EXPECT_NEAR(b, a, 0.10 * a);
+  EXPECT_NEAR(b, a, 0.02 * a);
   EXPECT_EQ(mean(rep, "active", 0, 3.5), 0) << "active before the AWD button";
 }
 
@@ -130,11 +130,11 @@ TEST(HydroReplay, SampleLogRuns) {
   const auto r = runCli("hydro-replay " GRADER_SIM_TEST_DATA "/hydro_replay_rig.csv -o " + out);
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto c = readColumns(out);
-  // Pump at 50 % from 5 s, motors at full displacement: motor speed = pump flow / motor flow,
-  // n_m = V_p n_e eta_v / (2 V_m eta_v) = 56 x 2195 / (2 x 75) ~ 820 rpm less leakage; 15 % for
-  // the leakage at the rig pressure and both volumetric efficiencies.
-  const double n = mean(c, "motor_speed_left_rpm", 6.5, 8);
-  EXPECT_NEAR(n, 0.5 * 56 * 2195 / (2 * 75), 0.15 * 410);
+  // Pump at 50 % of 56 cc, motors at 75 cc, no load (the row at 8 s): the pump's flow shared by
+  // two motors, n_m = 0.5 x 56 x 2195 / (2 x 75) = 410 rpm. 3 %: leakage at the few bar the
+  // unloaded rig needs is well under the 4 % of the nominal volumetric efficiency.
+  const double n = mean(c, "motor_speed_left_rpm", 7.9, 8.1);
+  EXPECT_NEAR(n, 0.5 * 56 * 2195 / (2 * 75), 0.03 * 410);
 }
 
 // compare: the summary difference of two runs is the difference of their summary.json values.
