@@ -154,6 +154,8 @@
          source="[est] Sync: ...or within this fraction of it (2 % of the flow is ~15 bar/s of pressure rise once the clutches hold, which the torque loop takes out within 0.1 s)"/>
   <param name="ecu.sync_hold_s" value="0.04" min="0" max="5"
          source="[est] Sync: in band this long before the clutches close (20 control cycles)"/>
+  <param name="ecu.sync_lead" value="0.015" min="0" max="0.1"
+         source="[est] Sync aims this much above the wheels' expected speed (and closes only at or above it): the slip left when the clutches bite then drives the wheels, never brakes them"/>
   <param name="ecu.clutch_fill_time_s" value="0.15" min="0" max="5"
          source="[est] Engage: hub clutch fill to engage pressure, torque target 0 (hub.clutch_time_constant_s 0.1 s: 17 of 22 bar, above the 15 bar engage pressure, after 1.5 time constants)"/>
   <param name="ecu.clutch_release_time_s" value="0.3" min="0" max="5"

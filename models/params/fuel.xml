@@ -11,7 +11,7 @@
      fuel 1.5 l/h. Cells above the max-torque curve are never reached. -->
 <params>
   <param name="fuel.bsfc_speed_rpm" value="800 1000 1200 1400 1600 1800 2000 2200" min="0" max="5000"
-         source="[est] speed axis of the map: idle to rated (DESIGN.md 6)"/>
+         source="[est] speed axis of the map: idle to rated (docs/design.md 6)"/>
   <param name="fuel.bsfc_torque_Nm" value="50 100 200 300 400 500 600 700 800" min="1" max="10000"
          source="[est] brake-torque axis: up to the 733 Nm peak (models/params/engine.xml)"/>
   <!-- one row per speed (800 rpm first), one column per torque -->

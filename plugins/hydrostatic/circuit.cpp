@@ -297,11 +297,7 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
       w.speed_index[m] = n;
       w.x[n++] = s.motor_speed[m];
       slip0[m] = wl - s.motor_speed[m];
-      // Slipping at capacity, but never more than brings the rotor to the wheel's speed within
-      // the step (a friction clutch cannot drive the rotor past synchronism; explicit at full
-      // capacity it did, and the wheel got the rotor's overshoot back as a one-step jolt).
-      const double stick = p_.motor.rotor_inertia_kgm2 * std::fabs(slip0[m]) / dt;
-      w.clutch_torque[m] = cap > 0 ? std::copysign(std::min(cap / ratio, stick), slip0[m]) : 0.0;
+      w.clutch_torque[m] = cap > 0 ? std::copysign(cap / ratio, slip0[m]) : 0.0;
     }
   }
   w.n = n;
@@ -421,20 +417,25 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
     const int u = w.speed_index[m];
     double tw = 0;
     if (u < 0) {
-      // Locked: the rotor turns with the wheel, so its inertia takes J_m dw/dt of the motor's
-      // torque before the hub gear (reflected to the wheel it is J_m N^2, ~10 % of the wheel's;
-      // explicit from the last step's speed, stable while J_m N^2 < the wheel's inertia).
-      // At the lock the rotor's momentum passes through the clutch: at most its capacity.
-      const double cap_m = hubModel_.clutchCapacityNm(s.clutch_p) / ratio;
-      const double T_in = w.T[m] - std::clamp(Jm * (w.w_motor[m] - s.motor_speed[m]) / dt, -cap_m, cap_m);
       s.motor_speed[m] = w.w_motor[m];
-      tw = hubModel_.wheelTorque(T_in, w.w_motor[m]);
-      rep.power_W[E_HUB] += T_in * w.w_motor[m] - tw * in.wheel_speed_radps[m];
+      tw = hubModel_.wheelTorque(w.T[m], w.w_motor[m]);
+      rep.power_W[E_HUB] += w.T[m] * w.w_motor[m] - tw * in.wheel_speed_radps[m];
     } else {
-      s.motor_speed[m] = w.x[u];
-      tw = -w.clutch_torque[m] * ratio;  // reaction of the slipping clutch on the wheel
-      rep.power_W[E_HUB] += -w.clutch_torque[m] * w.x[u] - tw * in.wheel_speed_radps[m];
-      if (w.clutch_torque[m] != 0 && (ratio * in.wheel_speed_radps[m] - w.x[u]) * slip0[m] <= 0) s.locked[m] = 1;
+      const double wl = ratio * in.wheel_speed_radps[m];
+      if (w.clutch_torque[m] != 0 && (wl - w.x[u]) * slip0[m] <= 0) {
+        // The rotor reached the wheel's speed within the step: the clutch sticks. It carried only
+        // the torque that brought the rotor there (J_m (w_l - w0)/dt less the motor's own), not
+        // its full capacity: a friction clutch cannot drive the rotor past synchronism, and the
+        // wheel must not get the overshoot back as a one-step jolt.
+        const double Tc = Jm * (wl - w.w_motor0[m]) / dt - w.T[m];
+        s.motor_speed[m] = wl;
+        s.locked[m] = 1;
+        tw = -Tc * ratio;
+      } else {
+        s.motor_speed[m] = w.x[u];
+        tw = -w.clutch_torque[m] * ratio;  // reaction of the slipping clutch on the wheel
+        rep.power_W[E_HUB] += -w.clutch_torque[m] * w.x[u] - tw * in.wheel_speed_radps[m];
+      }
     }
     rep.wheel_torque_Nm[m] = tw;
     rep.power_W[E_MOTOR_SHAFT] += w.T[m] * s.motor_speed[m];

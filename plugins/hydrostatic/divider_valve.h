@@ -12,7 +12,7 @@
 // Position 2 (energised, lock): a pressure-compensated divider. The inlet sees the higher branch
 // pressure plus the curve (p_A = max(p_L, p_R) + dp(Q)), the compensator throttles the lighter
 // branch, and the split is Q_L = Q/2 (1 - e), Q_R = Q/2 (1 + e) with the division error
-// e = e_max tanh((p_L - p_R) / dp_ref) (|e| <= e_max; DESIGN.md 6: +-3 %). Flow back from the
+// e = e_max tanh((p_L - p_R) / dp_ref) (|e| <= e_max; docs/design.md 6: +-3 %). Flow back from the
 // motors (combining, reverse travel) sees min(p_L, p_R) - dp(Q) and the same split. The max/min
 // are smoothed over valve.smoothing_bar.
 #include "core/params.h"

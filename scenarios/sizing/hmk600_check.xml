@@ -1,4 +1,4 @@
-<!-- Reverse check (`grader-sim size --check`) of the thesis drive as DESIGN.md 6 fixed it: one
+<!-- Reverse check (`grader-sim size --check`) of the thesis drive as docs/design.md 6 fixed it: one
      A4VG 56 pump at 2200 rpm, two A6VM 55 wheel motors set to Vg min 18 cc, hub ratio 30, 400 bar,
      25 kW power regulation, on the 16 t grader with 30 % on the front axle (dry clay loam).
      Asks: the front drive's tractive effort (pressure vs adhesion), its gradeability alone, the

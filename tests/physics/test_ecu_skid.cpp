@@ -1,9 +1,11 @@
-// Skid -> lock -> release on the machine: split-mu with the right track on ice, AWD active in
-// F1. The ice front wheel speeds up, the ECU's skid detection puts the divider valve in position 2
-// (equal split), the wheels come back together, and after the release time without skid the
-// valve returns to position 1 (differential).
+// Skid -> lock -> release on the machine: split-mu with the right track on ice, a 15 % slope, the
+// rear differential locked, AWD in F1 at full throttle: the front asks ~5 kNm, more than the ice
+// wheel's half can carry (mu 0.12 x 23 kN x 0.66 m = 1.8 kNm). The ice front wheel speeds up, the
+// ECU's skid detection puts the divider valve in position 2 (equal split), the wheels come back
+// together, and after the release time without skid the valve returns to position 1.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "harness.h"
 
@@ -19,17 +21,17 @@ struct SkidRun {
 };
 
 SkidRun run(const std::string& dividerPos) {
-  Simulation sim(scenario("skid", R"(<scenario name="skid" duration="20">
-      <terrain type="flat" surface="dry_clay_loam" surface_right="ice"/>
+  Simulation sim(scenario("skid", R"(<scenario name="skid" duration="12">
+      <terrain type="slope" grade_percent="15" surface="dry_clay_loam" surface_right="ice"/>
       <hydraulics config="single_pump_divider"/>
-      <schedule><at t="0" gear="1" throttle="20" awd="1" divider_pos=")" + dividerPos + R"("/></schedule>
+      <schedule><at t="0" gear="1" throttle="100" awd="1" diff_lock="1" divider_pos=")" + dividerPos + R"("/></schedule>
       </scenario>)"),
                  GRADER_SIM_MODELS_DIR);
   sim.settle();
   SkidRun r;
   bool locked = false;
   double since = 0;
-  while (sim.time() < 20) {
+  while (sim.time() < 12) {
     sim.step();
     const Signals& s = sim.signals();
     if (s.hyd.diff_lock != locked) {
@@ -57,8 +59,11 @@ TEST(EcuSkid, SkidLocksTheDividerAndReleases) {
 }
 
 TEST(EcuSkid, PositionOneLetsTheIceWheelSpin) {
-  // Forced to position 1 (differential) the flow goes where the resistance is least.
+  // Forced to position 1 (differential) the flow goes where the resistance is least: the ice
+  // wheel runs ahead of the grip wheel (the slip limiter caps how far: the loop's mean speed may
+  // lead the expected by slip_band + slip_cut_width); locked, it is held within 6 % (above).
   const SkidRun open = run("1");
+  std::printf("position 1: ice / grip wheel speed up to %.3f\n", open.maxRatioOpen);
   EXPECT_EQ(open.locks, 0);
-  EXPECT_GT(open.maxRatioOpen, 1.2);
+  EXPECT_GT(open.maxRatioOpen, 1.08);
 }

@@ -3,7 +3,7 @@
 // before the AWD button (5 s) and active after; in constant-gear phases, after 1 s of settling,
 // the front torque tracks the desired within 10 % RMS; the upshift of simulation 2 ramps to the
 // new motor displacement and a new pump displacement; during the deceleration of simulation 3
-// the pump stays near zero; the front wheels lead the rear by the lead factor +- 1 %.
+// the pump stays near zero; the front/rear wheel-speed lead is an outcome within -0.5..+3 %.
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -72,16 +72,20 @@ double maxAbs(const std::vector<Sample>& v, double a, double b, const std::funct
 }
 double pumpCc(const Sample& x) { return x.s.hyd.pump_displacement_cc; }
 
-const double kLead = 0.015;  // ecu.front_lead
+// The thesis' 1.5 % front lead (4.1.6) is no longer a target: the allocation asks equal adhesion
+// utilisation front and rear, and the lead is what the tyres then give (issue: front slip - rear
+// slip within -0.5 .. +3 %; measured ~0 on level clay loam).
+const double kLeadMin = -0.005, kLeadMax = 0.03;
 
-// Pump at zero before 5 s; active (commanding, the swash stroked) from 5.5 s on, except where
-// a scenario suspends it.
+// Pump at zero before 5 s; active (clutches closed, the swash stroked) from 6.5 s on, except
+// where a scenario suspends it: the button at 5 s starts Sync (pump to the synchronous flow,
+// ~0.5 s with the 0.4 s stroking time), then Engage (0.15 s) and Ramp (0.2 s).
 void checkActivation(const std::vector<Sample>& v) {
   EXPECT_EQ(maxAbs(v, 0, 5.0, pumpCc), 0.0) << "pump stroked before the AWD button";
   for (const Sample& x : v)
     if (x.t < 5.0) ASSERT_FALSE(x.s.hyd.awd_active) << x.t;
   for (const Sample& x : v)
-    if (x.t >= 5.5 && x.t < 10) {
+    if (x.t >= 6.5 && x.t < 10) {
       ASSERT_TRUE(x.s.hyd.awd_active) << x.t;
       ASSERT_GT(pumpCc(x), 10.0) << x.t;
     }
@@ -99,23 +103,26 @@ void checkTracking(const char* sim, const std::vector<Sample>& v, double a, doub
   // valve's loss (eq. 4.12) and the motor x hub efficiency; what is left (motor no-load friction,
   // leakage at part pressure) must stay inside the issue's 10 %.
   EXPECT_LT(act, 0.10) << sim << " " << a << "-" << b << " (wheel torque)";
-  // Lead: front wheel speed = (1 + lead) x rear, +- 1 % (absolute, of the ratio).
-  EXPECT_NEAR(meanLead(v, a, b), kLead, 0.01) << sim << " " << a << "-" << b;
+  // Lead: front wheel speed / rear - 1, an outcome of the torque split.
+  EXPECT_GE(meanLead(v, a, b), kLeadMin) << sim << " " << a << "-" << b;
+  EXPECT_LE(meanLead(v, a, b), kLeadMax) << sim << " " << a << "-" << b;
 }
 
 }  // namespace
 
+// Tracking windows start at 6.5 s: the button at 5 s engages through Sync, Engage and Ramp
+// (~1.2 s, plugins/hydrostatic/ecu/README.md), and the torque loop settles after the ramp.
 TEST(ThesisSims, Simulation1ConstantGear) {
   const auto v = runSim("sim1");
   checkActivation(v);
-  for (auto [a, b] : {std::pair{6.0, 10.0}, {11.0, 15.0}, {16.0, 20.0}, {21.0, 25.0}})
+  for (auto [a, b] : {std::pair{6.5, 10.0}, {11.0, 15.0}, {16.0, 20.0}, {21.0, 25.0}})
     checkTracking("sim1", v, a, b);
 }
 
 TEST(ThesisSims, Simulation2Upshift) {
   const auto v = runSim("sim2");
   checkActivation(v);
-  checkTracking("sim2", v, 6.0, 10.0);
+  checkTracking("sim2", v, 6.5, 10.0);
   // F3 -> F4 at 10 s (shift 0.4 s): the motor command ramps to the F4 table entry and the pump
   // settles on a new displacement; tracking resumes 1 s after the new gear settled.
   const auto at = [&](double t) -> const Sample& {
@@ -139,22 +146,33 @@ TEST(ThesisSims, Simulation2Upshift) {
 TEST(ThesisSims, Simulation3DownshiftDeceleration) {
   const auto v = runSim("sim3");
   checkActivation(v);
-  checkTracking("sim3", v, 6.0, 10.0);
-  // Downshift F3 -> F2 at 10 s: the machine slows in overrun; the ECU suspends (reason decel)
-  // and the pump goes to zero: after the swashplate's stroking time (0.4 s from full stroke)
-  // it stays below 2 % of full stroke (1.1 cc) for as long as the deceleration lasts.
-  double t_on = -1, t_off = -1;
+  checkTracking("sim3", v, 6.5, 10.0);
+  // Downshift F3 -> F2 at 10 s: the machine slows in overrun. The thesis' pump goes to zero in
+  // the deceleration (Fig 4.14); here the front is asked nothing (the net engine torque is
+  // negative: no hydrostatic braking), the ECU suspends after its 0.3 s debounce and releases
+  // the drive: the torque target ramps to 0 and, with the clutches still closed, the pump holds
+  // the freewheel flow, since destroking it would make the motors brake the wheels (physics wins
+  // over the figure; the old law showed the pump at 0 and the front braking at -6 kNm). The pump
+  // reaches 0 only once the clutches are open, when the deceleration lasts that long (0.5 s
+  // here, too short).
+  double t_on = -1, t_off = -1, des_max = 0;
+  int suspends = 0;
+  bool suspended = false;
   for (const Sample& x : v)
     if (x.t > 10) {
       const bool decel = x.ecu.output.reasons & ecu::kReasonDecel;
       if (decel && t_on < 0) t_on = x.t;
       if (!decel && t_on > 0 && t_off < 0) t_off = x.t;
+      const bool rel = x.ecu.output.state == ecu::AwdState::Release;
+      if (rel && !suspended) ++suspends;
+      suspended = rel;
+      if (t_on > 0 && t_off < 0) des_max = std::max(des_max, x.s.hyd.front_torque_desired_Nm);
     }
-  std::printf("sim3 deceleration %.2f .. %.2f s, pump max %.2f cc after %.2f s\n", t_on, t_off,
-              maxAbs(v, t_on + 0.5, t_off, pumpCc), t_on + 0.5);
+  std::printf("sim3 deceleration %.2f .. %.2f s, desired torque max %.0f Nm, %d suspend(s)\n", t_on, t_off, des_max, suspends);
   ASSERT_GT(t_on, 10.0);
-  ASSERT_GT(t_off, t_on + 0.5);
-  EXPECT_LT(maxAbs(v, t_on + 0.5, t_off, pumpCc), 0.02 * 56);
+  ASSERT_GT(t_off, t_on);
+  EXPECT_EQ(des_max, 0.0);
+  EXPECT_EQ(suspends, 1);
   // It stays driven afterwards and a new pump displacement is found.
   checkTracking("sim3", v, t_off + 1.5, 25.0);
 }

@@ -27,7 +27,12 @@ if [ "$kind" = run ]; then
   [ -z "$dup" ] || fail "columns named twice in timeseries.csv: $dup"
   echo "ok: $n figures, $(head -1 "$out/run/timeseries.csv" | tr ',' '\n' | wc -l) unique columns"
 else
-  "$bin" size "$file" -o "$out/design.xml" --plot "$out/fig.png" > /dev/null 2> "$out/err"
+  # A spec that gives the components is a reverse check (`size --check`, no design to write).
+  if grep -q "<components" "$file"; then
+    "$bin" size --check "$file" --plot "$out/fig.png" > /dev/null 2> "$out/err"
+  else
+    "$bin" size "$file" -o "$out/design.xml" --plot "$out/fig.png" > /dev/null 2> "$out/err"
+  fi
   rc=$?
   [ $rc -eq 0 ] || fail "exit $rc"
   isPng "$out/fig.png" || fail "no PNG figure"

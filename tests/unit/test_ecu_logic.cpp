@@ -1112,10 +1112,9 @@ TEST(EcuLogic, NoWheelSpeedFrameFallsBackToEq414) {
   EXPECT_NEAR(o.vehicle_speed_kmh, kmh, 1e-9);
 }
 
-// Known defect (reported, not fixed here): an engine that stops (EEC1 speed 0) while the drive is
-// released divides the torque law's flows by w_e = 0, and the pump command is NaN. Enable once
-// the controller guards w_e.
-TEST(EcuLogic, DISABLED_EngineStoppedDuringReleaseGivesAFinitePumpCommand) {
+// An engine that stops (EEC1 speed 0) with the clutches closed: the drive is released with finite
+// commands (the laws divide by at least the running minimum speed, not by w_e = 0).
+TEST(EcuLogic, EngineStoppedDuringReleaseGivesAFinitePumpCommand) {
   const EcuParams& p = defaultParams();
   EcuState s{};
   Machine mc;

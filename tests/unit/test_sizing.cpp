@@ -438,7 +438,7 @@ TEST(SizingCheck, WebtecPublishedGradeabilityExample) {
 }
 
 TEST(SizingCheck, ThesisDriveHandCalculation) {
-  // The thesis drive (DESIGN.md 6): A4VG 56 at 2200 rpm, 2 x A6VM 55, Vg min 18 cc, i 30, r 0.66,
+  // The thesis drive (docs/design.md 6): A4VG 56 at 2200 rpm, 2 x A6VM 55, Vg min 18 cc, i 30, r 0.66,
   // 400 bar, 25 kW, eta 0.96/0.92 pump and motor, 0.97 hub; 16 t with 30 % on the front, mu 0.55.
   Spec s;
   const Result r = checkFile(kSpecs + "hmk600_check.xml", &s);
@@ -461,7 +461,7 @@ TEST(SizingCheck, ThesisDriveHandCalculation) {
     EXPECT_NEAR(x.max_speed_kmh, v, 2e-4 * v);
   }
   ASSERT_EQ(r.settings.size(), 4u);  // 55, 40, 30, 18
-  EXPECT_NEAR(r.v_max_kmh, 26.16, 0.01);  // DESIGN.md 6: "~27 km/h" with 18 cc
+  EXPECT_NEAR(r.v_max_kmh, 26.16, 0.01);  // docs/design.md 6: "~27 km/h" with 18 cc
   // Power corner: v_c = 3600 eta_t eta_g P / F_max; conversion range = v_max / v_c (eq 2.1).
   const double etaT = 0.96 * 0.92 * 0.96 * 0.92;
   EXPECT_NEAR(r.v_corner_kmh, 3600 * etaT * 0.97 * 25 / Fp, 1e-9);

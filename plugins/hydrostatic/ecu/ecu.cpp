@@ -60,6 +60,7 @@ struct Loop {
   double w_meas = 0;    // measured motor speed [rad/s] (mean of the loop's motors)
   double w_sync = 0;    // the same, low-passed (Sync)
   double dp_pump = 0;   // measured pump dp [Pa] (high - low)
+  double dp_valve = 0;  // divider valve loss at the pump's flow [Pa] (one pump only)
   double swash = 0;     // measured stroke, -1..1
   double T_est = 0;     // wheel torque from the pressures (eq. 4.3, 4.13) [Nm]
   double T_target = 0;  // torque target this cycle [Nm]
@@ -70,7 +71,7 @@ struct Loop {
 // calibrated as (1 - eta_v) of the flow at the nominal point). The pump delivers u w_e.
 double loopFlow(const EcuParams& p, const Loop& l, double w, int motors) {
   const double k = (p.pump_leakage_lpm_per_bar + motors * p.motor_leakage_lpm_per_bar) / kLpmPerM3ps / kPaPerBar;
-  return l.VM * w + k * std::fmax(0.0, l.dp_pump);
+  return l.VM * w + k * l.dp_pump;  // dp < 0 (overrun): the leakage runs the other way
 }
 
 // Pump displacement of one loop under torque control [m^3/rad], eq. 4.26 with the line volume of
@@ -165,7 +166,9 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
                           gearOk(etc2.current);
 
   const double we_rpm = eec1.engine_speed_rpm.v;
-  const double we = we_rpm * kRadpsPerRpm;
+  // The laws divide by the engine speed: never by less than the running minimum (an engine that
+  // stalls with the clutches closed is released with finite commands).
+  const double we = std::fmax(we_rpm, p.min_engine_speed_rpm) * kRadpsPerRpm;
   const double torque_pct = eec1.actual_torque_pct.v;
   const double Te = torque_pct / 100.0 * p.engine_reference_torque_Nm;
   // No EEC3: friction unknown, taken as 0 (the allocation then over-estimates the rear torque).
@@ -391,6 +394,7 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     }
     // The valve's drop is along the flow: forward flow (swash in the drive direction) loses it.
     const double dp_motor_bar = dp_pump_bar - (s.direction * l.swash >= 0 ? dp_valve : -dp_valve);
+    l.dp_valve = dp_valve * kPaPerBar;
     // Less the motors' no-load friction while they turn (at part load it is ~10 % of the torque).
     const double turning = l.w_meas > p.skid_speed_floor_rpm * kRadpsPerRpm ? 1.0 : l.w_meas / (p.skid_speed_floor_rpm * kRadpsPerRpm);
     l.T_est = c * l.VM * dp_motor_bar * kPaPerBar - turning * p.front_friction_torque_Nm / nloops;
@@ -404,21 +408,29 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   // pressures: V_p dp / eta_hm, plus its charge pump and drag), through the engaged gear and the driveline: the rear wheels'
   // torque. The front gets T_r s / (1 - s): with s the front's share of the normal load, the
   // front and rear adhesion utilisation (traction / normal force) are equal.
-  double T_pump = 0;
+  // The pump's load T_p = T_0 + a T_f: drag and the divider valve's loss do not scale with this
+  // cycle's front torque; the motors' pressure does (dp = T_f / (c V_M) per loop, T_p = |u| dp /
+  // eta_hm). Solved with the allocation below as one fixed point, not fed back from the last
+  // cycle: that loop (gain ~0.5 in F1) rang with the engine governor at ~2 Hz.
+  double T0 = 0, a_load = 0;
   for (int k = 0; k < nloops; ++k) {
-    const double Tk = std::fabs(L[k].swash) * Vp_max * L[k].dp_pump;
-    T_pump += (Tk >= 0 ? Tk / p.pump_hydromechanical_efficiency : Tk * p.pump_hydromechanical_efficiency) +
-              p.pump_drag_torque_Nm;
+    const double x = std::fabs(L[k].swash) * Vp_max;
+    T0 += p.pump_drag_torque_Nm + x * L[k].dp_valve / p.pump_hydromechanical_efficiency;
+    a_load += x / (p.pump_hydromechanical_efficiency * c * L[k].VM) / nloops;
   }
-  const double T_net = Te - Tfric - T_pump;
-  o.net_engine_torque_Nm = T_net;
+  const double share_now = s.share > 0 ? s.share : p.front_torque_share;
+  const double kf = share_now / (1.0 - share_now);
   const double g = rearRatio(p, cur);
   double T_rear;
   if (!shifting && g > 0) {
-    T_rear = T_net * g * p.driveline_efficiency;
+    const double G = g * p.driveline_efficiency;
+    T_rear = (Te - Tfric - T0) * G / (1.0 + kf * G * a_load);
+    if (T_rear < 0 && !p.hydrostatic_retarding) T_rear = (Te - Tfric - T0) * G;  // no front torque
     s.held_torque_Nm = T_rear;
+    o.net_engine_torque_Nm = T_rear / G;
   } else {
     T_rear = s.held_torque_Nm;  // held while the gear is open during a shift
+    o.net_engine_torque_Nm = 0;
   }
   o.rear_torque_Nm = T_rear;
   // Load share: static share, less the transfer to the rear by the grade (inclinometer), by the
@@ -479,7 +491,11 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   for (int k = 0; k < nloops; ++k) {
     double ff = 0, fb = 0;
     if (st == AwdState::Sync) {
-      u[k] = syncLaw(p, L[k], 2 / nloops, we, dt, &s.pump_int[k], &ff);
+      // Aim a little above synchronism: whatever slip is left when the clutches bite then drives
+      // the wheels instead of braking them.
+      Loop ls = L[k];
+      ls.w_ref *= 1.0 + p.sync_lead;
+      u[k] = syncLaw(p, ls, 2 / nloops, we, dt, &s.pump_int[k], &ff);
     } else if (clutched(st) && st != AwdState::Creep) {
       u[k] = torqueLaw(p, L[k], 2 / nloops, c, we, shifting, dt, &s.pump_int[k], &ff, &fb);
       T_des += L[k].T_target;
@@ -524,12 +540,14 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
 
   // ---- 14. Leaving Sync / Engage / Ramp / Release ---------------------------------------------
   if (st == AwdState::Sync) {
-    // Synchronous when every loop's motors turn at the expected speed within the band, held for
-    // sync_hold_s, with the motor displacement at its target (the speed follows the displacement).
+    // Synchronous when every loop's motors turn at the expected speed within the band (the
+    // filtered speed, and the instantaneous one within three bands), held for sync_hold_s.
     bool in_band = true;
     for (int k = 0; k < nloops; ++k) {
       const double band = std::fmax(p.sync_band_rpm * kRadpsPerRpm, p.sync_band_ratio * L[k].w_ref);
-      in_band = in_band && std::fabs(L[k].w_sync - L[k].w_ref) <= band && std::fabs(L[k].w_meas - L[k].w_ref) <= 3 * band;
+      const double aim = L[k].w_ref * (1.0 + p.sync_lead);
+      in_band = in_band && std::fabs(L[k].w_sync - aim) <= band && std::fabs(L[k].w_meas - aim) <= 3 * band &&
+                L[k].w_meas >= L[k].w_ref;  // never slower than the wheels when the clutches bite
     }
     if (!in_band) s.phase_s = 0;
     if (s.phase_s >= p.sync_hold_s) {
@@ -552,7 +570,7 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
       s.release_open = true;
       s.phase_s = 0;
     } else if (s.release_open && s.phase_s >= p.clutch_release_time_s) {
-      st = rest;  // pump to zero from the next cycle
+      st = rest;  // pump exactly zero from this cycle's command on
       s.phase_s = 0;
       s.release_open = false;
     }

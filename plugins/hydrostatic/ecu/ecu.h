@@ -27,7 +27,7 @@
 
 namespace gs::ecu {
 
-constexpr int kForwardGears = 6;  // transmission 6F/3R (DESIGN.md 6)
+constexpr int kForwardGears = 6;  // transmission 6F/3R (docs/design.md 6)
 constexpr int kReverseGears = 3;
 
 // Machine mode selector (thesis 4.2: park, work & travel, travel) plus creep (thesis 1.2).
@@ -139,6 +139,7 @@ struct EcuParams {
   double sync_band_rpm = 0;
   double sync_band_ratio = 0;
   double sync_hold_s = 0;
+  double sync_lead = 0;
   double clutch_fill_time_s = 0;
   double clutch_release_time_s = 0;
   double torque_ramp_time_s = 0;

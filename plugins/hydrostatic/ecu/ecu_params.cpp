@@ -90,6 +90,7 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(sync_band_rpm);
   GS_ECU_SCALAR(sync_band_ratio);
   GS_ECU_SCALAR(sync_hold_s);
+  GS_ECU_SCALAR(sync_lead);
   GS_ECU_SCALAR(clutch_fill_time_s);
   GS_ECU_SCALAR(clutch_release_time_s);
   GS_ECU_SCALAR(torque_ramp_time_s);
