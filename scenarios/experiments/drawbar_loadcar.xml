@@ -5,7 +5,7 @@
 <sweep name="drawbar_loadcar" base="loadcar_base.xml">
   <vary name="terrain.surface" values="dry_clay_loam wet_sand"/>
   <vary name="hydraulics.config" values="none single_pump_divider dual_pump_pto"/>
-  <vary name="schedule.load_speed_kmh" values="0.25 0.5 0.75 1 1.5 2 2.5 3 3.5 4"/>
+  <vary name="schedule.load_speed_kmh" values="0.25 0.5 0.75 1 1.5 2 2.5 3 3.5 4 4.2 4.4"/>
   <output column="steady_draft_N"/>
   <output column="steady_speed_kmh"/>
   <output column="steady_slip_rear"/>

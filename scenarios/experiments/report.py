@@ -15,7 +15,7 @@ table of every run, and plots:
     passed) marked ">=" and cases where nothing passed marked "<";
   - a grid with a numeric vary of 3+ values: every numeric output against it, one line per case;
     load-car points (steady_draft_N with steady_slip_*): drawbar pull against wheel slip;
-  - timeseries="1" with a draft: draft against wheel slip from each run's timeseries, cut at the
+  - timeseries="1" with a ramped draft: draft against wheel slip from each run's timeseries, cut at the
     stall (the first sample, after the machine has moved, below 0.3 km/h);
   - hydraulics.config varied: a side-by-side comparison of the configurations.
 A grid's steepest passing value (column climbed) is flagged as a lower bound when it is the top of
@@ -32,6 +32,7 @@ def unit(col):
     if c.endswith("_fail"): c = c[:-5]
     if "slip" in c: return ("%", 100.0)
     if c.endswith("_l_per_kNkm"): return ("l/(kN km)", 1.0)
+    if c.endswith("_per_km_l"): return ("l/km", 1.0)
     for suf, u, k in (("_N", "kN", 1e-3), ("_kmh", "km/h", 1), ("_kJ", "kJ", 1), ("_kW", "kW", 1),
                       ("_lph", "l/h", 1), ("_l", "l", 1), ("_m", "m", 1), ("_bar", "bar", 1),
                       ("_rpm", "rpm", 1), ("_percent", "%", 1), ("_pct", "%", 1), ("_deg", "deg", 1),
@@ -163,7 +164,7 @@ def report_sweep(sw, rows, outdir, results):
         else:
             yr = "[0:*]"
         gnuplot(term(os.path.join(outdir, png)) + f"""set style data histograms; set style histogram clustered gap 1
-set style fill solid 0.8 border -1; set yrange {yr}; set grid y; set key outside right
+set style fill solid 0.8 border -1; set yrange {yr}; set grid y; set key below font ',9'
 set ylabel '{label(bn)}, bisection to {sw.bisect['resolution']}'; set xtics rotate by -30
 set xlabel '{label(first) if first else ""}'
 set title '{sw.name}: steepest passing {bn.split('.')[-1]} ({sw.bisect['pass']})'
@@ -189,20 +190,39 @@ plot {', '.join(plots)}
     if not sw.bisect and num_vary and ok:
         n = num_vary[-1][0]
         keys, groups = sw.cases(ok, exclude=(n,))
-        pairs = [(n, o) for o in sw.outputs if not math.isnan(num(ok[0].get(o)))]
+        pts_ok = ok
         if "steady_draft_N" in sw.outputs:
-            pairs = [(s, "steady_draft_N") for s in ("steady_slip_rear", "steady_slip_front") if s in sw.outputs] + pairs
+            # Load-car points: only where the car held its set speed (5 %); the pull-slip curves.
+            held = [r for r in ok if n != "schedule.load_speed_kmh" or "steady_speed_kmh" not in r
+                    or abs(num(r["steady_speed_kmh"]) - num(r[n])) <= 0.05 * num(r[n])]
+            if len(held) < len(ok):
+                md.append(f"Load-car points where the steady speed missed the set speed by more than 5 % (not steady, left "
+                          f"out of the curves): " + ", ".join(f"{case_label(vcols, [r[c] for c in vcols])} "
+                          f"({fmt(r['steady_speed_kmh'])} km/h)" for r in ok if r not in held) + ".\n")
+            pts_ok = held
+            keys, groups = sw.cases(held, exclude=(n,))
+            pairs = [(s_, y) for s_ in ("steady_slip_rear", "steady_slip_front") if s_ in sw.outputs
+                     for y in ("steady_draft_N", "fuel_per_drawbar_work_l_per_kNkm") if y in sw.outputs]
+        else:
+            pairs = [(n, o) for o in sw.outputs if len({r.get(o) for r in ok}) > 1 and not math.isnan(num(ok[0].get(o)))]
         for x, y in pairs:
             dat = os.path.join(outdir, f"{sw.name}_{x.split('.')[-1]}_{y}.dat")
-            plots = []
+            plots, ys = [], []
             with open(dat, "w") as f:
-                for i, (k, g) in enumerate(groups.items()):
+                i = 0
+                for k, g in groups.items():
                     pts = sorted((num(r[x]) * unit(x)[1], num(r[y]) * unit(y)[1]) for r in g)
+                    pts = [p for p in pts if not (math.isnan(p[0]) or math.isnan(p[1]) or (y.startswith("fuel_per") and p[1] == 0))]
+                    if not pts or all(abs(p[0]) < 1e-9 for p in pts): continue
                     for px, py in pts: f.write(f"{px:g} {py:g}\n")
                     f.write("\n\n")
+                    ys += [p[1] for p in pts]
                     plots.append(f"'{dat}' index {i} with linespoints title '{case_label(keys, k)}'")
+                    i += 1
+            if not plots: continue
             png = f"{sw.name}_{x.split('.')[-1]}_{y}.png"
-            gnuplot(term(os.path.join(outdir, png), 760, 460) + f"""set grid; set key outside right; set yrange [0:*]
+            yr = "[0:*]" if min(ys) >= 0 else "[*:*]"
+            gnuplot(term(os.path.join(outdir, png), 800, 620) + f"""set grid; set key below font ',9'; set yrange {yr}
 set xlabel '{label(x)}'; set ylabel '{label(y)}'; set title '{sw.name}: {y} vs {x}'
 plot {', '.join(plots)}
 """)
@@ -216,7 +236,9 @@ plot {', '.join(plots)}
             ts = os.path.join(results, sw.name, "runs", r["name"], "timeseries.csv")
             if not os.path.exists(ts): continue
             t = list(csv.DictReader(open(ts)))
-            if not t or "draft_force_N" not in t[0] or max(num(s["draft_force_N"]) for s in t) <= 0: continue
+            if not t or "draft_force_N" not in t[0]: continue
+            demand = [num(s["blade_force_N"]) for s in t]
+            if max(demand) - min(demand) <= 0: continue  # a draft ramp, not a constant load
             moved, cut = False, []
             for s in t:
                 v = num(s["vehicle_speed_kmh"])
@@ -232,7 +254,7 @@ plot {', '.join(plots)}
                 plots.append(f"'{dat}' using 2:3 with lines dashtype 2 title '{lab} front'")
         if plots:
             png = f"{sw.name}_traces.png"
-            gnuplot(term(os.path.join(outdir, png), 900, 520) + f"""set grid; set key outside right; set yrange [0:*]; set xrange [0:100]
+            gnuplot(term(os.path.join(outdir, png), 900, 680) + f"""set grid; set key below font ',9'; set yrange [0:*]; set xrange [0:100]
 set xlabel 'wheel slip [%]'; set ylabel 'draft_force_N [kN]'
 set title '{sw.name}: draft vs slip, each run up to its stall (speed < {STALL_KMH} km/h)'
 plot {', '.join(plots)}
@@ -240,7 +262,7 @@ plot {', '.join(plots)}
             md.append(f"![{sw.name} traces]({png})\n")
 
     # --- configuration comparison ----------------------------------------------------------------
-    if "hydraulics.config" in vcols and ok and not sw.bisect:
+    if "hydraulics.config" in vcols and ok and not sw.bisect and not num_vary:
         cfgs = next(v[1] for v in sw.vary if v[0] == "hydraulics.config")
         keys, groups = sw.cases(ok, exclude=("hydraulics.config",))
         md.append(f"Configurations side by side ({', '.join(cfgs)}):\n")
