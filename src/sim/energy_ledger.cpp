@@ -41,6 +41,7 @@ nlohmann::json EnergyLedger::json(double distance_m, double duration_s) const {
   j["fuel_per_km_l"] = distance_m > 0.1 ? fuel_l_ / (distance_m / 1000) : 0.0;
   j["fuel_per_drawbar_work_l_per_kNkm"] = drawbar_kJ_ > 1.0 ? fuel_l_ / (drawbar_kJ_ / 1000) : 0.0;
   j["engine_work_kJ"] = engine_kJ_;
+  j["engine_energy_kJ"] = engine_kJ_;  // its name in sweep files written before the ledger
   j["engine_friction_kJ"] = friction_kJ_;
   j["engine_heat_kJ"] = fuelKJ - engine_kJ_;  // fuel energy not delivered at the flywheel
   j["mean_engine_power_kW"] = duration_s > 0 ? engine_kJ_ / duration_s : 0.0;

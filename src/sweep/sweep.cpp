@@ -149,7 +149,7 @@ const std::vector<std::string> kSummaryColumns = {
     "final_x_m", "final_z_m", "final_front_share", "climbed", "rollback_m",
     // energy ledger (sim/energy_ledger.h)
     "fuel_l", "fuel_energy_kJ", "fuel_rate_mean_lph", "fuel_per_km_l", "fuel_per_drawbar_work_l_per_kNkm",
-    "engine_work_kJ", "engine_friction_kJ", "engine_heat_kJ", "mean_engine_power_kW",
+    "engine_work_kJ", "engine_energy_kJ", "engine_friction_kJ", "engine_heat_kJ", "mean_engine_power_kW",
     "hydraulic_energy_in_kJ", "hydraulic_energy_out_kJ", "hydraulic_efficiency", "pump_shaft_energy_kJ",
     "motor_shaft_energy_kJ", "hydraulic_stored_kJ", "heat_kJ", "drawbar_work_kJ", "loss_leakage_kJ",
     "loss_relief_kJ", "loss_charge_relief_kJ", "loss_makeup_kJ", "loss_flushing_kJ", "loss_divider_kJ",
@@ -157,7 +157,7 @@ const std::vector<std::string> kSummaryColumns = {
 const std::vector<std::string> kMetricColumns = {
     "mean_speed_kmh", "mean_traction_front_N", "mean_traction_rear_N", "mean_traction_total_N",
     "mean_slip_front", "mean_slip_rear", "max_slip_front", "max_slip_rear", "sync_error",
-    "max_draft_N", "pull_moving_N", "steady_draft_N", "steady_speed_kmh", "steady_slip_front",
+    "max_blade_force_N", "max_draft_N", "pull_moving_N", "steady_draft_N", "steady_speed_kmh", "steady_slip_front",
     "steady_slip_rear"};
 
 std::string cell(const nlohmann::json& j, const std::string& key) {
@@ -231,7 +231,8 @@ void RunMetrics::add(const Simulation& sim) {
     sum_sync_err += std::fabs(wf - wr) / std::fabs(wr);
     n_sync += 1;
   }
-  max_blade = std::max(max_blade, s.draft_force_N);
+  max_demand = std::max(max_demand, s.in.blade_force_N);
+  max_draft = std::max(max_draft, s.draft_force_N);
   if (s.vehicle_speed_kmh > 0.3) pull_moving = std::max(pull_moving, s.draft_force_N);
   if (steady_from_s < 0)
     steady_from_s = sim.scenario().duration_s - sim.scenario().params.get("loadcar.steady_window_s");
@@ -256,7 +257,8 @@ nlohmann::json RunMetrics::json() const {
   j["max_slip_front"] = max_slip_f;
   j["max_slip_rear"] = max_slip_r;
   j["sync_error"] = n_sync > 0 ? sum_sync_err / n_sync : 0.0;
-  j["max_draft_N"] = max_blade;
+  j["max_blade_force_N"] = max_demand;  // the demand (schedule), as before the draft was a reaction
+  j["max_draft_N"] = max_draft;
   j["pull_moving_N"] = pull_moving;
   const double ks = n_steady > 0 ? 1.0 / n_steady : 0.0;
   j["steady_draft_N"] = st_draft * ks;

@@ -116,7 +116,7 @@ struct RunMetrics {
   double n = 0, t_first = 0, t_last = 0;
   double sum_speed = 0, sum_trac_f = 0, sum_trac_r = 0, sum_slip_f = 0, sum_slip_r = 0;
   double sum_sync_err = 0, n_sync = 0;
-  double max_blade = 0, max_slip_r = 0, max_slip_f = 0, pull_moving = 0;
+  double max_demand = 0, max_draft = 0, max_slip_r = 0, max_slip_f = 0, pull_moving = 0;
   // Steady state: means over the last loadcar.steady_window_s of the run (a load-car point).
   double steady_from_s = -1, n_steady = 0, st_draft = 0, st_speed = 0, st_slip_f = 0, st_slip_r = 0;
   void add(const Simulation& sim);

@@ -26,13 +26,16 @@
 // machine must hold steadily, the CG height is the model's to within a few cm, and the bisection
 // resolution is 0.5 % grade (2 % of 22 %).
 //
-// Cost in Release: about 30 s of runs on 2 threads (each case 7 runs of 20-35 s simulated).
+// Cost in Release (2 threads, one per friction; each bisection 7-8 runs of 20 s (hill start) or
+// 35 s (climb) simulated): measured on a shared, loaded 2-core machine 33 s (RWD climb), 16 s (RWD
+// hill start), 25 s (AWD climb), 1.4 s (the hill-start check).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "harness.h"
@@ -54,19 +57,17 @@ struct Limit {
   double grade = NAN;  // steepest passing grade [%]
   std::string result;  // ok / lower_bound / none
   double rollback_m = NAN;
+  std::string failed;  // runs of the bisection that diverged
 };
 
-// Steepest grade per friction, by bisection in [lo, hi] % to 0.5 %, on the experiment base `base`
-// (slope_base.xml: hill start; ramp_base.xml: steady climb) with hydraulics `config`.
-std::vector<Limit> bisect(const std::string& base, const std::string& config, const std::vector<double>& mus,
-                          double lo, double hi) {
-  const std::string tag = ::testing::TempDir() + testTag();
-  std::ostringstream fr;
-  for (double m : mus) fr << m << " ";
+// Steepest grade at friction mu, by bisection in [lo, hi] % to 0.5 %, on the experiment base
+// `base` (slope_base.xml: hill start; ramp_base.xml: steady climb) with hydraulics `config`.
+Limit bisect(const std::string& base, const std::string& config, double mu, double lo, double hi) {
+  const std::string tag = ::testing::TempDir() + testTag() + "_" + config + "_" + std::to_string(mu);
   const bool hill = base == "slope_base.xml";
   const std::string path = tag + "_grade.xml";
   std::ofstream(path) << "<sweep name=\"g\" base=\"" << kExperiments << base << "\">\n"
-                      << "<vary name=\"terrain.friction\" values=\"" << fr.str() << "\"/>\n"
+                      << "<vary name=\"terrain.friction\" values=\"" << mu << "\"/>\n"
                       << "<vary name=\"terrain.rolling_resistance\" values=\"" << kRR << "\"/>\n"
                       << "<vary name=\"hydraulics.config\" values=\"" << config << "\"/>\n"
                       << "<bisect name=\"terrain.grade_percent\" from=\"" << lo << "\" to=\"" << hi
@@ -75,55 +76,63 @@ std::vector<Limit> bisect(const std::string& base, const std::string& config, co
   const SweepSpec sp = loadSweep(path, GRADER_SIM_MODELS_DIR);
   SweepOptions o;
   o.quiet = true;
-  o.jobs = 2;
   o.out_dir = tag + "_out";
   runSweep(sp, expandSweep(sp), o);
   std::ifstream f(o.out_dir + "/sweep.csv");
   std::string line;
   std::getline(f, line);
-  std::vector<Limit> out;
-  while (std::getline(f, line)) {
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
-    c.resize(12);
-    // run,name,friction,rr,config,grade,grade_fail,result,runs,failed,complete,rollback_m
-    Limit l;
-    l.result = c[7];
-    if (!c[5].empty()) l.grade = std::stod(c[5]);
-    if (!c[11].empty()) l.rollback_m = std::stod(c[11]);
-    EXPECT_EQ(c[9], "0") << "a run of the bisection diverged";
-    out.push_back(l);
-  }
-  EXPECT_EQ(out.size(), mus.size());
-  out.resize(mus.size());
+  std::getline(f, line);
+  std::vector<std::string> c;
+  std::stringstream ss(line);
+  for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+  c.resize(12);
+  // run,name,friction,rr,config,grade,grade_fail,result,runs,failed,complete,rollback_m
+  Limit l;
+  l.result = c[7];
+  if (!c[5].empty()) l.grade = std::stod(c[5]);
+  if (!c[11].empty()) l.rollback_m = std::stod(c[11]);
+  l.failed = c[9];
+  return l;
+}
+
+// Both frictions at once (a thread each), bracketed at 0.8..1.2 x their reference grade.
+std::vector<Limit> bisectBoth(const std::string& base, const std::string& config, double (*ref)(double)) {
+  std::vector<Limit> out(2);
+  std::vector<std::thread> th;
+  const double mus[2] = {0.3, 0.6};
+  for (int k = 0; k < 2; ++k)
+    th.emplace_back([&, k] { out[k] = bisect(base, config, mus[k], 80 * ref(mus[k]), 120 * ref(mus[k])); });
+  for (auto& t : th) t.join();
   return out;
 }
+
+double awdReference(double mu) { return mu - kRR; }
 
 void expectNear(const Limit& l, double ref, const char* what, double mu) {
   std::printf("%s mu %.1f: steepest grade %.2f %% (%s), closed form %.2f %% (%+.1f %%)\n", what, mu, l.grade,
               l.result.c_str(), 100 * ref, 100 * (l.grade / 100 - ref) / ref);
-  EXPECT_EQ(l.result, "ok") << what << " mu " << mu << ": the bracket must hold the limit";
+  EXPECT_EQ(l.result, "ok") << what << " mu " << mu << ": the bracket (0.8..1.2 x closed form) must hold the limit";
+  EXPECT_EQ(l.failed, "0") << what << " mu " << mu << ": a run of the bisection diverged";
   EXPECT_NEAR(l.grade / 100, ref, 0.10 * ref) << what << " mu " << mu;
 }
 
 }  // namespace
 
 TEST(Gradeability, RearDriveSteadyClimbMatchesClosedForm) {
-  const auto r = bisect("ramp_base.xml", "none", {0.3, 0.6}, 17, 57);
+  const auto r = bisectBoth("ramp_base.xml", "none", rearDriveClosedForm);
   expectNear(r[0], rearDriveClosedForm(0.3), "RWD steady climb", 0.3);
   expectNear(r[1], rearDriveClosedForm(0.6), "RWD steady climb", 0.6);
 }
 
 TEST(Gradeability, RearDriveHillStartMatchesClosedForm) {
-  const auto r = bisect("slope_base.xml", "none", {0.3, 0.6}, 17, 57);
+  const auto r = bisectBoth("slope_base.xml", "none", rearDriveClosedForm);
   expectNear(r[0], rearDriveClosedForm(0.3), "RWD hill start", 0.3);
   expectNear(r[1], rearDriveClosedForm(0.6), "RWD hill start", 0.6);
   for (const Limit& l : r) EXPECT_LT(l.rollback_m, 0.1);
 }
 
 TEST(Gradeability, AllWheelDriveSteadyClimbReachesMuMinusC) {
-  const auto r = bisect("ramp_base.xml", "single_pump_divider", {0.3, 0.6}, 22, 70);
+  const auto r = bisectBoth("ramp_base.xml", "single_pump_divider", awdReference);
   expectNear(r[0], 0.3 - kRR, "AWD steady climb", 0.3);
   expectNear(r[1], 0.6 - kRR, "AWD steady climb", 0.6);
   // And beats rear drive by more than the bisection's resolution: 3 points at mu 0.3.
@@ -137,7 +146,7 @@ TEST(Gradeability, AllWheelDriveSteadyClimbReachesMuMinusC) {
 // brakes cannot hold the machine at rest either). To be enabled (and tightened) with the lead's
 // AWD rewrite.
 TEST(Gradeability, DISABLED_AllWheelDriveHillStartReachesMuMinusC) {
-  const auto r = bisect("slope_base.xml", "single_pump_divider", {0.3, 0.6}, 17, 70);
+  const auto r = bisectBoth("slope_base.xml", "single_pump_divider", awdReference);
   expectNear(r[0], 0.3 - kRR, "AWD hill start", 0.3);
   expectNear(r[1], 0.6 - kRR, "AWD hill start", 0.6);
 }
