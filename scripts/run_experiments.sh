@@ -2,6 +2,7 @@
 # Reruns the experiment sweeps (scenarios/experiments/) and writes their report: docs/experiments.md
 # with its plots in docs/experiments/ (report.py; Python 3 + gnuplot).
 #   scripts/run_experiments.sh [-j N] [-o OUT] [SWEEP ...]    (default: every sweep, -j 2, OUT out/experiments)
+# The report always covers every sweep (those not named keep their earlier results in OUT).
 # Needs build/grader-sim (cmake --build build --target grader-sim). Sweep results go to OUT/<sweep>/.
 # A sweep with failed runs is reported as it is (its failed rows are marked); the script goes on.
 set -euo pipefail
@@ -11,20 +12,21 @@ while getopts "j:o:" opt; do
   case $opt in j) J=$OPTARG ;; o) OUT=$OPTARG ;; *) sed -n 2,6p "$0"; exit 2 ;; esac
 done
 shift $((OPTIND - 1))
+ALL=(gradeability gradeability_climb gradeability_creep gradeability_climb_creep gradeability_mu
+     gradeability_mu_climb drawbar_loadcar drawbar_loadcar_creep drawbar configs configs_sim1
+     configs_sim2 configs_sim3)
 SWEEPS=("$@")
-if [ ${#SWEEPS[@]} -eq 0 ]; then
-  SWEEPS=(gradeability gradeability_climb gradeability_creep gradeability_climb_creep gradeability_mu
-          gradeability_mu_climb drawbar_loadcar drawbar_loadcar_creep drawbar configs configs_sim1
-          configs_sim2 configs_sim3)
-fi
+[ ${#SWEEPS[@]} -eq 0 ] && SWEEPS=("${ALL[@]}")
 [ -x build/grader-sim ] || { echo "build/grader-sim missing: cmake --build build --target grader-sim" >&2; exit 2; }
-files=()
 for s in "${SWEEPS[@]}"; do
   f=scenarios/experiments/$s.xml
   [ -f "$f" ] || { echo "no sweep $f" >&2; exit 2; }
-  files+=("$f")
   start=$(date +%s)
   build/grader-sim sweep "$f" -j "$J" -o "$OUT/$s" || echo "sweep $s: some runs failed (rc $?)" >&2
   echo "sweep $s: $(( $(date +%s) - start )) s" >&2
 done
+# The report covers every sweep: those not rerun now show the results already in OUT (or "No results").
+files=()
+for s in "${ALL[@]}"; do files+=("scenarios/experiments/$s.xml"); done
 python3 scenarios/experiments/report.py --md docs/experiments.md --img docs/experiments "$OUT" "${files[@]}"
+

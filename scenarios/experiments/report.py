@@ -7,7 +7,8 @@ Each sweep's results are read from RESULTS/<sweep name>/sweep.csv (as `grader-si
 RESULTS/<name>` writes them). Everything the report says about a sweep comes from its own file: its
 <vary> list (values or from/to/step: the grid), its <bisect> (field, range, resolution, pass) and its
 <output> list. Writes FILE (default RESULTS/report.md) and the PNGs beside it (<sweep>_*.png), or in
-DIR (linked relative to FILE). scripts/run_experiments.sh reruns every sweep into docs/experiments.md.
+DIR (linked relative to FILE; PNGs in DIR that this report does not use are removed).
+scripts/run_experiments.sh reruns every sweep into docs/experiments.md.
 
 Per sweep: the description (the sweep file's comment), what was varied and at what resolution, a
 table of every run, and plots:
@@ -237,7 +238,7 @@ plot {', '.join(plots)}
             if not os.path.exists(ts): continue
             t = list(csv.DictReader(open(ts)))
             if not t or "draft_force_N" not in t[0]: continue
-            demand = [num(s["blade_force_N"]) for s in t]
+            demand = [num(s["blade_force_N"]) for s in t[1:]]  # t = 0 is the settled state, before the schedule
             if max(demand) - min(demand) <= 0: continue  # a draft ramp, not a constant load
             moved, cut = False, []
             for s in t:
@@ -301,6 +302,9 @@ def main(argv):
     for f in os.listdir(outdir):
         if f.endswith(".dat"): os.remove(os.path.join(outdir, f))
     text = "\n".join(md) + "\n"
+    if img:  # a folder of its own: plots an earlier report made and this one did not are stale
+        for f in os.listdir(outdir):
+            if f.endswith(".png") and f"({f})" not in text: os.remove(os.path.join(outdir, f))
     if rel != ".": text = re.sub(r"\]\(([^)/]+\.png)\)", lambda m: f"]({rel}/{m.group(1)})", text)
     open(md_path, "w").write(text)
     print(md_path)
