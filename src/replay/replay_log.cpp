@@ -126,13 +126,20 @@ ReplayCsv readReplayCsv(const std::string& path, const std::vector<std::string>&
 EcuLog loadEcuLog(const std::string& path) {
   const ReplayCsv c = readReplayCsv(path, {"t_s", "eec1", "eec2", "etc2", "ccvs1", "awd_button", "mode", "direction",
                                            "motor_speed_left_rpm", "motor_speed_right_rpm", "pressure_high_bar",
-                                           "pressure_low_bar", "swash_position"});
+                                           "pressure_low_bar", "swash_position",
+                                           // optional (older logs lack them): EEC3, the second
+                                           // loop's sensors, articulation, wheel steer, inclination
+                                           "eec3", "pressure2_high_bar", "pressure2_low_bar", "swash2_position",
+                                           "articulation_deg", "wheel_steer_deg", "inclination_deg"});
   EcuLog log;
   log.t_s = times(c);
   const int ce1 = c.col("eec1", true), ce2 = c.col("eec2", true), ct2 = c.col("etc2", true), ccv = c.col("ccvs1", true);
   const int cb = c.col("awd_button", true), cm = c.col("mode", true), cd = c.col("direction", true);
   const int cnl = c.col("motor_speed_left_rpm", true), cnr = c.col("motor_speed_right_rpm", true);
   const int cph = c.col("pressure_high_bar", true), cpl = c.col("pressure_low_bar", true), csw = c.col("swash_position", true);
+  const int ce3 = c.col("eec3", false), cp2h = c.col("pressure2_high_bar", false), cp2l = c.col("pressure2_low_bar", false);
+  const int csw2 = c.col("swash2_position", false), cart = c.col("articulation_deg", false);
+  const int cst = c.col("wheel_steer_deg", false), cinc = c.col("inclination_deg", false);
   log.in.resize(c.rows.size());
   for (std::size_t r = 0; r < c.rows.size(); ++r) {
     ecu::EcuInput& e = log.in[r];
@@ -159,6 +166,15 @@ EcuLog loadEcuLog(const std::string& path) {
     e.swash_position = c.num(r, csw);
     if (std::fabs(e.swash_position) > 1)
       throw InputError(c.file, c.lines[r], "swash_position out of range (got " + c.rows[r][csw] + ", expected -1 .. 1)");
+    if (ce3 >= 0) e.eec3 = frame(c, r, ce3, j1939::kIdEec3);
+    if (cp2h >= 0) e.pump2_pressure_high_bar = c.num(r, cp2h);
+    if (cp2l >= 0) e.pump2_pressure_low_bar = c.num(r, cp2l);
+    if (csw2 >= 0) e.swash2_position = c.num(r, csw2);
+    if (std::fabs(e.swash2_position) > 1)
+      throw InputError(c.file, c.lines[r], "swash2_position out of range (got " + c.rows[r][csw2] + ", expected -1 .. 1)");
+    if (cart >= 0) e.articulation_deg = c.num(r, cart);
+    if (cst >= 0) e.wheel_steer_deg = c.num(r, cst);
+    if (cinc >= 0) e.inclination_deg = c.num(r, cinc);
   }
   return log;
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 namespace gs::test {
 
@@ -15,7 +16,10 @@ inline std::string testTag() {
   std::string tag = std::string(info->test_suite_name()) + "_" + info->name();
   for (char& c : tag)
     if (c == '/') c = '_';
-  return tag;
+  // The process id too: two suites on one machine (the Release and the sanitizer stage, or two
+  // checkouts) must not meet in the shared temp directory (a sweep shard's shard.json records
+  // its writers, and merge rightly refuses a shard two different builds wrote).
+  return tag + "_" + std::to_string(static_cast<long>(getpid()));
 }
 
 // Writes `text` to a file in the test temp dir named after the current test; returns its path.
