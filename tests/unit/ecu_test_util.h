@@ -36,8 +36,9 @@ struct Machine {
   bool awd_button = true;
   Mode mode = Mode::WorkTravel;
   int lever = 1;
-  // Front motor speeds; negative = the synchronous speed for speed_kmh straight ahead (the wheels
-  // rolling at the rear's speed, the clutches holding), the default, so the engagement completes.
+  // Front motor speeds; negative = the speed Sync aims at for speed_kmh straight ahead (aimRpm:
+  // sync_lead above the wheels rolling at the rear's speed), the default, so the engagement
+  // completes; once engaged the front then runs sync_lead ahead, inside the slip limiter's band.
   double nL_rpm = -1, nR_rpm = -1;
   double p_high_bar = 0, p_low_bar = 0;
   double swash = 0;
@@ -48,11 +49,17 @@ struct Machine {
   double friction_pct = 0;  // EEC3 nominal friction % torque (SPN 514)
 };
 
-// Motor speed [rpm] at which the front wheels roll at `kmh` (v / r x N_F), and its inverse.
+// Motor speed [rpm] at which the front wheels roll at `kmh` (v / r x N_F).
 inline double syncRpm(const EcuParams& p, double kmh) {
   return kmh / 3.6 / p.wheel_radius_m * p.hub_ratio * 60 / (2 * kPi);
 }
-inline double kmhAtMotorRpm(const EcuParams& p, double rpm) { return rpm / syncRpm(p, 1.0); }
+// Motor speed [rpm] Sync aims at (README state table): the wheels' expected speed with the
+// rolling-radius lead, x (1 + sync_lead), so the clutches bite driving, never braking. The
+// controller closes them only at or above the wheels' speed, so a machine whose motors turn
+// exactly at syncRpm sits on that edge (the CCVS1 count may round the reference either way).
+inline double aimRpm(const EcuParams& p, double kmh) {
+  return (1 + p.front_lead) * (1 + p.sync_lead) * syncRpm(p, kmh);
+}
 
 inline EcuInput inputs(const Machine& m) {
   using namespace j1939;
@@ -71,7 +78,7 @@ inline EcuInput inputs(const Machine& m) {
   in.awd_button = m.awd_button;
   in.mode = m.mode;
   in.direction = m.lever;
-  const double n_sync = syncRpm(defaultParams(), m.speed_kmh);
+  const double n_sync = aimRpm(defaultParams(), m.speed_kmh);
   in.motor_speed_left_rpm = m.nL_rpm < 0 ? n_sync : m.nL_rpm;
   in.motor_speed_right_rpm = m.nR_rpm < 0 ? n_sync : m.nR_rpm;
   in.pump_pressure_high_bar = m.p_high_bar;

@@ -243,10 +243,11 @@ TEST(EcuLogic, EngagementSequenceAndTiming) {
   EXPECT_NEAR((iA - iR) * kDt, p.torque_ramp_time_s, kPhaseTol);
 
   // Sync: clutches open, motors held at minimum, pump at the flow the unloaded motors draw at the
-  // synchronous speed: x V_p n_e = 2 V_min n* (no pressure, so no leakage). 5 km/h is a whole
-  // number of CCVS1 counts (1280), so only round-off separates the two.
-  const double n_star = syncRpm(p, mc.speed_kmh);
-  const double x_sync = 2 * p.motor_min_displacement_cc * n_star / (p.pump_max_displacement_cc * mc.engine_rpm);
+  // speed Sync aims at, sync_lead above the synchronous one: x V_p n_e = 2 V_min n* (1 + sync_lead)
+  // (no pressure, so no leakage; the motors turn at the aim, so the speed trim stays 0). 5 km/h is
+  // a whole number of CCVS1 counts (1280), so only round-off separates the two.
+  const double n_aim = (1 + p.sync_lead) * syncRpm(p, mc.speed_kmh);
+  const double x_sync = 2 * p.motor_min_displacement_cc * n_aim / (p.pump_max_displacement_cc * mc.engine_rpm);
   for (int i = iS; i < iE; ++i) {
     EXPECT_FALSE(out[i].cmd.clutch_valve) << i;
     EXPECT_FALSE(out[i].cmd.active) << i;
@@ -275,33 +276,44 @@ TEST(EcuLogic, EngagementSequenceAndTiming) {
   EXPECT_NEAR(out[iA].cmd.front_torque_desired_Nm, T_final, 1e-6 * T_final);
 }
 
-// Sync waits for the motors: out of band (10 % slow, band max(15 rpm, 2 %)) it never closes the
-// clutches; once the motors reach the synchronous speed, the filtered speed enters the band after
-// tau ln(err0 / band) of the first-order filter (sync_filter_time_s), then sync_hold_s later the
-// clutches close.
+// Sync waits for the motors (README state table): the aim is n* (1 + sync_lead), the band
+// max(15 rpm, 2 % of n*). Slower than the wheels it never closes the clutches, even inside the
+// band of the aim (a clutch biting there would brake the wheels); out of band (10 % slow) neither.
+// Once the motors reach the aim, the filtered speed enters the band after tau ln(err0 / band) of
+// the first-order filter (sync_filter_time_s), then sync_hold_s later the clutches close.
 TEST(EcuLogic, SyncWaitsForTheFilteredMotorSpeedInBand) {
   const EcuParams& p = defaultParams();
   EcuState s{};
   Machine mc;
-  const double n_star = syncRpm(p, mc.speed_kmh);
-  mc.nL_rpm = mc.nR_rpm = 0.9 * n_star;
+  const double n_star = syncRpm(p, mc.speed_kmh), n_aim = (1 + p.sync_lead) * n_star;
+  const double band = std::fmax(p.sync_band_rpm, p.sync_band_ratio * n_star);
+  mc.nL_rpm = mc.nR_rpm = 0.995 * n_star;  // 0.5 % slow: within the band of the aim, below n*
+  ASSERT_LE(n_aim - mc.nL_rpm, band);
   EcuOutput o = run(p, s, mc, 1.0);
   EXPECT_EQ(o.state, AwdState::Sync);
   EXPECT_FALSE(o.cmd.clutch_valve);
-  mc.nL_rpm = mc.nR_rpm = n_star;
-  const double band = std::fmax(p.sync_band_rpm, p.sync_band_ratio * n_star);
+  mc.nL_rpm = mc.nR_rpm = 0.9 * n_star;  // 1 s = 10 filter time constants: the filter settles here
+  o = run(p, s, mc, 1.0);
+  EXPECT_EQ(o.state, AwdState::Sync);
+  EXPECT_FALSE(o.cmd.clutch_valve);
+  mc.nL_rpm = mc.nR_rpm = n_aim;
   // Discrete filter y += dt / (tau + dt) (u - y): the error falls by tau / (tau + dt) per cycle.
-  const double n_in = std::ceil(std::log(0.1 * n_star / band) / std::log(1 + kDt / p.sync_filter_time_s));
+  const double n_in = std::ceil(std::log((n_aim - 0.9 * n_star) / band) / std::log(1 + kDt / p.sync_filter_time_s));
   const double t = runUntil(p, s, mc, AwdState::Engage, 1.0, &o);
   // Tolerance: the band crossing and the hold each count whole cycles (2 dt), plus the quantisation
   // of the CCVS1 speed in the reference (far below one cycle).
   EXPECT_NEAR(t, n_in * kDt + p.sync_hold_s, 2 * kDt + kPhaseTol);
   EXPECT_TRUE(o.cmd.clutch_valve);
+  // As far above the aim as the 0.5 %-slow motors were below it: faster than the wheels, so it
+  // closes after the hold (the filter starts at the measured speed: in band at once).
+  EcuState s2{};
+  mc.nL_rpm = mc.nR_rpm = n_aim + (n_aim - 0.995 * n_star);
+  EXPECT_NEAR(runUntil(p, s2, mc, AwdState::Engage, 1.0), kDt + p.sync_hold_s, kPhaseTol);
 }
 
 // In a turn the synchronous flow is that of the front axle centre's speed from the geometry:
 // n* x R_f / R_r (articulated steering, front wheels straight: R_r = (a_f + a_r cos g) / sin g,
-// R_f = (a_r + a_f cos g) / sin g).
+// R_f = (a_r + a_f cos g) / sin g), aimed sync_lead above it as straight ahead.
 TEST(EcuLogic, SyncFlowFollowsTheTurnGeometry) {
   const EcuParams& p = defaultParams();
   const double g = 30 * kPi / 180, ar = p.geometry.articulation_to_rear_axle_m, af = p.geometry.articulation_to_front_axle_m;
@@ -311,7 +323,7 @@ TEST(EcuLogic, SyncFlowFollowsTheTurnGeometry) {
   mc.articulation_deg = 30;
   const EcuOutput o = run(p, s, mc, kDt);
   ASSERT_EQ(o.state, AwdState::Sync);
-  const double x = 2 * p.motor_min_displacement_cc * syncRpm(p, mc.speed_kmh) * ratio /
+  const double x = 2 * p.motor_min_displacement_cc * (1 + p.sync_lead) * syncRpm(p, mc.speed_kmh) * ratio /
                    (p.pump_max_displacement_cc * mc.engine_rpm);
   EXPECT_NEAR(o.cmd.pump_cmd, x, 1e-6 * x);
   EXPECT_NEAR(o.turn_front_ratio, ratio, 1e-12);
@@ -546,7 +558,8 @@ TEST(EcuLogic, DualPumpsRunOneLoopPerMotor) {
   p.pump_loops = 2;
   p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;  // no divider
   const double n = syncRpm(p, 5.0), Vmin = p.motor_min_displacement_cc;
-  {  // Sync in a left turn, wheels straight on the front frame: loop k at n (R_f -+ t/2) / R_r.
+  {  // Sync in a left turn, wheels straight on the front frame: loop k aims at n (R_f -+ t/2) / R_r
+     // x (1 + sync_lead).
     const double g = 20 * kPi / 180, ar = p.geometry.articulation_to_rear_axle_m,
                  af = p.geometry.articulation_to_front_axle_m, t = p.geometry.front_track_m;
     const double Rr = (af + ar * std::cos(g)) / std::sin(g), Rf = (ar + af * std::cos(g)) / std::sin(g);
@@ -555,8 +568,9 @@ TEST(EcuLogic, DualPumpsRunOneLoopPerMotor) {
     mc.articulation_deg = 20;
     const EcuOutput o = run(p, s, mc, kDt);
     ASSERT_EQ(o.state, AwdState::Sync);
-    const double xL = Vmin * n * (Rf - t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
-    const double xR = Vmin * n * (Rf + t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
+    const double n_aim = (1 + p.sync_lead) * n;
+    const double xL = Vmin * n_aim * (Rf - t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
+    const double xR = Vmin * n_aim * (Rf + t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
     EXPECT_NEAR(o.cmd.pump_cmd, xL, 1e-6 * xL);
     EXPECT_NEAR(o.cmd.pump_cmd_2, xR, 1e-6 * xR);
   }
@@ -930,7 +944,7 @@ TEST(EcuLogic, SkidLocksTheDividerWithHysteresis) {
   const EcuParams& p = defaultParams();
   EcuState s{};
   Machine mc;
-  mc.speed_kmh = test::kmhAtMotorRpm(p, 1000);  // the motors' synchronous speed: 1000 rpm
+  mc.speed_kmh = 1000 / test::aimRpm(p, 1.0);  // Sync's aim for the motors: 1000 rpm
   mc.nL_rpm = mc.nR_rpm = 1000;
   EXPECT_EQ(engage(p, s, mc).cmd.divider_position, 1);
   mc.nR_rpm = 1200;  // |dn| / mean = 200 / 1100 = 0.18 > 0.15
@@ -987,7 +1001,7 @@ TEST(EcuLogic, SkidIsADepartureFromTheTurnGeometry) {
   EcuState s{};
   Machine mc;
   mc.articulation_deg = 30;
-  const double n = syncRpm(p, mc.speed_kmh);
+  const double n = test::aimRpm(p, mc.speed_kmh);  // Sync's aim: the engagement completes
   mc.nL_rpm = n * (Rf - t / 2) / Rr;  // left turn: the left wheel is inner
   mc.nR_rpm = n * (Rf + t / 2) / Rr;
   EcuOutput o = engage(p, s, mc);

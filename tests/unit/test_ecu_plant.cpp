@@ -49,10 +49,11 @@ EcuParams plantParams() {
 
 // The inner loop alone: the torque target T* held fixed through the transient. T* depends on the
 // plant's state through two couplings of the allocation, both cut here:
-//  - the pump's load on the engine, |x| V_p dp / eta_hm + drag, subtracted from the rear's
-//    torque: more front torque -> more pump load -> less T* (dT*/dT = -0.28 in F3 at 1800 rpm, an
-//    outer loop that would make the decay 1/(1.28 k)). eta_hm = 1e12 makes the estimate < 1e-6
-//    Nm, drag 0; the swash sensor still reads the plant's stroke.
+//  - the pump's load on the engine, solved with the allocation as one fixed point (README
+//    "Allocation"): T* = k G (T_e - T_f - T_0) / (1 + k G a), a = |x| V_p / (eta_hm c V_M), with x
+//    the measured stroke, which the feedback moves through the transient (k G a = 0.28 in F3 at
+//    1800 rpm and 40 %, an outer loop). eta_hm = 1e12 makes a < 1e-13, drag 0 (T_0 = 0, no divider
+//    valve); the swash sensor still reads the plant's stroke.
 //  - the draft estimate (the wheels' traction includes T): draft_height_m = 0.
 // The motors' friction is zero in both the plant and the ECU (front_friction_torque_Nm = 0).
 EcuParams innerLoopParams() {
@@ -80,8 +81,10 @@ Trace closedLoop(const EcuParams& p, const Plant& pl, double dt, double pct0, do
   mc.engine_rpm = 1800;
   mc.speed_kmh = 5;
   mc.torque_pct = pct0;
-  // The motors turn at the synchronous speed (front wheels rolling with the rear, no lead).
-  const double n_M = (1 + p.front_lead) * test::syncRpm(p, mc.speed_kmh);
+  // The motors turn at the speed Sync aims at (sync_lead above the wheels rolling with the rear),
+  // so the engagement completes with Sync's speed trim at 0 (a trim left from a motor speed off
+  // the aim would carry into the torque law's integral, an offset the P-only runs never remove).
+  const double n_M = test::aimRpm(p, mc.speed_kmh);
   mc.nL_rpm = mc.nR_rpm = n_M;
   double dp_Pa = 0, x = 0;
   Trace tr;
@@ -157,10 +160,10 @@ TEST(EcuPlant, TorqueErrorDecaysFirstOrderWithTheGain) {
   }
 }
 
-// With the allocation's couplings in (pump load on the engine, draft estimate, the motors'
-// friction in plant and ECU alike) the target moves with the front torque, but the linearized
-// loop is still dT/dt = k (T* - T) step by step: T_{n+1} - T_n = k dt (T*_n - T_n), where T*_n is
-// the target of step n. Tolerance 1e-6 of the torque change per step plus round-off.
+// With the allocation's couplings in (pump load on the engine through the stroke, draft estimate,
+// the motors' friction in plant and ECU alike) the target moves through the transient, but the
+// linearized loop is still dT/dt = k (T* - T) step by step: T_{n+1} - T_n = k dt (T*_n - T_n),
+// where T*_n is the target of step n. Tolerance 1e-6 of the torque change per step plus round-off.
 TEST(EcuPlant, ExactLinearizationWithTheAllocationCoupled) {
   EcuParams p = plantParams();
   p.torque_integral_gain_per_s = 0;
@@ -173,7 +176,7 @@ TEST(EcuPlant, ExactLinearizationWithTheAllocationCoupled) {
     ASSERT_NEAR(tr.T[i + 1] - tr.T[i], step, 1e-6 * std::fabs(step) + 1e-9) << i;
     moved = std::fmax(moved, std::fabs(tr.T_des[i] - tr.T_des[0]));
   }
-  EXPECT_GT(moved, 100.0) << "the coupling must be a real one (T* moves with the pump load)";
+  EXPECT_GT(moved, 100.0) << "the coupling must be a real one (T* moves with the pump load, the draft)";
 }
 
 TEST(EcuPlant, SettlesOnTheDesiredTorqueFromRest) {
