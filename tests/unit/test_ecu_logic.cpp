@@ -77,19 +77,42 @@ double torqueCap(const EcuParams& p, double VM_cc, double n_ref_rpm) {
   return torqueAt(p, VM_cc, dp);
 }
 
-// Pump load on the engine [Nm] as the ECU estimates it (README "Allocation"): the stroke's ideal
-// torque V_p dp / (2 pi) / eta_hm plus the drag at zero stroke (cc, bar -> Nm: x 0.1).
+// Divider valve loss [bar] at the pump's flow Q = |x| V_p n_e eta_p [L/min] (eq. 4.12, 2.12).
+double valveLoss(const EcuParams& p, double swash, double engine_rpm) {
+  const double Q = std::fabs(swash) * p.pump_max_displacement_cc * engine_rpm * p.pump_volumetric_efficiency / 1000;
+  return Q > 0 ? p.divider_loss_a_bar + p.divider_loss_b_bar_per_lpm * Q + p.divider_loss_c_bar_per_lpm2 * Q * Q : 0;
+}
+
+// Pump load on the engine [Nm] at a pump dp: the stroke's ideal torque V_p dp / (2 pi) / eta_hm
+// plus the drag at zero stroke (cc, bar -> Nm: x 0.1).
 double pumpLoad(const EcuParams& p, double swash, double dp_bar) {
   return std::fabs(swash) * p.pump_max_displacement_cc * dp_bar * 0.1 / (2 * kPi) /
              p.pump_hydromechanical_efficiency +
          p.pump_drag_torque_Nm;
 }
+// The same at the front torque T_f (both motors, displacement VM_cc together, one pump): the pump
+// delivers the motors' dp, T_f / (N_F eta_f V_M) (eq. 4.3), plus the divider valve's loss.
+double pumpLoadAt(const EcuParams& p, const Machine& m, double VM_cc, double T_front) {
+  return pumpLoad(p, m.swash, T_front * 20 * kPi / (p.hub_ratio * p.front_torque_efficiency * VM_cc) +
+                                  valveLoss(p, m.swash, m.engine_rpm));
+}
 
-// Rear wheel torque T_r = (T_ind - T_friction - T_pump) g eta_d.
-double rearTorque(const EcuParams& p, const Machine& m, int g) {
+// Rear wheel torque T_r = (T_ind - T_friction - T_pump) g eta_d (README "Allocation"), with the
+// pump's load taken at the front torque the allocation asks, T* = k T_r, k = s / (1 - s): one
+// fixed point. The load is T_0 + a T* (pumpLoadAt: T_0 = drag + |x| V_p dp_valve / eta_hm, a =
+// |x| V_p / (eta_hm N_F eta_f V_M), the 2 pi of cc/rev cancelling), so T_r = (T_ind - T_fric -
+// T_0) G / (1 + k G a), G = g eta_d. A negative T_r asks no front torque (unless retarding): then
+// T_r = (T_ind - T_fric - T_0) G. VM_cc and s matter only with the pump stroked (swash 0: a = 0).
+double rearTorque(const EcuParams& p, const Machine& m, int g, double VM_cc = 0, double share = 0) {
   const double Te = m.torque_pct / 100 * p.engine_reference_torque_Nm;
   const double Tf = m.friction_pct / 100 * p.engine_reference_torque_Nm;
-  return (Te - Tf - pumpLoad(p, m.swash, m.p_high_bar - m.p_low_bar)) * rearRatio(p, g) * p.driveline_efficiency;
+  const double G = rearRatio(p, g) * p.driveline_efficiency;
+  const double T0 = pumpLoad(p, m.swash, valveLoss(p, m.swash, m.engine_rpm));
+  const double a = m.swash == 0 ? 0
+                                : std::fabs(m.swash) * p.pump_max_displacement_cc /
+                                      (p.pump_hydromechanical_efficiency * p.hub_ratio * p.front_torque_efficiency * VM_cc);
+  const double T_r = (Te - Tf - T0) * G / (1 + share / (1 - share) * G * a);
+  return T_r < 0 && !p.hydrostatic_retarding ? (Te - Tf - T0) * G : T_r;
 }
 
 // Front load share estimate s (README "Allocation"): static share, less the transfer by the grade
@@ -613,8 +636,7 @@ TEST(EcuLogic, TorqueEstimateFromPressuresValveLossAndFriction) {
   for (double x : {0.5, -0.3, 0.0}) {
     mc.swash = x;
     const EcuOutput o = run(p, s, mc, kDt);
-    const double Q = std::fabs(x) * p.pump_max_displacement_cc * mc.engine_rpm * p.pump_volumetric_efficiency / 1000;
-    const double loss = Q > 0 ? p.divider_loss_a_bar + p.divider_loss_b_bar_per_lpm * Q + p.divider_loss_c_bar_per_lpm2 * Q * Q : 0;
+    const double loss = valveLoss(p, x, mc.engine_rpm);
     const double dp_motor = 160 - (x >= 0 ? loss : -loss);
     const double T = torqueAt(p, VM, dp_motor) - p.front_friction_torque_Nm;
     EXPECT_NEAR(o.front_torque_estimate_Nm, T, 1e-9 * T) << "swash " << x;
@@ -648,9 +670,10 @@ TEST(EcuLogic, FeedbackIsTheCommandedPressureRate) {
 }
 
 // Allocation (README "Allocation"): T* = T_r s / (1 - s), T_r = (T_ind - T_friction(EEC3) -
-// T_pump) g eta_d, T_pump = |x| V_p dp / eta_hm + drag; capped by the maximum pressure
-// (T = N_F eta_f V_M dp / (20 pi)) and the maximum hydraulic power P = dp Q / 600 with Q the
-// motors' flow at the reference speed. The draft term is isolated in its own test
+// T_pump) g eta_d, T_pump = |x| V_p dp / eta_hm + drag with dp the pressure that T* itself needs
+// (solved as one fixed point, rearTorque; the measured pressure does not enter); capped by the
+// maximum pressure (T = N_F eta_f V_M dp / (20 pi)) and the maximum hydraulic power P = dp Q / 600
+// with Q the motors' flow at the reference speed. The draft term is isolated in its own test
 // (draft_height_m = 0 here: the share is the static one on level ground at constant speed).
 TEST(EcuLogic, DesiredTorqueAndItsCaps) {
   EcuParams p = defaultParams();
@@ -664,16 +687,21 @@ TEST(EcuLogic, DesiredTorqueAndItsCaps) {
       mc.friction_pct = 4;
       mc.speed_kmh = kmh;
       mc.swash = 0.25;
-      mc.p_high_bar = 140;
+      mc.p_high_bar = 140;  // measured, but not the allocation's: its pump load is that of T*
       mc.p_low_bar = 20;
       const EcuOutput o = engage(p, s, mc);
-      const double Tnet = (pct - 4) / 100 * p.engine_reference_torque_Nm - pumpLoad(p, 0.25, 120);
-      EXPECT_NEAR(o.net_engine_torque_Nm, Tnet, kRoundRel * std::fabs(Tnet));
-      const double T_r = rearTorque(p, mc, 3);
-      EXPECT_NEAR(o.rear_torque_Nm, T_r, kRoundRel * std::fabs(T_r));
       EXPECT_NEAR(o.front_load_share, p.front_torque_share, 1e-12);
-      const double T_raw = T_r * p.front_torque_share / (1 - p.front_torque_share);
       const double VM_cc = 2 * motorCc(p, 3, mc.engine_rpm, kmh);
+      const double T_r = rearTorque(p, mc, 3, VM_cc, p.front_torque_share);
+      const double T_raw = T_r * p.front_torque_share / (1 - p.front_torque_share);
+      // Tolerance: round-off. V_M enters through a, and the flow cap on it (binding at 11 km/h)
+      // through the CCVS1 speed, but 2, 5 and 11 km/h are whole numbers of counts.
+      EXPECT_NEAR(o.rear_torque_Nm, T_r, kRoundRel * std::fabs(T_r)) << pct << " % " << kmh << " km/h";
+      // The fixed point itself: the net torque is the engine's less the pump's load at T_raw (the
+      // torque asked before the caps), and the rear gets that through the gear.
+      const double Tnet = (pct - 4) / 100 * p.engine_reference_torque_Nm - pumpLoadAt(p, mc, VM_cc, T_raw);
+      EXPECT_NEAR(o.net_engine_torque_Nm, Tnet, kRoundRel * std::fabs(Tnet));
+      EXPECT_NEAR(o.rear_torque_Nm, Tnet * rearRatio(p, 3) * p.driveline_efficiency, kRoundRel * std::fabs(T_r));
       const double n_ref = (1 + p.front_lead) * syncRpm(p, kmh);
       const double expected = std::fmin(T_raw, torqueCap(p, VM_cc, n_ref));
       // Tolerance: the speed enters through the CCVS1 counts (the power cap and the flow cap of
