@@ -77,19 +77,42 @@ double torqueCap(const EcuParams& p, double VM_cc, double n_ref_rpm) {
   return torqueAt(p, VM_cc, dp);
 }
 
-// Pump load on the engine [Nm] as the ECU estimates it (README "Allocation"): the stroke's ideal
-// torque V_p dp / (2 pi) / eta_hm plus the drag at zero stroke (cc, bar -> Nm: x 0.1).
+// Divider valve loss [bar] at the pump's flow Q = |x| V_p n_e eta_p [L/min] (eq. 4.12, 2.12).
+double valveLoss(const EcuParams& p, double swash, double engine_rpm) {
+  const double Q = std::fabs(swash) * p.pump_max_displacement_cc * engine_rpm * p.pump_volumetric_efficiency / 1000;
+  return Q > 0 ? p.divider_loss_a_bar + p.divider_loss_b_bar_per_lpm * Q + p.divider_loss_c_bar_per_lpm2 * Q * Q : 0;
+}
+
+// Pump load on the engine [Nm] at a pump dp: the stroke's ideal torque V_p dp / (2 pi) / eta_hm
+// plus the drag at zero stroke (cc, bar -> Nm: x 0.1).
 double pumpLoad(const EcuParams& p, double swash, double dp_bar) {
   return std::fabs(swash) * p.pump_max_displacement_cc * dp_bar * 0.1 / (2 * kPi) /
              p.pump_hydromechanical_efficiency +
          p.pump_drag_torque_Nm;
 }
+// The same at the front torque T_f (both motors, displacement VM_cc together, one pump): the pump
+// delivers the motors' dp, T_f / (N_F eta_f V_M) (eq. 4.3), plus the divider valve's loss.
+double pumpLoadAt(const EcuParams& p, const Machine& m, double VM_cc, double T_front) {
+  return pumpLoad(p, m.swash, T_front * 20 * kPi / (p.hub_ratio * p.front_torque_efficiency * VM_cc) +
+                                  valveLoss(p, m.swash, m.engine_rpm));
+}
 
-// Rear wheel torque T_r = (T_ind - T_friction - T_pump) g eta_d.
-double rearTorque(const EcuParams& p, const Machine& m, int g) {
+// Rear wheel torque T_r = (T_ind - T_friction - T_pump) g eta_d (README "Allocation"), with the
+// pump's load taken at the front torque the allocation asks, T* = k T_r, k = s / (1 - s): one
+// fixed point. The load is T_0 + a T* (pumpLoadAt: T_0 = drag + |x| V_p dp_valve / eta_hm, a =
+// |x| V_p / (eta_hm N_F eta_f V_M), the 2 pi of cc/rev cancelling), so T_r = (T_ind - T_fric -
+// T_0) G / (1 + k G a), G = g eta_d. A negative T_r asks no front torque (unless retarding): then
+// T_r = (T_ind - T_fric - T_0) G. VM_cc and s matter only with the pump stroked (swash 0: a = 0).
+double rearTorque(const EcuParams& p, const Machine& m, int g, double VM_cc = 0, double share = 0) {
   const double Te = m.torque_pct / 100 * p.engine_reference_torque_Nm;
   const double Tf = m.friction_pct / 100 * p.engine_reference_torque_Nm;
-  return (Te - Tf - pumpLoad(p, m.swash, m.p_high_bar - m.p_low_bar)) * rearRatio(p, g) * p.driveline_efficiency;
+  const double G = rearRatio(p, g) * p.driveline_efficiency;
+  const double T0 = pumpLoad(p, m.swash, valveLoss(p, m.swash, m.engine_rpm));
+  const double a = m.swash == 0 ? 0
+                                : std::fabs(m.swash) * p.pump_max_displacement_cc /
+                                      (p.pump_hydromechanical_efficiency * p.hub_ratio * p.front_torque_efficiency * VM_cc);
+  const double T_r = (Te - Tf - T0) * G / (1 + share / (1 - share) * G * a);
+  return T_r < 0 && !p.hydrostatic_retarding ? (Te - Tf - T0) * G : T_r;
 }
 
 // Front load share estimate s (README "Allocation"): static share, less the transfer by the grade
@@ -243,10 +266,11 @@ TEST(EcuLogic, EngagementSequenceAndTiming) {
   EXPECT_NEAR((iA - iR) * kDt, p.torque_ramp_time_s, kPhaseTol);
 
   // Sync: clutches open, motors held at minimum, pump at the flow the unloaded motors draw at the
-  // synchronous speed: x V_p n_e = 2 V_min n* (no pressure, so no leakage). 5 km/h is a whole
-  // number of CCVS1 counts (1280), so only round-off separates the two.
-  const double n_star = syncRpm(p, mc.speed_kmh);
-  const double x_sync = 2 * p.motor_min_displacement_cc * n_star / (p.pump_max_displacement_cc * mc.engine_rpm);
+  // speed Sync aims at, sync_lead above the synchronous one: x V_p n_e = 2 V_min n* (1 + sync_lead)
+  // (no pressure, so no leakage; the motors turn at the aim, so the speed trim stays 0). 5 km/h is
+  // a whole number of CCVS1 counts (1280), so only round-off separates the two.
+  const double n_aim = (1 + p.sync_lead) * syncRpm(p, mc.speed_kmh);
+  const double x_sync = 2 * p.motor_min_displacement_cc * n_aim / (p.pump_max_displacement_cc * mc.engine_rpm);
   for (int i = iS; i < iE; ++i) {
     EXPECT_FALSE(out[i].cmd.clutch_valve) << i;
     EXPECT_FALSE(out[i].cmd.active) << i;
@@ -275,33 +299,44 @@ TEST(EcuLogic, EngagementSequenceAndTiming) {
   EXPECT_NEAR(out[iA].cmd.front_torque_desired_Nm, T_final, 1e-6 * T_final);
 }
 
-// Sync waits for the motors: out of band (10 % slow, band max(15 rpm, 2 %)) it never closes the
-// clutches; once the motors reach the synchronous speed, the filtered speed enters the band after
-// tau ln(err0 / band) of the first-order filter (sync_filter_time_s), then sync_hold_s later the
-// clutches close.
+// Sync waits for the motors (README state table): the aim is n* (1 + sync_lead), the band
+// max(15 rpm, 2 % of n*). Slower than the wheels it never closes the clutches, even inside the
+// band of the aim (a clutch biting there would brake the wheels); out of band (10 % slow) neither.
+// Once the motors reach the aim, the filtered speed enters the band after tau ln(err0 / band) of
+// the first-order filter (sync_filter_time_s), then sync_hold_s later the clutches close.
 TEST(EcuLogic, SyncWaitsForTheFilteredMotorSpeedInBand) {
   const EcuParams& p = defaultParams();
   EcuState s{};
   Machine mc;
-  const double n_star = syncRpm(p, mc.speed_kmh);
-  mc.nL_rpm = mc.nR_rpm = 0.9 * n_star;
+  const double n_star = syncRpm(p, mc.speed_kmh), n_aim = (1 + p.sync_lead) * n_star;
+  const double band = std::fmax(p.sync_band_rpm, p.sync_band_ratio * n_star);
+  mc.nL_rpm = mc.nR_rpm = 0.995 * n_star;  // 0.5 % slow: within the band of the aim, below n*
+  ASSERT_LE(n_aim - mc.nL_rpm, band);
   EcuOutput o = run(p, s, mc, 1.0);
   EXPECT_EQ(o.state, AwdState::Sync);
   EXPECT_FALSE(o.cmd.clutch_valve);
-  mc.nL_rpm = mc.nR_rpm = n_star;
-  const double band = std::fmax(p.sync_band_rpm, p.sync_band_ratio * n_star);
+  mc.nL_rpm = mc.nR_rpm = 0.9 * n_star;  // 1 s = 10 filter time constants: the filter settles here
+  o = run(p, s, mc, 1.0);
+  EXPECT_EQ(o.state, AwdState::Sync);
+  EXPECT_FALSE(o.cmd.clutch_valve);
+  mc.nL_rpm = mc.nR_rpm = n_aim;
   // Discrete filter y += dt / (tau + dt) (u - y): the error falls by tau / (tau + dt) per cycle.
-  const double n_in = std::ceil(std::log(0.1 * n_star / band) / std::log(1 + kDt / p.sync_filter_time_s));
+  const double n_in = std::ceil(std::log((n_aim - 0.9 * n_star) / band) / std::log(1 + kDt / p.sync_filter_time_s));
   const double t = runUntil(p, s, mc, AwdState::Engage, 1.0, &o);
   // Tolerance: the band crossing and the hold each count whole cycles (2 dt), plus the quantisation
   // of the CCVS1 speed in the reference (far below one cycle).
   EXPECT_NEAR(t, n_in * kDt + p.sync_hold_s, 2 * kDt + kPhaseTol);
   EXPECT_TRUE(o.cmd.clutch_valve);
+  // As far above the aim as the 0.5 %-slow motors were below it: faster than the wheels, so it
+  // closes after the hold (the filter starts at the measured speed: in band at once).
+  EcuState s2{};
+  mc.nL_rpm = mc.nR_rpm = n_aim + (n_aim - 0.995 * n_star);
+  EXPECT_NEAR(runUntil(p, s2, mc, AwdState::Engage, 1.0), kDt + p.sync_hold_s, kPhaseTol);
 }
 
 // In a turn the synchronous flow is that of the front axle centre's speed from the geometry:
 // n* x R_f / R_r (articulated steering, front wheels straight: R_r = (a_f + a_r cos g) / sin g,
-// R_f = (a_r + a_f cos g) / sin g).
+// R_f = (a_r + a_f cos g) / sin g), aimed sync_lead above it as straight ahead.
 TEST(EcuLogic, SyncFlowFollowsTheTurnGeometry) {
   const EcuParams& p = defaultParams();
   const double g = 30 * kPi / 180, ar = p.geometry.articulation_to_rear_axle_m, af = p.geometry.articulation_to_front_axle_m;
@@ -311,7 +346,7 @@ TEST(EcuLogic, SyncFlowFollowsTheTurnGeometry) {
   mc.articulation_deg = 30;
   const EcuOutput o = run(p, s, mc, kDt);
   ASSERT_EQ(o.state, AwdState::Sync);
-  const double x = 2 * p.motor_min_displacement_cc * syncRpm(p, mc.speed_kmh) * ratio /
+  const double x = 2 * p.motor_min_displacement_cc * (1 + p.sync_lead) * syncRpm(p, mc.speed_kmh) * ratio /
                    (p.pump_max_displacement_cc * mc.engine_rpm);
   EXPECT_NEAR(o.cmd.pump_cmd, x, 1e-6 * x);
   EXPECT_NEAR(o.turn_front_ratio, ratio, 1e-12);
@@ -546,7 +581,8 @@ TEST(EcuLogic, DualPumpsRunOneLoopPerMotor) {
   p.pump_loops = 2;
   p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;  // no divider
   const double n = syncRpm(p, 5.0), Vmin = p.motor_min_displacement_cc;
-  {  // Sync in a left turn, wheels straight on the front frame: loop k at n (R_f -+ t/2) / R_r.
+  {  // Sync in a left turn, wheels straight on the front frame: loop k aims at n (R_f -+ t/2) / R_r
+     // x (1 + sync_lead).
     const double g = 20 * kPi / 180, ar = p.geometry.articulation_to_rear_axle_m,
                  af = p.geometry.articulation_to_front_axle_m, t = p.geometry.front_track_m;
     const double Rr = (af + ar * std::cos(g)) / std::sin(g), Rf = (ar + af * std::cos(g)) / std::sin(g);
@@ -555,8 +591,9 @@ TEST(EcuLogic, DualPumpsRunOneLoopPerMotor) {
     mc.articulation_deg = 20;
     const EcuOutput o = run(p, s, mc, kDt);
     ASSERT_EQ(o.state, AwdState::Sync);
-    const double xL = Vmin * n * (Rf - t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
-    const double xR = Vmin * n * (Rf + t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
+    const double n_aim = (1 + p.sync_lead) * n;
+    const double xL = Vmin * n_aim * (Rf - t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
+    const double xR = Vmin * n_aim * (Rf + t / 2) / Rr / (p.pump_max_displacement_cc * mc.engine_rpm);
     EXPECT_NEAR(o.cmd.pump_cmd, xL, 1e-6 * xL);
     EXPECT_NEAR(o.cmd.pump_cmd_2, xR, 1e-6 * xR);
   }
@@ -599,8 +636,7 @@ TEST(EcuLogic, TorqueEstimateFromPressuresValveLossAndFriction) {
   for (double x : {0.5, -0.3, 0.0}) {
     mc.swash = x;
     const EcuOutput o = run(p, s, mc, kDt);
-    const double Q = std::fabs(x) * p.pump_max_displacement_cc * mc.engine_rpm * p.pump_volumetric_efficiency / 1000;
-    const double loss = Q > 0 ? p.divider_loss_a_bar + p.divider_loss_b_bar_per_lpm * Q + p.divider_loss_c_bar_per_lpm2 * Q * Q : 0;
+    const double loss = valveLoss(p, x, mc.engine_rpm);
     const double dp_motor = 160 - (x >= 0 ? loss : -loss);
     const double T = torqueAt(p, VM, dp_motor) - p.front_friction_torque_Nm;
     EXPECT_NEAR(o.front_torque_estimate_Nm, T, 1e-9 * T) << "swash " << x;
@@ -634,9 +670,10 @@ TEST(EcuLogic, FeedbackIsTheCommandedPressureRate) {
 }
 
 // Allocation (README "Allocation"): T* = T_r s / (1 - s), T_r = (T_ind - T_friction(EEC3) -
-// T_pump) g eta_d, T_pump = |x| V_p dp / eta_hm + drag; capped by the maximum pressure
-// (T = N_F eta_f V_M dp / (20 pi)) and the maximum hydraulic power P = dp Q / 600 with Q the
-// motors' flow at the reference speed. The draft term is isolated in its own test
+// T_pump) g eta_d, T_pump = |x| V_p dp / eta_hm + drag with dp the pressure that T* itself needs
+// (solved as one fixed point, rearTorque; the measured pressure does not enter); capped by the
+// maximum pressure (T = N_F eta_f V_M dp / (20 pi)) and the maximum hydraulic power P = dp Q / 600
+// with Q the motors' flow at the reference speed. The draft term is isolated in its own test
 // (draft_height_m = 0 here: the share is the static one on level ground at constant speed).
 TEST(EcuLogic, DesiredTorqueAndItsCaps) {
   EcuParams p = defaultParams();
@@ -650,16 +687,21 @@ TEST(EcuLogic, DesiredTorqueAndItsCaps) {
       mc.friction_pct = 4;
       mc.speed_kmh = kmh;
       mc.swash = 0.25;
-      mc.p_high_bar = 140;
+      mc.p_high_bar = 140;  // measured, but not the allocation's: its pump load is that of T*
       mc.p_low_bar = 20;
       const EcuOutput o = engage(p, s, mc);
-      const double Tnet = (pct - 4) / 100 * p.engine_reference_torque_Nm - pumpLoad(p, 0.25, 120);
-      EXPECT_NEAR(o.net_engine_torque_Nm, Tnet, kRoundRel * std::fabs(Tnet));
-      const double T_r = rearTorque(p, mc, 3);
-      EXPECT_NEAR(o.rear_torque_Nm, T_r, kRoundRel * std::fabs(T_r));
       EXPECT_NEAR(o.front_load_share, p.front_torque_share, 1e-12);
-      const double T_raw = T_r * p.front_torque_share / (1 - p.front_torque_share);
       const double VM_cc = 2 * motorCc(p, 3, mc.engine_rpm, kmh);
+      const double T_r = rearTorque(p, mc, 3, VM_cc, p.front_torque_share);
+      const double T_raw = T_r * p.front_torque_share / (1 - p.front_torque_share);
+      // Tolerance: round-off. V_M enters through a, and the flow cap on it (binding at 11 km/h)
+      // through the CCVS1 speed, but 2, 5 and 11 km/h are whole numbers of counts.
+      EXPECT_NEAR(o.rear_torque_Nm, T_r, kRoundRel * std::fabs(T_r)) << pct << " % " << kmh << " km/h";
+      // The fixed point itself: the net torque is the engine's less the pump's load at T_raw (the
+      // torque asked before the caps), and the rear gets that through the gear.
+      const double Tnet = (pct - 4) / 100 * p.engine_reference_torque_Nm - pumpLoadAt(p, mc, VM_cc, T_raw);
+      EXPECT_NEAR(o.net_engine_torque_Nm, Tnet, kRoundRel * std::fabs(Tnet));
+      EXPECT_NEAR(o.rear_torque_Nm, Tnet * rearRatio(p, 3) * p.driveline_efficiency, kRoundRel * std::fabs(T_r));
       const double n_ref = (1 + p.front_lead) * syncRpm(p, kmh);
       const double expected = std::fmin(T_raw, torqueCap(p, VM_cc, n_ref));
       // Tolerance: the speed enters through the CCVS1 counts (the power cap and the flow cap of
@@ -930,7 +972,7 @@ TEST(EcuLogic, SkidLocksTheDividerWithHysteresis) {
   const EcuParams& p = defaultParams();
   EcuState s{};
   Machine mc;
-  mc.speed_kmh = test::kmhAtMotorRpm(p, 1000);  // the motors' synchronous speed: 1000 rpm
+  mc.speed_kmh = 1000 / test::aimRpm(p, 1.0);  // Sync's aim for the motors: 1000 rpm
   mc.nL_rpm = mc.nR_rpm = 1000;
   EXPECT_EQ(engage(p, s, mc).cmd.divider_position, 1);
   mc.nR_rpm = 1200;  // |dn| / mean = 200 / 1100 = 0.18 > 0.15
@@ -987,7 +1029,7 @@ TEST(EcuLogic, SkidIsADepartureFromTheTurnGeometry) {
   EcuState s{};
   Machine mc;
   mc.articulation_deg = 30;
-  const double n = syncRpm(p, mc.speed_kmh);
+  const double n = test::aimRpm(p, mc.speed_kmh);  // Sync's aim: the engagement completes
   mc.nL_rpm = n * (Rf - t / 2) / Rr;  // left turn: the left wheel is inner
   mc.nR_rpm = n * (Rf + t / 2) / Rr;
   EcuOutput o = engage(p, s, mc);
