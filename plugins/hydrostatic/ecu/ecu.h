@@ -15,8 +15,10 @@
 //                             estimated from the static share, grade, draft and acceleration:
 //                             equal adhesion utilisation (traction / normal) front and rear
 //   slip limiter        T* x (1 - (s_rel - band) / width), s_rel = front / expected - 1
-//   pump displacement   u = u_ff + u_fb + i per loop (eq. 4.26), w_M* from the rear wheels'
-//                       speed (CCVS1) scaled by the turn geometry (turn_geometry.h)
+//   pump displacement   u = u_ff + u_fb + i per loop (eq. 4.26); u_ff = the flow the motors draw
+//                       at their measured speed plus leakage; the expected speed w_M* (rear
+//                       wheels' CCVS1 speed x turn geometry, turn_geometry.h) sets Sync and the
+//                       slip limiter
 //   engagement          Sync (clutches open, pump at the synchronous flow) -> Engage (clutches
 //                       close) -> Ramp (torque 0 -> T*) -> Active; Release (torque to 0, then
 //                       clutches open) on the way out.
