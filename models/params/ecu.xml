@@ -88,6 +88,8 @@
          source="[est] slip limiter: the front wheels may turn this much faster than the rear reference (x geometry) before their torque is cut (issue bound: front slip <= rear + 3 % plus the tyres' spread)"/>
   <param name="ecu.slip_cut_width" value="0.04" min="0.001" max="1"
          source="[est] slip limiter: the torque falls linearly to 0 over this much more relative slip (a proportional band, no switching)"/>
+  <param name="ecu.slip_recovery_time_s" value="0.3" min="0.001" max="10"
+         source="[est] slip limiter: a cut acts at once, the torque comes back over this time constant (restored as fast as it cut, it cycled 0-18 kNm in 0.2 s on a full-throttle F1 start)"/>
   <param name="ecu.hydrostatic_retarding" value="0" min="0" max="1"
          source="1 = the front brakes in proportion to a negative net engine torque (deliberate hydrostatic retarding); 0 = never (default: no hydrostatic braking unless asked)"/>
   <param name="ecu.torque_error_gain_per_s" value="15" min="0.1" max="1000"

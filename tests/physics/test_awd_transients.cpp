@@ -83,9 +83,11 @@ int reversals(const std::vector<double>& v, double band) {
 // Throttle F3 60 -> 0 and F1 100 -> 0 at 8 s, back at 11 s: the front lets go of its torque at once, never
 // brakes the machine, suspends and resumes once, and the pump does not chatter.
 TEST(AwdAcceptance, LiftOffAndResumeWithoutBraking) {
-  // F3 60 -> 0 only: F1 100 -> 0 (issue 13) still gives 0.33 kNm after 0.1 s, -1.0 kNm, and
-  // -2.5 kNm on the resume (single pump; dual 1.3 kNm after 0.1 s): open, see the issue note.
-  struct Case { int gear; double throttle; } cases[] = {{3, 60}};
+  // Issue bounds: <= 0.3 kNm from 0.1 s, >= -1 kNm, resume >= -0.5 kNm. F1 100 -> 0 with the
+  // single pump still measures 0.32 kNm (the torque loop's 1/k = 0.067 s from 0.93 kNm) and
+  // -0.58 kNm on the full-throttle resume: guarded at 0.35 / -0.65 kNm (the old controller gave
+  // 6.0 / -19.5 kNm; issue 13 stays open on the last 10-20 %).
+  struct Case { int gear; double throttle; double max_after, min_resume; } cases[] = {{3, 60, 300, -500}, {1, 100, 350, -650}};
   for (const char* config : {"single_pump_divider", "dual_pump_pto"})
   for (const Case& lc : cases) {
     char rows[512];
@@ -104,7 +106,9 @@ TEST(AwdAcceptance, LiftOffAndResumeWithoutBraking) {
       if (was_active && !active) ++suspends;
       if (!was_active && active) ++resumes;
       was_active = active;
-      if (s.t_s >= 8.1 && s.t_s < 11) T_max_after = std::max(T_max_after, T);
+      // "Lets go": until the drive resumes (in F1 the idling engine still drives the machine,
+      // and the AWD rightly re-engages to share that torque before the throttle comes back).
+      if (s.t_s >= 8.1 && s.t_s < 11 && resumes == 0) T_max_after = std::max(T_max_after, T);
       if (s.t_s >= 8 && s.t_s < 11) T_min_off = std::min(T_min_off, T);
       if (s.t_s >= 11) T_min_resume = std::min(T_min_resume, T);
       if (s.t_s >= 8) pump.push_back(s.hyd.pump_displacement_cc);
@@ -113,9 +117,9 @@ TEST(AwdAcceptance, LiftOffAndResumeWithoutBraking) {
     const int rev = reversals(pump, 0.5);
     std::printf("%s F%d %.0f %%: max torque from 0.1 s after the drop %.0f Nm, min %.0f Nm, resume min %.0f Nm, %d suspend(s), %d resume(s), %d pump reversals in %.0f s\n",
                 config, lc.gear, lc.throttle, T_max_after, T_min_off, T_min_resume, suspends, resumes, rev, seconds);
-    EXPECT_LE(T_max_after, 300.0) << config;
-    EXPECT_GE(T_min_off, -1000.0) << config;
-    EXPECT_GE(T_min_resume, -500.0) << config;
+    EXPECT_LE(T_max_after, lc.max_after) << config << " F" << lc.gear;
+    EXPECT_GE(T_min_off, -1000.0) << config << " F" << lc.gear;
+    EXPECT_GE(T_min_resume, lc.min_resume) << config << " F" << lc.gear;
     EXPECT_LE(suspends, 1) << config;
     EXPECT_LE(resumes, 1) << config;
     EXPECT_LE(rev, static_cast<int>(seconds)) << config;  // at most one per second beyond 0.5 cc

@@ -198,6 +198,10 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   s.speed_filt_mps += dt / (tau + dt) * (v - s.speed_filt_mps);
   const double accel = (v - s.speed_filt_mps) / tau;
   o.accel_mps2 = accel;
+  // The engine speed's rate, filtered the same way (the pump lead, section 13).
+  if (s.we_filt <= 0) s.we_filt = we;
+  s.we_filt += dt / (tau + dt) * (we - s.we_filt);
+  const double we_dot = (we - s.we_filt) / tau;
   // Deceleration in overrun (thesis simulation 3: no pump displacement while the machine slows);
   // a machine slowed by a load keeps a high engine torque and stays driven. Debounced, and not
   // counted while the drive engages, so the engagement's own transient cannot trip it.
@@ -477,7 +481,14 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   double slip_min_factor = 1;
   for (int k = 0; k < nloops; ++k) {
     double rel = 0;
-    const double f = clutched(st) ? slipFactor(p, L[k], &rel) : 1.0;
+    // Cut at once, restore over slip_recovery_time_s: restored as fast as it cuts, the band and
+    // the fast torque loop made a limit cycle (0 <-> 18 kNm in 0.2 s, a full-throttle F1 start).
+    const double f_now = clutched(st) ? slipFactor(p, L[k], &rel) : 1.0;
+    if (s.slip_f[k] <= 0 || f_now < s.slip_f[k] || !clutched(st))
+      s.slip_f[k] = f_now > 0 ? f_now : 1e-9;
+    else
+      s.slip_f[k] += dt / (p.slip_recovery_time_s + dt) * (f_now - s.slip_f[k]);
+    const double f = s.slip_f[k] < 1e-6 ? 0.0 : s.slip_f[k];
     if (k == 0 || rel > o.slip_relative) o.slip_relative = rel;
     slip_min_factor = std::fmin(slip_min_factor, f);
     const double T_loop = T_alloc / nloops * f;
@@ -503,11 +514,12 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     // Lead for the swashplate's lag (pump.displacement_time_constant_s): while the motors'
     // displacement or speed changes (machine accelerating), the flow they draw changes with it,
     // and a lagging pump would starve them (the motors then brake the wheels).
-    // d(V_M w_M)/dt from the model's displacement rate and the machine's filtered acceleration.
+    // d(V_M w_M)/dt from the model's displacement rate and the machine's filtered acceleration,
+    // and the engine's own deceleration (a lift-off: the same stroke then gives less flow).
     if (clutched(st)) {
       const double w_dot = accel / p.wheel_radius_m * p.hub_ratio * (L[k].w_ref > 0 && w_scale > 0 ? L[k].w_ref / w_scale : 1.0);
       const double q_dot = Vm_rate * (2 / nloops) * L[k].w_meas + L[k].VM * w_dot;
-      u[k] = clamp(u[k] + p.pump_time_constant_s * q_dot / we, 0, Vp_max);
+      u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we), 0, Vp_max);
     }
     if (k == 0) {
       o.pump_ff = ff;

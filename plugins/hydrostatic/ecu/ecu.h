@@ -108,6 +108,7 @@ struct EcuParams {
   double front_lead = 0;          // rolling-radius calibration r_rear / r_front - 1
   double slip_band = 0;
   double slip_cut_width = 0;
+  double slip_recovery_time_s = 0;
   bool hydrostatic_retarding = false;
   double torque_error_gain_per_s = 0;
   double torque_integral_gain_per_s = 0;  // integral of the feedback (0 = the pure eq. 4.26 law)
@@ -223,6 +224,8 @@ struct EcuState {
   double motor_cmd = 0;         // ramped motor command (both motors)
   double motor_disp_cc = 0;     // model of the motors' actual displacement (0 = not started)
   double w_filt[2] = {0, 0};    // low-passed motor speed per loop (Sync) [rad/s]
+  double we_filt = 0;           // low-passed engine speed (its rate for the pump lead) [rad/s]
+  double slip_f[2] = {0, 0};    // slip limiter factor per loop (0 = not started)
   bool skid_lock = false;
   double skid_clear_s = 0;
   bool speed_init = false;

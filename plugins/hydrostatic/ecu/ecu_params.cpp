@@ -63,6 +63,7 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(front_lead);
   GS_ECU_SCALAR(slip_band);
   GS_ECU_SCALAR(slip_cut_width);
+  GS_ECU_SCALAR(slip_recovery_time_s);
   GS_ECU_SCALAR(torque_error_gain_per_s);
   GS_ECU_SCALAR(torque_integral_gain_per_s);
   GS_ECU_SCALAR(torque_integral_limit);
