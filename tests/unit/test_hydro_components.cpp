@@ -151,5 +151,46 @@ TEST(HydroCircuit, StandAloneSteadyFlowBalance) {
   }
 }
 
+
+// Hub clutch (sec. 2.3.3): capacity 0 up to the release pressure, linear to full at the engage
+// pressure (hub.* in hydraulics.xml); engaged on motors turning slower than the wheels, it slips
+// at its capacity, pulls the rotor up, and sticks at synchronism without driving the rotor past
+// the wheel's speed (no overshoot, so the wheel never gets the rotor's momentum back as a jolt).
+TEST(HydroHubClutch, CapacityFromPressureSlipAndStickAtSynchronism) {
+  const ParamSet ps = defaults();
+  const Circuit c(Layout::SinglePumpDivider, CircuitParams::from(ps));
+  const double cap = ps.get("hub.clutch_capacity_Nm"), pe = ps.get("hub.clutch_engage_pressure_bar") * 1e5,
+               pr = ps.get("hub.clutch_release_pressure_bar") * 1e5;
+  EXPECT_EQ(c.hub().clutchCapacityNm(pr), 0.0);
+  EXPECT_NEAR(c.hub().clutchCapacityNm(0.5 * (pr + pe)), 0.5 * cap, 1e-9 * cap);
+  EXPECT_EQ(c.hub().clutchCapacityNm(pe), cap);
+  EXPECT_EQ(c.hub().clutchCapacityNm(2 * pe), cap);
+
+  // Pump at zero, wheels turning, the clutch valve opened onto motors at rest.
+  CircuitState s{};
+  DriveCommand cmd;
+  cmd.direction = 1;
+  cmd.clutch_valve = true;
+  CircuitInput in;
+  in.dt_s = 0.002;
+  in.pump_speed_radps = 2200 * kRadpsPerRpm;
+  in.wheel_speed_radps[0] = in.wheel_speed_radps[1] = 5.0;  // 150 rad/s at the motors
+  const double wl = 5.0 * c.hub().ratio();
+  bool slipped = false, locked = false;
+  for (int k = 0; k < 1000 && !locked; ++k) {
+    const CircuitReport r = c.step(s, cmd, in);
+    ASSERT_LE(s.motor_speed[0], wl + 1e-9) << k;  // never past synchronism
+    if (!r.locked[0] && r.clutch_Pa > pr) {
+      slipped = true;
+      // slipping: the wheel carries the clutch's capacity at this pressure (wheel side), braking
+      EXPECT_NEAR(r.wheel_torque_Nm[0], -c.hub().clutchCapacityNm(r.clutch_Pa), 1e-6 * cap) << k;
+    }
+    locked = r.locked[0];
+  }
+  EXPECT_TRUE(slipped);
+  ASSERT_TRUE(locked);
+  EXPECT_EQ(s.motor_speed[0], wl);
+}
+
 }  // namespace
 }  // namespace gs::hyd
