@@ -483,12 +483,12 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     double rel = 0;
     // Cut at once, restore over slip_recovery_time_s: restored as fast as it cuts, the band and
     // the fast torque loop made a limit cycle (0 <-> 18 kNm in 0.2 s, a full-throttle F1 start).
-    const double f_now = clutched(st) ? slipFactor(p, L[k], &rel) : 1.0;
-    if (s.slip_f[k] <= 0 || f_now < s.slip_f[k] || !clutched(st))
-      s.slip_f[k] = f_now > 0 ? f_now : 1e-9;
+    const double cut_now = clutched(st) ? 1.0 - slipFactor(p, L[k], &rel) : 0.0;
+    if (cut_now > s.slip_cut[k])
+      s.slip_cut[k] = cut_now;
     else
-      s.slip_f[k] += dt / (p.slip_recovery_time_s + dt) * (f_now - s.slip_f[k]);
-    const double f = s.slip_f[k] < 1e-6 ? 0.0 : s.slip_f[k];
+      s.slip_cut[k] += dt / (p.slip_recovery_time_s + dt) * (cut_now - s.slip_cut[k]);
+    const double f = 1.0 - s.slip_cut[k];
     if (k == 0 || rel > o.slip_relative) o.slip_relative = rel;
     slip_min_factor = std::fmin(slip_min_factor, f);
     const double T_loop = T_alloc / nloops * f;

@@ -225,7 +225,7 @@ struct EcuState {
   double motor_disp_cc = 0;     // model of the motors' actual displacement (0 = not started)
   double w_filt[2] = {0, 0};    // low-passed motor speed per loop (Sync) [rad/s]
   double we_filt = 0;           // low-passed engine speed (its rate for the pump lead) [rad/s]
-  double slip_f[2] = {0, 0};    // slip limiter factor per loop (0 = not started)
+  double slip_cut[2] = {0, 0};  // slip limiter's cut per loop, 1 - its factor (0 = no cut)
   bool skid_lock = false;
   double skid_clear_s = 0;
   bool speed_init = false;
