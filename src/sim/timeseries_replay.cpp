@@ -8,6 +8,7 @@
 #include "core/input_error.h"
 #include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/ecu/ecu_params.h"
+#include "powertrain/units.h"
 
 namespace gs {
 
@@ -75,7 +76,7 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
     const int rear[4] = {RL_F, RL_B, RR_F, RR_B};
     for (int k = 0; k < 4; ++k)  // without the rear wheel speeds: the speed through the tyre radius
       now.wheel_speed_rpm[rear[k]] = crw[k] >= 0 ? c.num(r, crw[k])
-                                                 : now.vehicle_speed_kmh / 3.6 / lp.ccvs1_wheel_radius_m * 30 / 3.14159265358979323846;
+                                                 : now.vehicle_speed_kmh / 3.6 / lp.ccvs1_wheel_radius_m * kRpmPerRadps;
     in.direction = now.vehicle_speed_kmh < 0 ? -1 : 1;
     if (r == 0) prev = now;
     const int latched = leverDirection(in);

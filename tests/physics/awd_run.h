@@ -9,10 +9,9 @@
 #include <vector>
 
 #include "harness.h"
+#include "powertrain/units.h"
 
 namespace gs::test {
-
-constexpr double kRadpsPerRpmT = 3.14159265358979323846 / 30.0;
 
 inline double frontTorque(const Signals& s) { return s.hyd.wheel_torque_left_Nm + s.hyd.wheel_torque_right_Nm; }
 inline double rearTorque(const Signals& s) { return s.sprocket_torque_left_Nm + s.sprocket_torque_right_Nm; }
@@ -38,16 +37,16 @@ inline double slipAxle(const Signals& s, bool front) {
 // Power flowing backwards through a driven axle (the ground driving the drive) [W], summed over
 // its wheels: front = each wheel's hub torque x spin, rear = each tandem's sprocket x its spin.
 inline double backPowerFront(const Signals& s) {
-  return std::max(0.0, -s.hyd.wheel_torque_left_Nm * s.wheel_speed_rpm[FL] * kRadpsPerRpmT) +
-         std::max(0.0, -s.hyd.wheel_torque_right_Nm * s.wheel_speed_rpm[FR] * kRadpsPerRpmT);
+  return std::max(0.0, -s.hyd.wheel_torque_left_Nm * s.wheel_speed_rpm[FL] * kRadpsPerRpm) +
+         std::max(0.0, -s.hyd.wheel_torque_right_Nm * s.wheel_speed_rpm[FR] * kRadpsPerRpm);
 }
 inline double backPowerRear(const Signals& s) {
-  return std::max(0.0, -s.sprocket_torque_left_Nm * s.wheel_speed_rpm[RL_F] * kRadpsPerRpmT) +
-         std::max(0.0, -s.sprocket_torque_right_Nm * s.wheel_speed_rpm[RR_F] * kRadpsPerRpmT);
+  return std::max(0.0, -s.sprocket_torque_left_Nm * s.wheel_speed_rpm[RL_F] * kRadpsPerRpm) +
+         std::max(0.0, -s.sprocket_torque_right_Nm * s.wheel_speed_rpm[RR_F] * kRadpsPerRpm);
 }
 // Engine power at the flywheel [W]: (indicated - friction) x speed.
 inline double enginePower(const Signals& s) {
-  return (s.engine_torque_Nm - s.engine_friction_Nm) * s.engine_speed_rpm * kRadpsPerRpmT;
+  return (s.engine_torque_Nm - s.engine_friction_Nm) * s.engine_speed_rpm * kRadpsPerRpm;
 }
 
 // Means over [t0, t1] of a few signals, plus a per-step visitor for the rest.

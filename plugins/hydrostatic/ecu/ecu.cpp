@@ -289,7 +289,10 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
   const double eta_p = p.pump_volumetric_efficiency;
   const double eta_M = p.motor_volumetric_efficiency;
-  const double w_ref_centre = (1.0 + p.front_lead) * v / p.wheel_radius_m * p.hub_ratio * tr.front_centre;
+  // Motor speed per unit of turn ratio that the rear wheels' speed gives (rolling-radius
+  // calibration included); x the front centre's ratio: the synchronous speed of both motors.
+  const double w_scale = (1.0 + p.front_lead) * v / p.wheel_radius_m * p.hub_ratio;
+  const double w_ref_centre = w_scale * tr.front_centre;
   auto motorTarget = [&](bool to_creep) {
     if (to_creep) return p.creep_motor_cmd;
     double m = motorTable(p, sel);
@@ -373,7 +376,6 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   const double c = p.hub_ratio * p.front_torque_efficiency;
   const double nL = std::fabs(in.motor_speed_left_rpm) * kRadpsPerRpm;
   const double nR = std::fabs(in.motor_speed_right_rpm) * kRadpsPerRpm;
-  const double w_scale = (1.0 + p.front_lead) * v / p.wheel_radius_m * p.hub_ratio;
   Loop L[2];
   const double hi[2] = {in.pump_pressure_high_bar, in.pump2_pressure_high_bar};
   const double lo[2] = {in.pump_pressure_low_bar, in.pump2_pressure_low_bar};
@@ -382,7 +384,7 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   for (int k = 0; k < nloops; ++k) {
     Loop& l = L[k];
     l.VM = nloops == 1 ? 2.0 * Vm_each : Vm_each;  // eq. 4.9
-    l.w_ref = nloops == 1 ? w_scale * tr.front_centre : w_scale * (k == 0 ? tr.front_left : tr.front_right);
+    l.w_ref = nloops == 1 ? w_ref_centre : w_scale * (k == 0 ? tr.front_left : tr.front_right);
     l.w_meas = nloops == 1 ? 0.5 * (nL + nR) : (k == 0 ? nL : nR);
     // Unloaded motors ring against the oil's compliance (a few Hz): Sync judges the mean speed.
     s.w_filt[k] = stroked(s.state) ? s.w_filt[k] + dt / (p.sync_filter_time_s + dt) * (l.w_meas - s.w_filt[k]) : l.w_meas;
@@ -405,7 +407,7 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     T_est_total += l.T_est;
   }
   o.front_torque_estimate_Nm = T_est_total;
-  o.motor_speed_ref_rpm = w_scale * tr.front_centre * kRpmPerRadps;
+  o.motor_speed_ref_rpm = w_ref_centre * kRpmPerRadps;
 
   // ---- 11. Allocation: desired front torque from the rear's torque on the ground -------------
   // Net engine torque = indicated (EEC1) - friction (EEC3) - the pump's own load (its stroke and
@@ -458,7 +460,7 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   // Caps: maximum pressure, and maximum hydraulic power P = dp Q (dp Q / 600 in bar, L/min).
   {
     const double VM_all = 2.0 * Vm_each;
-    const double Q_ff = VM_all * w_scale * tr.front_centre / eta_M;
+    const double Q_ff = VM_all * w_ref_centre / eta_M;
     double dp_cap = p.max_pressure_bar * kPaPerBar;
     if (Q_ff * dp_cap > p.max_hydraulic_power_kW * kWPerKw) dp_cap = p.max_hydraulic_power_kW * kWPerKw / Q_ff;
     const double T_cap = c * VM_all * dp_cap;
@@ -511,11 +513,10 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
       u[k] = torqueLaw(p, L[k], 2 / nloops, c, we, shifting, dt, &s.pump_int[k], &ff, &fb);
       T_des += L[k].T_target;
     }
-    // Lead for the swashplate's lag (pump.displacement_time_constant_s): while the motors'
-    // displacement or speed changes (machine accelerating), the flow they draw changes with it,
-    // and a lagging pump would starve them (the motors then brake the wheels).
-    // d(V_M w_M)/dt from the model's displacement rate and the machine's filtered acceleration,
-    // and the engine's own deceleration (a lift-off: the same stroke then gives less flow).
+    // Lead for the swashplate's lag (pump.displacement_time_constant_s): the motors' flow V_M w_M
+    // changes with the displacement model's rate and the machine's filtered acceleration, the
+    // pump's with the engine's speed (a lift-off: the same stroke gives less flow); a lagging
+    // pump would starve the motors, which then brake the wheels.
     if (clutched(st)) {
       const double w_dot = accel / p.wheel_radius_m * p.hub_ratio * (L[k].w_ref > 0 && w_scale > 0 ? L[k].w_ref / w_scale : 1.0);
       const double q_dot = Vm_rate * (2 / nloops) * L[k].w_meas + L[k].VM * w_dot;
