@@ -94,6 +94,14 @@
          source="1 = the front brakes in proportion to a negative net engine torque (deliberate hydrostatic retarding); 0 = never (default: no hydrostatic braking unless asked)"/>
   <param name="ecu.torque_error_gain_per_s" value="15" min="0.1" max="1000"
          source="[est] Fig 4.8 error coefficient k: on the machine the tyres' slip compliance slows the torque loop well below k (k = 5 took ~0.7 s to settle after activation in simulation 1; 15 settles within 1 s; 1/k = 0.067 s on the ideal plant)"/>
+  <param name="ecu.eec1_torque_resolution_pct" value="1" min="0" max="10"
+         source="SAE J1939-71 SPN 513 / 514 (EEC1 actual, EEC3 nominal friction torque): 1 %/bit"/>
+  <param name="ecu.torque_average_time_s" value="0.3" min="0.001" max="10"
+         source="[est] the net engine torque is averaged over this time within two counts of the frames (a count flipping at part load in F1 was a 25 % step of the front target); larger changes pass at once"/>
+  <param name="ecu.torque_loop_damping" value="0.7" min="0" max="5"
+         source="[est] damping ratio of the torque loop with the swashplate's lag (0.46 without the stroke feedback: 20 % overshoot through zero on a lift-off; 0.7 is the usual choice)"/>
+  <param name="ecu.torque_rate_filter_time_s" value="0.02" min="0" max="1"
+         source="[est] filter of the torque target's rate fed forward in the torque loop (eq. 4.24 tracking law): short against the 2 Hz engine-governor swing it must follow (-7 deg there), long against the EEC1 torque's 1 % steps (10 control cycles); 0 = no rate feedforward"/>
   <param name="ecu.torque_integral_gain_per_s" value="2" min="0" max="100"
          source="[est] integral of the torque feedback (not in the thesis' law): removes the steady torque error from flow the plant model of eq. 4.20 does not know (leakage at part pressure, tyre slip), where 1 L/min of flow error is ~20 bar; zero 2/s, well below k"/>
   <param name="ecu.torque_integral_limit" value="0.15" min="0" max="1"

@@ -51,10 +51,9 @@ TEST(AwdAcceptance, EngagementAtSpeedWithoutJolt) {
       EXPECT_EQ(relief, 0.0) << config << c.kmh;
       EXPECT_FALSE(suspend) << config << c.kmh;
       // Tracking within 10 % from 1 s after the button (the issue's bound; Sync ~0.4 s, fill
-      // 0.15 s, ramp 0.2 s: measured 5-10 %). At 3 km/h in F1 the desired torque itself swings
-      // +-25 % with the engine governor's 2 Hz mode through the F1 ratio and the front lags it by
-      // 1/k: 21-22 % there, bound 25 % (open in issue 13).
-      EXPECT_LE(err, c.kmh < 5 ? 0.25 : 0.10) << config << c.kmh;
+      // 0.15 s, ramp 0.2 s): measured 2-7 %. At 3 km/h the motors' displacement is still ramping
+      // x 4 to the F1 entry then, the case that needs the torque loop's V_M term.
+      EXPECT_LE(err, 0.10) << config << c.kmh;
     }
   }
 }
@@ -83,11 +82,9 @@ int reversals(const std::vector<double>& v, double band) {
 // Throttle F3 60 -> 0 and F1 100 -> 0 at 8 s, back at 11 s: the front lets go of its torque at once, never
 // brakes the machine, suspends and resumes once, and the pump does not chatter.
 TEST(AwdAcceptance, LiftOffAndResumeWithoutBraking) {
-  // Issue bounds: <= 0.3 kNm from 0.1 s, >= -1 kNm, resume >= -0.5 kNm. F1 100 -> 0 with the
-  // single pump still measures 0.32 kNm (the torque loop's 1/k = 0.067 s from 0.93 kNm) and
-  // -0.58 kNm on the full-throttle resume: guarded at 0.35 / -0.65 kNm (the old controller gave
-  // 6.0 / -19.5 kNm; issue 13 stays open on the last 10-20 %).
-  struct Case { int gear; double throttle; double max_after, min_resume; } cases[] = {{3, 60, 300, -500}, {1, 100, 350, -650}};
+  // The issue's bounds: <= 0.3 kNm from 0.1 s after the drop, >= -1 kNm, resume >= -0.5 kNm.
+  // Measured: 0.03 / 0.28 kNm (single pump, F3 / F1), >= -0.33 kNm, resume >= -0.16 kNm.
+  struct Case { int gear; double throttle; } cases[] = {{3, 60}, {1, 100}};
   for (const char* config : {"single_pump_divider", "dual_pump_pto"})
   for (const Case& lc : cases) {
     char rows[512];
@@ -117,9 +114,9 @@ TEST(AwdAcceptance, LiftOffAndResumeWithoutBraking) {
     const int rev = reversals(pump, 0.5);
     std::printf("%s F%d %.0f %%: max torque from 0.1 s after the drop %.0f Nm, min %.0f Nm, resume min %.0f Nm, %d suspend(s), %d resume(s), %d pump reversals in %.0f s\n",
                 config, lc.gear, lc.throttle, T_max_after, T_min_off, T_min_resume, suspends, resumes, rev, seconds);
-    EXPECT_LE(T_max_after, lc.max_after) << config << " F" << lc.gear;
+    EXPECT_LE(T_max_after, 300.0) << config << " F" << lc.gear;
     EXPECT_GE(T_min_off, -1000.0) << config << " F" << lc.gear;
-    EXPECT_GE(T_min_resume, lc.min_resume) << config << " F" << lc.gear;
+    EXPECT_GE(T_min_resume, -500.0) << config << " F" << lc.gear;
     EXPECT_LE(suspends, 1) << config;
     EXPECT_LE(resumes, 1) << config;
     EXPECT_LE(rev, static_cast<int>(seconds)) << config;  // at most one per second beyond 0.5 cc

@@ -601,6 +601,8 @@ TEST(EcuLogic, DualPumpsRunOneLoopPerMotor) {
   // (one motor's displacement, the pump's leakage plus one motor's).
   p.torque_error_gain_per_s = 0;
   p.torque_integral_limit = 0;
+  p.torque_rate_filter_time_s = 0;  // the flow feedforward alone: no rate of the target (the right
+                                    // loop's 5 % overspeed cuts its target this cycle)
   EcuState s{};
   Machine mc;
   engage(p, s, mc);
@@ -653,6 +655,7 @@ TEST(EcuLogic, TorqueEstimateFromPressuresValveLossAndFriction) {
 TEST(EcuLogic, FeedbackIsTheCommandedPressureRate) {
   EcuParams p = defaultParams();
   p.torque_integral_limit = 0;
+  p.draft_height_m = 0;  // the target holds still (no rate to feed forward; the motors have settled)
   EcuState s{};
   Machine mc;
   mc.torque_pct = 40;

@@ -30,6 +30,7 @@ using test::Machine;
 struct Plant {
   double pump_leak_lpm_per_bar = 0, motor_leak_lpm_per_bar = 0;
   double friction_Nm = 0;  // both motors' no-load friction at the wheels
+  double swash_tau_s = 0;  // the swashplate's first-order lag (0 = ideal)
 };
 
 // The plant as the ECU's calibration describes it.
@@ -44,6 +45,10 @@ EcuParams plantParams() {
   EcuParams p = test::defaultParams();
   p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;
   p.pump_time_constant_s = 0;
+  // The pure eq. 4.24 law: no feedforward of the target's rate, the frames' counts taken as exact
+  // (the torque averaging within them would move T* after a step). Each has its own test below.
+  p.torque_rate_filter_time_s = 0;
+  p.eec1_torque_resolution_pct = 0;
   return p;
 }
 
@@ -74,8 +79,10 @@ struct Trace {
 // Runs the closed loop at 5 km/h (a whole number of CCVS1 counts, 1280) in F3 at 1800 rpm,
 // stepping the engine torque from pct0 to pct1 at t = 0 after `settle` seconds at pct0 (from
 // power-on: the engagement included); records from t = 0.
+// With ramp_s > 0 the torque goes from pct0 to pct1 linearly over ramp_s (whole counts, as the
+// frame carries them) instead of stepping.
 Trace closedLoop(const EcuParams& p, const Plant& pl, double dt, double pct0, double pct1, double settle,
-                 double seconds) {
+                 double seconds, double ramp_s = 0) {
   EcuState s{};
   Machine mc;
   mc.engine_rpm = 1800;
@@ -91,10 +98,11 @@ Trace closedLoop(const EcuParams& p, const Plant& pl, double dt, double pct0, do
   const int n_settle = static_cast<int>(settle / dt + 0.5), n = static_cast<int>(seconds / dt + 0.5);
   for (int i = -n_settle; i <= n; ++i) {
     if (i == 0) mc.torque_pct = pct1;
+    if (ramp_s > 0 && i >= 0) mc.torque_pct = std::round(pct0 + (pct1 - pct0) * std::fmin(1.0, i * dt / ramp_s));
     mc.p_high_bar = dp_Pa / 1e5;
     mc.swash = x;  // the stroke the plant has had over the last step
     const EcuOutput o = ecuStep(p, s, test::inputs(mc), dt);
-    x = o.cmd.pump_cmd;
+    x = pl.swash_tau_s > 0 ? x + (1 - std::exp(-dt / pl.swash_tau_s)) * (o.cmd.pump_cmd - x) : o.cmd.pump_cmd;
     const double Vm_cc = p.motor_min_displacement_cc +
                          o.cmd.motor_cmd_left * (p.motor_max_displacement_cc - p.motor_min_displacement_cc);
     const double dp_bar = dp_Pa / 1e5;
@@ -214,6 +222,62 @@ TEST(EcuPlant, IntegralRemovesTheErrorOfAnUnknownLeakage) {
   p.torque_integral_gain_per_s = test::defaultParams().torque_integral_gain_per_s;
   tr = closedLoop(p, pl, 0.001, 50, 50, 0, 10.0);  // the integral's zero at 2 /s: 20 of its time constants
   EXPECT_LT(std::fabs(tr.T_des.back() - tr.T.back()), 1e-3 * tr.T_des.back());
+}
+
+// A target that moves (eq. 4.24 as a tracking law, v = dT*/dt + k e): the P-only law lags a ramp
+// by its rate / k (mean of dT/dt = k mean(e)); fed the target's rate it does not. The engine
+// torque ramps 40 -> 70 % over 1 s, so T* is a staircase of 1 % counts with a mean slope r; the
+// window [0.3, 1] s is past the start's transient. Tolerance 5 % of r / k: the window's edges
+// cut the staircase's periods (1/30 s) at arbitrary phases.
+TEST(EcuPlant, RateFeedforwardTracksARampWithoutLag) {
+  for (bool ff : {false, true}) {
+    EcuParams p = innerLoopParams();
+    p.torque_integral_gain_per_s = 0;
+    p.torque_rate_filter_time_s = ff ? test::defaultParams().torque_rate_filter_time_s : 0;
+    const double dt = 0.001, k = p.torque_error_gain_per_s;
+    const Trace tr = closedLoop(p, calibratedPlant(p), dt, 40, 70, 2.0, 1.0, 1.0);
+    ASSERT_EQ(tr.state.front(), AwdState::Active);
+    const std::size_t a = 300, b = tr.t.size() - 1;
+    const double r = (tr.T_des[b] - tr.T_des[a]) / (tr.t[b] - tr.t[a]);
+    double e = 0;
+    for (std::size_t i = a; i <= b; ++i) e += (tr.T_des[i] - tr.T[i]) / (b - a + 1);
+    std::printf("%s: target slope %.0f Nm/s, mean error %.1f Nm (r / k = %.1f Nm)\n", ff ? "rate fed forward" : "P only",
+                r, e, r / k);
+    ASSERT_GT(r, 1000.0) << "the ramp must be a real one";
+    EXPECT_NEAR(e, ff ? 0.0 : r / k, 0.05 * r / k) << (ff ? "feedforward" : "P only");
+  }
+}
+
+// The swashplate's lag tau makes the loop second order, tau s^2 + (1 + tau k h) s + k, and the
+// stroke feedback's gain h is chosen for the damping ratio asked for: a step overshoots by
+// exp(-pi zeta / sqrt(1 - zeta^2)). Damping 0 turns the feedback off (h = 0): the plain loop's
+// zeta = 1 / (2 sqrt(tau k)) = 0.46 (20 %); the default 0.7 gives 4.6 %. Step 40 -> 60 %, P only,
+// no rate feedforward. Tolerance 1.5 points of overshoot: the sampled loop (1 ms, the sensor a
+// step behind the plant) against the continuous formula.
+TEST(EcuPlant, StrokeFeedbackDampsTheSwashplateLag) {
+  for (double zeta_asked : {0.0, 0.7}) {
+    EcuParams p = innerLoopParams();
+    p.torque_integral_gain_per_s = 0;
+    p.pump_time_constant_s = test::defaultParams().pump_time_constant_s;
+    p.torque_loop_damping = zeta_asked;
+    // No leakage (plant and ECU alike): its cancellation through the lagging stroke damps too.
+    p.pump_leakage_lpm_per_bar = p.motor_leakage_lpm_per_bar = 0;
+    Plant pl = calibratedPlant(p);
+    pl.swash_tau_s = p.pump_time_constant_s;
+    const double tk = p.pump_time_constant_s * p.torque_error_gain_per_s;
+    const double zeta = std::fmax(zeta_asked, 1 / (2 * std::sqrt(tk)));
+    const Trace tr = closedLoop(p, pl, 0.001, 40, 60, 2.0, 1.5);
+    ASSERT_EQ(tr.state.front(), AwdState::Active);
+    const double T0 = tr.T.front(), T1 = tr.T_des.back();
+    ASSERT_GT(T1 - T0, 500.0) << "the step must be a real one";
+    double peak = T0;
+    for (double T : tr.T) peak = std::fmax(peak, T);
+    const double overshoot = (peak - T1) / (T1 - T0), expected = std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta));
+    std::printf("damping %.2f (zeta %.3f): overshoot %.2f %% (second order: %.2f %%)\n", zeta_asked, zeta, 100 * overshoot,
+                100 * expected);
+    EXPECT_NEAR(overshoot, expected, 0.015) << "damping " << zeta_asked;
+    EXPECT_NEAR(tr.T.back(), T1, 1e-3 * T1);
+  }
 }
 
 }  // namespace

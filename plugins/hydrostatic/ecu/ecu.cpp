@@ -64,6 +64,9 @@ struct Loop {
   double swash = 0;     // measured stroke, -1..1
   double T_est = 0;     // wheel torque from the pressures (eq. 4.3, 4.13) [Nm]
   double T_target = 0;  // torque target this cycle [Nm]
+  double T_rate = 0;    // its rate, a filtered derivative [Nm/s]
+  double dp_motor = 0;  // pressure difference across the motors [Pa]
+  double VM_rate = 0;   // rate of VM [m^3/rad/s] (the displacement model's)
 };
 
 // Flow a loop's motors draw at speed w and pressure difference dp [m^3/s]: displacement flow
@@ -78,20 +81,27 @@ double loopFlow(const EcuParams& p, const Loop& l, double w, int motors) {
 // eq. 3.20: u = u_ff + u_fb + i; u_ff w_e = the flow the motors draw at their measured speed
 // (eq. 4.15 with the measured w_M: the exact linearization; the thesis' K / eta_p of eq. 4.18
 // substitutes the kinematic w_M = N_F w_e / g, which makes the front follow the rear wheels'
-// speed, their slip included, whatever the torque); u_fb = (V/B) v / w_e with v = k (T* - T) /
-// (c V_M) the commanded pressure rate of eq. 4.24 (Fig 4.8); i the integral trim, frozen while
-// shifting or saturated.
+// speed, their slip included, whatever the torque); u_fb = (V/B) v / w_e with v = (dT*/dt +
+// k (T* - T)) / (c V_M) the commanded pressure rate of eq. 4.24 (Fig 4.8): the target's own rate
+// as well as the error, so the torque follows a moving target without the 1/k lag (the linearized
+// plant is an integrator, eq. 4.25: v = y_ref' + k e is its tracking law); i the integral trim on
+// the error alone, frozen while shifting or saturated.
 double torqueLaw(const EcuParams& p, const Loop& l, int motors, double c, double we, bool freeze, double dt,
                  double* integ, double* ff, double* fb) {
   const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
   const double u_ff = loopFlow(p, l, l.w_meas, motors) / we;
-  const double pdot_cmd = p.torque_error_gain_per_s * (l.T_target - l.T_est) / (c * l.VM);
-  const double u_fb = p.line_volume_m3 / p.bulk_modulus_Pa * pdot_cmd / we;
+  const double u_per_Nm_s = p.line_volume_m3 / p.bulk_modulus_Pa / (c * l.VM) / we;
+  const double u_err = u_per_Nm_s * p.torque_error_gain_per_s * (l.T_target - l.T_est);
+  // T = c V_M dp: while V_M moves at constant torque the pressure must move the other way
+  // (a shift's motor ramp takes V_M x 4 in F1); without this term the torque overshoots by the
+  // ramp's rate / k.
+  const double u_vm = -p.line_volume_m3 / p.bulk_modulus_Pa * l.VM_rate / l.VM * l.dp_motor / we;
+  const double u_fb = u_err + u_per_Nm_s * l.T_rate + u_vm;
   const double u_pi = u_ff + u_fb + *integ;
   const bool saturated = (u_pi >= Vp_max && u_fb > 0) || (u_pi <= 0 && u_fb < 0);
   if (!freeze && !saturated) {
     const double lim = p.torque_integral_limit * Vp_max;
-    *integ = clamp(*integ + dt * p.torque_integral_gain_per_s * u_fb, -lim, lim);
+    *integ = clamp(*integ + dt * p.torque_integral_gain_per_s * u_err, -lim, lim);
   }
   *ff = u_ff / Vp_max;
   *fb = u_fb / Vp_max;
@@ -173,6 +183,19 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   const double Te = torque_pct / 100.0 * p.engine_reference_torque_Nm;
   // No EEC3: friction unknown, taken as 0 (the allocation then over-estimates the rear torque).
   const double Tfric = eec3.nominal_friction_pct.valid() ? eec3.nominal_friction_pct.v / 100.0 * p.engine_reference_torque_Nm : 0.0;
+  // Net torque (indicated - friction) for the allocation, averaged within the frames' resolution:
+  // EEC1 and EEC3 come in 1 % counts (8 Nm), and at part load in F1 the net torque is a few counts,
+  // so one count flipping is a 25 % step of the front's target (which, through the governor, flips
+  // the next). The mean of the flipping counts is the true torque; a change beyond the counts'
+  // band (a lift-off, a kick-down) passes at once. Resolution 0: the frames taken as exact.
+  const double net_raw = Te - Tfric;
+  {
+    const double band = 2.0 * p.eec1_torque_resolution_pct / 100.0 * p.engine_reference_torque_Nm;
+    if (!s.net_init) { s.net_filt_Nm = net_raw; s.net_init = true; }
+    s.net_filt_Nm += dt / (p.torque_average_time_s + dt) * (net_raw - s.net_filt_Nm);
+    s.net_filt_Nm = clamp(s.net_filt_Nm, net_raw - band, net_raw + band);
+  }
+  const double net_Nm = s.net_filt_Nm;
   const bool park = etc2.selected.park || etc2.current.park;
   const int sel = signals_ok ? etc2.selected.gear : 0;
   const int cur = signals_ok ? etc2.current.gear : 0;
@@ -401,6 +424,8 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     // The valve's drop is along the flow: forward flow (swash in the drive direction) loses it.
     const double dp_motor_bar = dp_pump_bar - (s.direction * l.swash >= 0 ? dp_valve : -dp_valve);
     l.dp_valve = dp_valve * kPaPerBar;
+    l.dp_motor = dp_motor_bar * kPaPerBar;
+    l.VM_rate = (nloops == 1 ? 2.0 : 1.0) * Vm_rate;
     // Less the motors' no-load friction while they turn (at part load it is ~10 % of the torque).
     const double turning = l.w_meas > p.skid_speed_floor_rpm * kRadpsPerRpm ? 1.0 : l.w_meas / (p.skid_speed_floor_rpm * kRadpsPerRpm);
     l.T_est = c * l.VM * dp_motor_bar * kPaPerBar - turning * p.front_friction_torque_Nm / nloops;
@@ -430,8 +455,8 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   double T_rear;
   if (!shifting && g > 0) {
     const double G = g * p.driveline_efficiency;
-    T_rear = (Te - Tfric - T0) * G / (1.0 + kf * G * a_load);
-    if (T_rear < 0 && !p.hydrostatic_retarding) T_rear = (Te - Tfric - T0) * G;  // no front torque
+    T_rear = (net_Nm - T0) * G / (1.0 + kf * G * a_load);
+    if (T_rear < 0 && !p.hydrostatic_retarding) T_rear = (net_Nm - T0) * G;  // no front torque
     s.held_torque_Nm = T_rear;
     o.net_engine_torque_Nm = T_rear / G;
   } else {
@@ -495,6 +520,13 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     slip_min_factor = std::fmin(slip_min_factor, f);
     const double T_loop = T_alloc / nloops * f;
     L[k].T_target = st == AwdState::Release ? s.ramp * s.release_from_Nm / nloops : ramp_target * T_loop;
+    // The target's rate (backward-Euler filtered derivative, like the acceleration's): the EEC1
+    // torque comes in 1 % steps, the filter spreads each over torque_rate_filter_time_s.
+    // A filter time of 0 turns the rate feedforward off (the pure eq. 4.24 law).
+    const double tf = p.torque_rate_filter_time_s;
+    if (!clutched(st) || tf <= 0) s.target_filt_Nm[k] = L[k].T_target;
+    s.target_filt_Nm[k] += dt / (tf + dt) * (L[k].T_target - s.target_filt_Nm[k]);
+    L[k].T_rate = tf > 0 ? (L[k].T_target - s.target_filt_Nm[k]) / tf : 0.0;
   }
   o.slip_factor = slip_min_factor;
 
@@ -520,7 +552,18 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
     if (clutched(st)) {
       const double w_dot = accel / p.wheel_radius_m * p.hub_ratio * (L[k].w_ref > 0 && w_scale > 0 ? L[k].w_ref / w_scale : 1.0);
       const double q_dot = Vm_rate * (2 / nloops) * L[k].w_meas + L[k].VM * w_dot;
-      u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we), 0, Vp_max);
+      // Damping of the torque loop: with the swashplate's lag tau the loop is second order,
+      // tau s^2 + s + k (zeta = 0.46 at k = 15/s, tau = 0.08 s: a 20 % overshoot through zero on a
+      // lift-off). Feeding back the measured stroke's surplus over the motors' flow, with gain
+      // tau k h, gives tau s^2 + (1 + tau k h) s + k: h from the damping ratio asked for.
+      double damp = 0;
+      if (st != AwdState::Creep) {
+        const double tk = p.pump_time_constant_s * p.torque_error_gain_per_s;
+        const double h = tk > 0 ? std::fmax(0.0, (2.0 * p.torque_loop_damping * std::sqrt(tk) - 1.0) / tk) : 0.0;
+        const double surplus = std::fabs(L[k].swash) * Vp_max - loopFlow(p, L[k], L[k].w_meas, 2 / nloops) / we;
+        damp = -h * p.torque_error_gain_per_s * surplus;
+      }
+      u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we + damp), 0, Vp_max);
     }
     if (k == 0) {
       o.pump_ff = ff;

@@ -111,6 +111,10 @@ struct EcuParams {
   double slip_recovery_time_s = 0;
   bool hydrostatic_retarding = false;
   double torque_error_gain_per_s = 0;
+  double torque_rate_filter_time_s = 0;
+  double eec1_torque_resolution_pct = 0;
+  double torque_average_time_s = 0;
+  double torque_loop_damping = 0;
   double torque_integral_gain_per_s = 0;  // integral of the feedback (0 = the pure eq. 4.26 law)
   double torque_integral_limit = 0;       // |integral| <= this fraction of full stroke
   double motor_flow_margin = 0;           // motor displacement capped so the flow fits this x pump
@@ -226,6 +230,9 @@ struct EcuState {
   double w_filt[2] = {0, 0};    // low-passed motor speed per loop (Sync) [rad/s]
   double we_filt = 0;           // low-passed engine speed (its rate for the pump lead) [rad/s]
   double slip_cut[2] = {0, 0};  // slip limiter's cut per loop, 1 - its factor (0 = no cut)
+  bool net_init = false;
+  double net_filt_Nm = 0;       // net engine torque averaged within the frames' resolution [Nm]
+  double target_filt_Nm[2] = {0, 0};  // low-passed torque target per loop (its rate) [Nm]
   bool skid_lock = false;
   double skid_clear_s = 0;
   bool speed_init = false;

@@ -65,6 +65,10 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(slip_cut_width);
   GS_ECU_SCALAR(slip_recovery_time_s);
   GS_ECU_SCALAR(torque_error_gain_per_s);
+  GS_ECU_SCALAR(torque_rate_filter_time_s);
+  GS_ECU_SCALAR(eec1_torque_resolution_pct);
+  GS_ECU_SCALAR(torque_average_time_s);
+  GS_ECU_SCALAR(torque_loop_damping);
   GS_ECU_SCALAR(torque_integral_gain_per_s);
   GS_ECU_SCALAR(torque_integral_limit);
   GS_ECU_SCALAR(motor_flow_margin);
