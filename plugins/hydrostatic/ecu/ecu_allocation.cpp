@@ -1,0 +1,128 @@
+// The allocation (README.md "Allocation"): each loop's pressures, speeds and torque estimate, and
+// the front's torque from the rear's torque on the ground (steps 10 and 11 of ecuStep).
+#include <algorithm>
+#include <cmath>
+
+#include "hydrostatic/ecu/ecu_cycle.h"
+
+namespace gs::ecu::cycle {
+
+// ---- 10. The loops, their torques from the measured pressures ---------------------------------
+// T = N_F eta_f V_M dp (eq. 4.3, 4.13). With one pump the sensor sits upstream of the divider
+// valve: the motors see the pump's dp less the valve's loss at the pump flow (eq. 4.12, the
+// flow from the swashplate and the engine speed, eq. 2.12).
+void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, EcuOutput& o) {
+  const double dt = cy.dt, we = cy.we, Vm_each = cy.Vm_each, Vm_rate = cy.Vm_rate;
+  const double w_scale = cy.w_scale, w_ref_centre = cy.w_ref_centre;
+  const TurnRatios& tr = cy.tr;
+  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
+  const double eta_p = p.pump_volumetric_efficiency;
+  const int nloops = cy.nloops = p.pump_loops >= 2 ? 2 : 1;
+  const double c = cy.c = p.hub_ratio * p.front_torque_efficiency;
+  const double nL = cy.nL = std::fabs(in.motor_speed_left_rpm) * kRadpsPerRpm;
+  const double nR = cy.nR = std::fabs(in.motor_speed_right_rpm) * kRadpsPerRpm;
+  Loop* L = cy.L;
+  const double hi[2] = {in.pump_pressure_high_bar, in.pump2_pressure_high_bar};
+  const double lo[2] = {in.pump_pressure_low_bar, in.pump2_pressure_low_bar};
+  const double sw[2] = {in.swash_position, in.swash2_position};
+  double& T_est_total = cy.T_est_total;
+  for (int k = 0; k < nloops; ++k) {
+    Loop& l = L[k];
+    l.VM = nloops == 1 ? 2.0 * Vm_each : Vm_each;  // eq. 4.9
+    l.w_ref = nloops == 1 ? w_ref_centre : w_scale * (k == 0 ? tr.front_left : tr.front_right);
+    l.w_meas = nloops == 1 ? 0.5 * (nL + nR) : (k == 0 ? nL : nR);
+    // Unloaded motors ring against the oil's compliance (a few Hz): Sync judges the mean speed.
+    s.w_filt[k] = stroked(s.state) ? s.w_filt[k] + dt / (p.sync_filter_time_s + dt) * (l.w_meas - s.w_filt[k]) : l.w_meas;
+    l.w_sync = s.w_filt[k];
+    l.swash = sw[k];
+    const double dp_pump_bar = hi[k] - lo[k];
+    l.dp_pump = dp_pump_bar * kPaPerBar;
+    double dp_valve = 0;
+    if (nloops == 1) {
+      const double q_lpm = std::fabs(l.swash) * Vp_max * we * eta_p * kLpmPerM3ps;
+      if (q_lpm > 0)
+        dp_valve = p.divider_loss_a_bar + p.divider_loss_b_bar_per_lpm * q_lpm + p.divider_loss_c_bar_per_lpm2 * q_lpm * q_lpm;
+    }
+    // The valve's drop is along the flow: forward flow (swash in the drive direction) loses it.
+    const double dp_motor_bar = dp_pump_bar - (s.direction * l.swash >= 0 ? dp_valve : -dp_valve);
+    l.dp_valve = dp_valve * kPaPerBar;
+    l.dp_motor = dp_motor_bar * kPaPerBar;
+    l.VM_rate = (nloops == 1 ? 2.0 : 1.0) * Vm_rate;
+    // Less the motors' no-load friction while they turn (at part load it is ~10 % of the torque).
+    const double turning = l.w_meas > p.skid_speed_floor_rpm * kRadpsPerRpm ? 1.0 : l.w_meas / (p.skid_speed_floor_rpm * kRadpsPerRpm);
+    l.T_est = c * l.VM * dp_motor_bar * kPaPerBar - turning * p.front_friction_torque_Nm / nloops;
+    T_est_total += l.T_est;
+  }
+  o.front_torque_estimate_Nm = T_est_total;
+  o.motor_speed_ref_rpm = w_ref_centre * kRpmPerRadps;
+}
+
+// ---- 11. Allocation: desired front torque from the rear's torque on the ground ----------------
+// Net engine torque = indicated (EEC1) - friction (EEC3) - the pump's own load (its stroke and
+// pressures: V_p dp / eta_hm, plus its charge pump and drag), through the engaged gear and the driveline: the rear wheels'
+// torque. The front gets T_r s / (1 - s): with s the front's share of the normal load, the
+// front and rear adhesion utilisation (traction / normal force) are equal.
+// The pump's load T_p = T_0 + a T_f: drag and the divider valve's loss do not scale with this
+// cycle's front torque; the motors' pressure does (dp = T_f / (c V_M) per loop, T_p = |u| dp /
+// eta_hm). Solved with the allocation below as one fixed point, not fed back from the last
+// cycle: that loop (gain ~0.5 in F1) rang with the engine governor at ~2 Hz.
+void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, EcuOutput& o) {
+  const double dt = cy.dt, c = cy.c, accel = cy.accel, net_Nm = cy.net_Nm, T_est_total = cy.T_est_total;
+  const double Vm_each = cy.Vm_each, w_ref_centre = cy.w_ref_centre;
+  const int nloops = cy.nloops, cur = cy.cur;
+  const bool shifting = cy.shifting;
+  const Loop* L = cy.L;
+  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
+  const double eta_M = p.motor_volumetric_efficiency;
+  double T0 = 0, a_load = 0;
+  for (int k = 0; k < nloops; ++k) {
+    const double x = std::fabs(L[k].swash) * Vp_max;
+    T0 += p.pump_drag_torque_Nm + x * L[k].dp_valve / p.pump_hydromechanical_efficiency;
+    a_load += x / (p.pump_hydromechanical_efficiency * c * L[k].VM) / nloops;
+  }
+  const double share_now = s.share > 0 ? s.share : p.front_torque_share;
+  const double kf = share_now / (1.0 - share_now);
+  const double g = rearRatio(p, cur);
+  double& T_rear = cy.T_rear;
+  if (!shifting && g > 0) {
+    const double G = g * p.driveline_efficiency;
+    T_rear = (net_Nm - T0) * G / (1.0 + kf * G * a_load);
+    if (T_rear < 0 && !p.hydrostatic_retarding) T_rear = (net_Nm - T0) * G;  // no front torque
+    s.held_torque_Nm = T_rear;
+    o.net_engine_torque_Nm = T_rear / G;
+  } else {
+    T_rear = s.held_torque_Nm;  // held while the gear is open during a shift
+    o.net_engine_torque_Nm = 0;
+  }
+  o.rear_torque_Nm = T_rear;
+  // Load share: static share, less the transfer to the rear by the grade (inclinometer), by the
+  // draft at draft_height_m (estimated from the wheels' total traction less the grade, rolling
+  // and inertia forces) and by the acceleration at the CG height (moments about the rear axle).
+  {
+    const double a = in.inclination_deg * kRadPerDeg;
+    const double W = p.machine_mass_kg * kG;
+    const double F_total = (T_rear + T_est_total) / p.wheel_radius_m;
+    const double draft = std::max(0.0, F_total - W * (std::sin(a) + p.rolling_resistance * std::cos(a)) -
+                                            p.machine_mass_kg * accel);
+    const double s_raw = p.front_torque_share - p.cg_height_m / p.wheelbase_m * std::tan(a) -
+                         (p.draft_height_m * draft + p.cg_height_m * p.machine_mass_kg * accel) /
+                             (p.wheelbase_m * W * std::cos(a));
+    const double s_now = clamp(s_raw, p.share_min, p.share_max);
+    s.share = s.share > 0 ? s.share + dt / (p.share_filter_time_s + dt) * (s_now - s.share) : s_now;
+  }
+  o.front_load_share = s.share;
+  double& T_alloc = cy.T_alloc;
+  T_alloc = T_rear * s.share / (1.0 - s.share);
+  if (!p.hydrostatic_retarding && T_alloc < 0) T_alloc = 0;  // no hydrostatic braking unless asked
+  // Caps: maximum pressure, and maximum hydraulic power P = dp Q (dp Q / 600 in bar, L/min).
+  {
+    const double VM_all = 2.0 * Vm_each;
+    const double Q_ff = VM_all * w_ref_centre / eta_M;
+    double dp_cap = p.max_pressure_bar * kPaPerBar;
+    if (Q_ff * dp_cap > p.max_hydraulic_power_kW * kWPerKw) dp_cap = p.max_hydraulic_power_kW * kWPerKw / Q_ff;
+    const double T_cap = c * VM_all * dp_cap;
+    T_alloc = clamp(T_alloc, -T_cap, T_cap);
+  }
+}
+
+}  // namespace gs::ecu::cycle

@@ -1,0 +1,205 @@
+// The inner torque loop (README.md "Inner torque loop"; thesis 4.1.3-4.1.4, eq. 4.15-4.26): the
+// torque targets by state with the slip limiter, and the pump displacement per loop (steps 12 and
+// 13 of ecuStep), with the laws they use.
+#include <cmath>
+
+#include "hydrostatic/ecu/ecu_cycle.h"
+
+namespace gs::ecu::cycle {
+
+namespace {
+
+// Flow a loop's motors draw at speed w and pressure difference dp [m^3/s]: displacement flow
+// plus the pump's and motors' leakage, linear in dp (eq. 2.11; the circuit's own leakage law,
+// calibrated as (1 - eta_v) of the flow at the nominal point). The pump delivers u w_e.
+double loopFlow(const EcuParams& p, const Loop& l, double w, int motors) {
+  const double k = (p.pump_leakage_lpm_per_bar + motors * p.motor_leakage_lpm_per_bar) / kLpmPerM3ps / kPaPerBar;
+  return l.VM * w + k * l.dp_pump;  // dp < 0 (overrun): the leakage runs the other way
+}
+
+// Pump displacement of one loop under torque control [m^3/rad], eq. 4.26 with the line volume of
+// eq. 3.20: u = u_ff + u_fb + i; u_ff w_e = the flow the motors draw at their measured speed
+// (eq. 4.15 with the measured w_M: the exact linearization; the thesis' K / eta_p of eq. 4.18
+// substitutes the kinematic w_M = N_F w_e / g, which makes the front follow the rear wheels'
+// speed, their slip included, whatever the torque); u_fb = (V/B) v / w_e with v = (dT*/dt +
+// k (T* - T)) / (c V_M) the commanded pressure rate of eq. 4.24 (Fig 4.8): the target's own rate
+// as well as the error, so the torque follows a moving target without the 1/k lag (the linearized
+// plant is an integrator, eq. 4.25: v = y_ref' + k e is its tracking law); i the integral trim on
+// the error alone, frozen while shifting or saturated.
+double torqueLaw(const EcuParams& p, const Loop& l, int motors, double c, double we, bool freeze, double dt,
+                 double* integ, double* ff, double* fb) {
+  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
+  const double u_ff = loopFlow(p, l, l.w_meas, motors) / we;
+  const double u_per_Nm_s = p.line_volume_m3 / p.bulk_modulus_Pa / (c * l.VM) / we;
+  const double u_err = u_per_Nm_s * p.torque_error_gain_per_s * (l.T_target - l.T_est);
+  // T = c V_M dp: while V_M moves at constant torque the pressure must move the other way
+  // (a shift's motor ramp takes V_M x 4 in F1); without this term the torque overshoots by the
+  // ramp's rate / k.
+  const double u_vm = -p.line_volume_m3 / p.bulk_modulus_Pa * l.VM_rate / l.VM * l.dp_motor / we;
+  const double u_fb = u_err + u_per_Nm_s * l.T_rate + u_vm;
+  const double u_pi = u_ff + u_fb + *integ;
+  const bool saturated = (u_pi >= Vp_max && u_fb > 0) || (u_pi <= 0 && u_fb < 0);
+  if (!freeze && !saturated) {
+    const double lim = p.torque_integral_limit * Vp_max;
+    *integ = clamp(*integ + dt * p.torque_integral_gain_per_s * u_err, -lim, lim);
+  }
+  *ff = u_ff / Vp_max;
+  *fb = u_fb / Vp_max;
+  return clamp(u_ff + u_fb + *integ, 0, Vp_max);
+}
+
+// Pump displacement of one loop while the clutches are open [m^3/rad]: the flow the unloaded
+// motors draw at the synchronous speed, with an integral trim on the measured motor speed, so
+// the motors reach wheel speed x N_F before the clutches close (no slip across them at closing).
+double syncLaw(const EcuParams& p, const Loop& l, int motors, double we, double dt, double* integ, double* ff) {
+  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
+  const double u_ff = loopFlow(p, l, l.w_ref, motors) / we;
+  const double lim = p.torque_integral_limit * Vp_max;
+  // Anti-windup: integration only near synchronism, once the swashplate has arrived (the motors'
+  // spin-up after a stroke is the feedforward's work; integrating it overshoots).
+  const double u_prev = clamp(u_ff + *integ, 0, Vp_max);
+  if (std::fabs(std::fabs(l.swash) * Vp_max - u_prev) < p.swash_zero_band * Vp_max &&
+      std::fabs(l.w_sync - l.w_ref) < 2.5 * p.sync_band_ratio * l.w_ref)
+    *integ = clamp(*integ + dt * p.sync_gain_per_s * (l.w_ref - l.w_sync) * l.VM / we, -lim, lim);
+  *ff = u_ff / Vp_max;
+  return clamp(u_ff + *integ, 0, Vp_max);
+}
+
+// Slip limiter factor on a loop's torque (README.md "Slip limiter"): 1 while the measured motor
+// speed is within slip_band of the expected one, falling linearly to 0 over slip_cut_width.
+double slipFactor(const EcuParams& p, const Loop& l, double* rel) {
+  const double floor = p.skid_speed_floor_rpm * kRadpsPerRpm;
+  *rel = (l.w_meas - l.w_ref) / (l.w_ref > floor ? l.w_ref : floor);
+  return clamp(1.0 - (*rel - p.slip_band) / p.slip_cut_width, 0, 1);
+}
+
+// Creep (thesis 1.2): front-only drive, front speed proportional to the throttle; flow
+// feedforward at the motors' displacement plus a proportional trim on the measured speed, and a
+// pressure cut-off above max_pressure_bar.
+void creepPump(const EcuParams& p, Cycle& cy, EcuOutput& o) {
+  const double we = cy.we;
+  const int nloops = cy.nloops;
+  const TurnRatios& tr = cy.tr;
+  const Loop* L = cy.L;
+  double* u = cy.u;
+  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
+  const double eta_p = p.pump_volumetric_efficiency;
+  const double eta_M = p.motor_volumetric_efficiency;
+  const double wM_max = p.creep_max_speed_kmh * kMpsPerKmh / p.wheel_radius_m * p.hub_ratio;
+  const double wM_ref = clamp(cy.eec2.accelerator_pedal_pct.v / 100.0, 0, 1) * wM_max;
+  o.motor_speed_ref_rpm = wM_ref * kRpmPerRadps;
+  for (int k = 0; k < nloops; ++k) {
+    const double wk = nloops == 1 ? wM_ref * tr.front_centre : wM_ref * (k == 0 ? tr.front_left : tr.front_right);
+    const double u_ff = L[k].VM * wk / (eta_M * eta_p * we);
+    const double u_fb = p.creep_speed_gain * (wk - L[k].w_meas) / wM_max * Vp_max;
+    const double dp = L[k].dp_pump;
+    const double cutoff = clamp(1.0 - (dp - p.max_pressure_bar * kPaPerBar) / (p.pressure_cutoff_band_bar * kPaPerBar), 0, 1);
+    u[k] = clamp((u_ff + u_fb) * cutoff, 0, Vp_max);
+    if (k == 0) {
+      o.pump_ff = u_ff / Vp_max;
+      o.pump_fb = u_fb / Vp_max;
+    }
+  }
+}
+
+}  // namespace
+
+// ---- 12. Torque targets by state, slip limiter -------------------------------------------------
+void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
+  const double dt = cy.dt, T_alloc = cy.T_alloc;
+  const int nloops = cy.nloops;
+  const AwdState st = cy.st;
+  Loop* L = cy.L;
+  double ramp_target = 0;
+  if (st == AwdState::Engage) {
+    s.ramp = 0;
+  } else if (st == AwdState::Ramp) {
+    s.ramp = std::fmin(1.0, s.ramp + dt / p.torque_ramp_time_s);
+    ramp_target = s.ramp;
+  } else if (st == AwdState::Active) {
+    s.ramp = 1;
+    ramp_target = 1;
+  } else if (st == AwdState::Release) {
+    s.ramp = std::fmax(0.0, s.ramp - dt / p.release_ramp_time_s);
+  }
+  double slip_min_factor = 1;
+  for (int k = 0; k < nloops; ++k) {
+    double rel = 0;
+    // Cut at once, restore over slip_recovery_time_s: restored as fast as it cuts, the band and
+    // the fast torque loop made a limit cycle (0 <-> 18 kNm in 0.2 s, a full-throttle F1 start).
+    const double cut_now = clutched(st) ? 1.0 - slipFactor(p, L[k], &rel) : 0.0;
+    if (cut_now > s.slip_cut[k])
+      s.slip_cut[k] = cut_now;
+    else
+      s.slip_cut[k] += dt / (p.slip_recovery_time_s + dt) * (cut_now - s.slip_cut[k]);
+    const double f = 1.0 - s.slip_cut[k];
+    if (k == 0 || rel > o.slip_relative) o.slip_relative = rel;
+    slip_min_factor = std::fmin(slip_min_factor, f);
+    const double T_loop = T_alloc / nloops * f;
+    L[k].T_target = st == AwdState::Release ? s.ramp * s.release_from_Nm / nloops : ramp_target * T_loop;
+    // The target's rate (backward-Euler filtered derivative, like the acceleration's): the EEC1
+    // torque comes in 1 % steps, the filter spreads each over torque_rate_filter_time_s.
+    // A filter time of 0 turns the rate feedforward off (the pure eq. 4.24 law).
+    const double tf = p.torque_rate_filter_time_s;
+    if (!clutched(st) || tf <= 0) s.target_filt_Nm[k] = L[k].T_target;
+    s.target_filt_Nm[k] += dt / (tf + dt) * (L[k].T_target - s.target_filt_Nm[k]);
+    L[k].T_rate = tf > 0 ? (L[k].T_target - s.target_filt_Nm[k]) / tf : 0.0;
+  }
+  o.slip_factor = slip_min_factor;
+}
+
+// ---- 13. Pump displacement per loop -----------------------------------------------------------
+void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
+  const double dt = cy.dt, we = cy.we, we_dot = cy.we_dot, accel = cy.accel, c = cy.c;
+  const double w_scale = cy.w_scale, Vm_rate = cy.Vm_rate;
+  const int nloops = cy.nloops;
+  const bool shifting = cy.shifting;
+  const AwdState st = cy.st;
+  Loop* L = cy.L;
+  const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
+  double* u = cy.u;
+  double& T_des = cy.T_des;
+  for (int k = 0; k < nloops; ++k) {
+    double ff = 0, fb = 0;
+    if (st == AwdState::Sync) {
+      // Aim a little above synchronism: whatever slip is left when the clutches bite then drives
+      // the wheels instead of braking them.
+      Loop ls = L[k];
+      ls.w_ref *= 1.0 + p.sync_lead;
+      u[k] = syncLaw(p, ls, 2 / nloops, we, dt, &s.pump_int[k], &ff);
+    } else if (clutched(st) && st != AwdState::Creep) {
+      u[k] = torqueLaw(p, L[k], 2 / nloops, c, we, shifting, dt, &s.pump_int[k], &ff, &fb);
+      T_des += L[k].T_target;
+    }
+    // Lead for the swashplate's lag (pump.displacement_time_constant_s): the motors' flow V_M w_M
+    // changes with the displacement model's rate and the machine's filtered acceleration, the
+    // pump's with the engine's speed (a lift-off: the same stroke gives less flow); a lagging
+    // pump would starve the motors, which then brake the wheels.
+    if (clutched(st)) {
+      const double w_dot = accel / p.wheel_radius_m * p.hub_ratio * (L[k].w_ref > 0 && w_scale > 0 ? L[k].w_ref / w_scale : 1.0);
+      const double q_dot = Vm_rate * (2 / nloops) * L[k].w_meas + L[k].VM * w_dot;
+      // Damping of the torque loop: with the swashplate's lag tau the loop is second order,
+      // tau s^2 + s + k (zeta = 0.46 at k = 15/s, tau = 0.08 s: a 20 % overshoot through zero on a
+      // lift-off). Feeding back the measured stroke's surplus over the motors' flow, with gain
+      // tau k h, gives tau s^2 + (1 + tau k h) s + k: h from the damping ratio asked for.
+      double damp = 0;
+      if (st != AwdState::Creep) {
+        const double tk = p.pump_time_constant_s * p.torque_error_gain_per_s;
+        const double h = tk > 0 ? std::fmax(0.0, (2.0 * p.torque_loop_damping * std::sqrt(tk) - 1.0) / tk) : 0.0;
+        const double surplus = std::fabs(L[k].swash) * Vp_max - loopFlow(p, L[k], L[k].w_meas, 2 / nloops) / we;
+        damp = -h * p.torque_error_gain_per_s * surplus;
+      }
+      u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we + damp), 0, Vp_max);
+    }
+    if (k == 0) {
+      o.pump_ff = ff;
+      o.pump_fb = fb;
+      o.pump_int = s.pump_int[0] / Vp_max;
+    }
+  }
+  if (st == AwdState::Creep) creepPump(p, cy, o);
+  if (!stroked(st)) s.pump_int[0] = s.pump_int[1] = 0;
+  s.last_target_Nm = T_des;
+}
+
+}  // namespace gs::ecu::cycle
