@@ -111,12 +111,13 @@ Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain
   for (int w = 0; w < kWheels; ++w) {
     tyres_.emplace_back(tyreParams_, surfLeft_);
     brakes_.emplace_back(BrakeParams::from(p));
+    const BrakeParams bp = BrakeParams::from(p);  // the wheel is the same 65 kg m^2 (stability)
+    dyno_.emplace_back(bp.stiffness_Nm_per_rad, bp.damping_Nms_per_rad);
   }
   powertrain_ = std::make_unique<Powertrain>(PowertrainParams::from(p));
   airDensity_ = p.get("air.density_kgm3");
   dragArea_ = p.get("vehicle.drag_coefficient") * p.get("vehicle.frontal_area_m2");
   windSpeed_ = p.get("air.wind_speed_mps");
-  loadSmoothing_ = p.get("rig.front_load_smoothing_radps");
   geomWheel_.assign(m->ngeom, -1);
   for (int w = 0; w < kWheels; ++w) geomWheel_[ids_.tyre_geom[w]] = w;
   resetStates();
@@ -125,6 +126,7 @@ Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain
 void Vehicle::resetStates() {
   for (auto& t : tyres_) t.reset();
   for (auto& b : brakes_) b.reset();
+  for (auto& e : dyno_) e.reset();
   loadCar_.reset();
   powertrain_->reset(powertrain_->params().throttle.idle_speed_rpm);
   normalPrev_.fill(0.0);
@@ -293,9 +295,11 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
   const double brake = in.mode == Mode::Park ? 100.0 : in.brake_pct;
   for (int w = 0; w < kWheels; ++w) {
     const double spin = d->qvel[ids_.wheel_dof[w]];
-    // Front wheels carry no service brake; on a rig their actuator is the dynamometer, a torque
-    // opposing the spin (smoothed over front_load_smoothing_radps so it does not chatter at rest).
-    const double t = isFront(w) ? -in.front_load_Nm * std::tanh(spin / loadSmoothing_)
+    // Front wheels carry no service brake; on a rig their actuator is the dynamometer: a holding
+    // brake of capacity front_load_Nm, stick-slip like the service brakes (brake.h), so a load
+    // above the drive's torque holds the wheel still. (A torque tanh-smoothed over the spin was
+    // stiffer at rest than an explicit step can hold: the "held" wheel chattered at +-10 rpm.)
+    const double t = isFront(w) ? -dyno_[w].step(spin, std::max(0.0, in.front_load_Nm), dt)
                                 : brakes_[w].torque(spin, brake, dt);
     d->ctrl[ids_.act_brake[w]] = t;
     sig_.brake_torque_Nm[w] = t;

@@ -71,11 +71,12 @@ class Vehicle {
   SurfaceParams surfLeft_, surfRight_;
   std::vector<TyreModel> tyres_;
   std::vector<ServiceBrake> brakes_;
+  std::vector<FrictionElement> dyno_;  // front wheels on a rig: the dynamometer
   std::unique_ptr<Powertrain> powertrain_;
   FuelMap fuel_;
   LoadCar loadCar_;
   double draftRegSpeed_;
-  double airDensity_, dragArea_, windSpeed_, loadSmoothing_;
+  double airDensity_, dragArea_, windSpeed_;
   std::vector<int> geomWheel_;  // geom id -> wheel index, -1 otherwise
   std::array<Contact, kWheels> contact_{};
   std::array<double, kWheels> normalPrev_{};

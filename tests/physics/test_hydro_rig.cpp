@@ -84,9 +84,9 @@ TEST(HydroRig, PressureTorqueMatchesEq227WithFriction) {
   const double dpIdeal = 150.0 * 20 * kPi / (2 * 75.0);  // eq. 2.27, two motors, bar
   EXPECT_NEAR(dpIdeal, 62.83, 0.01);
   const double dp = 0.5 * (r.h().pressure_motor_left_bar + r.h().pressure_motor_right_bar) - r.h().pressure_b_bar;
-  // Actual dynamometer torque at this speed (tanh smoothing of the rig), reflected to the motor.
-  const double smooth = r.p().get("rig.front_load_smoothing_radps");
-  const double tl = motorLoad * std::tanh(r.wheelSpeed(FL) / smooth);
+  // The dynamometer slips at its capacity while the wheel turns: the motors carry all of it.
+  ASSERT_GT(std::fabs(r.wheelSpeed(FL)), 1.0) << "the wheel must turn";
+  const double tl = motorLoad;
   const double Dm = D(75), eta_hm = r.p().get("motor.hydromechanical_efficiency");
   const double pn = r.p().get("motor.nominal_pressure_bar") * 1e5, T0 = r.p().get("motor.friction_noload_Nm");
   const double Ktm = ((1 - eta_hm) * Dm * pn - T0) / pn;
@@ -200,14 +200,26 @@ TEST(HydroRig, ReliefHoldsSettingAndTakesPumpFlow) {
   Rig r(rig("single_pump_divider", ""));
   r.in.front_load_Nm = 1e5;
   r.in.pump_cmd_pct = 100;
-  r.run(6);
-  const double dp = r.h().pressure_a_bar - r.h().pressure_b_bar;
+  r.run(5);
+  // Means over the last second: the 100 kNm dynamometer, applied on the last step's wheel speed
+  // with its tanh smoothing, is stiffer than an explicit step can hold still, so the "held" wheels
+  // chatter at a few rpm and the motors' flow swings +-20 L/min about zero (the instant sampled
+  // depended on round-off). The relief and pump flows balance at every step; on the mean, the
+  // motors take only their leakage.
+  double dp = 0, relief = 0, pump = 0, toMotors = 0;
+  const int n = 500;
+  for (int i = 0; i < n; ++i) {
+    r.run(0.002);
+    dp += (r.h().pressure_a_bar - r.h().pressure_b_bar) / n;
+    relief += r.h().relief_flow_lpm / n;
+    pump += r.h().pump_flow_lpm / n;
+    toMotors += (r.h().divider_flow_left_lpm + r.h().divider_flow_right_lpm) / n;
+  }
   EXPECT_NEAR(dp / r.p().get("relief.pressure_bar"), 1.0, 0.02) << dp;
-  const double toMotors = r.h().divider_flow_left_lpm + r.h().divider_flow_right_lpm;
-  EXPECT_NEAR(r.h().relief_flow_lpm / (r.h().pump_flow_lpm - toMotors), 1.0, 0.02);
-  EXPECT_GT(r.h().relief_flow_lpm, 0.9 * r.h().pump_flow_lpm);
-  std::printf("[relief] dp %.1f bar (setting %.0f), relief %.2f L/min, pump delivered %.2f, to motors %.2f\n", dp,
-              r.p().get("relief.pressure_bar"), r.h().relief_flow_lpm, r.h().pump_flow_lpm, toMotors);
+  EXPECT_NEAR(relief / (pump - toMotors), 1.0, 0.02);
+  EXPECT_GT(relief, 0.9 * pump);
+  std::printf("[relief] mean over 1 s: dp %.1f bar (setting %.0f), relief %.2f L/min, pump delivered %.2f, to motors %.2f\n", dp,
+              r.p().get("relief.pressure_bar"), relief, pump, toMotors);
 }
 
 // Dynamics: a small pump-displacement step rings at the hydraulic-inertia mode

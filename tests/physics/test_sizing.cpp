@@ -239,13 +239,19 @@ TEST(SizingRoundTrip, MaxSpeedOnPlatformRig) {
 TEST(SizingRoundTrip, MaxTractionOnPlatformRig) {
   const Sized s = sizeThesisDesign();
   if (const std::string why = whyNotSimulable(s); !why.empty()) GTEST_SKIP() << why;
-  // Motors at Vg max, part pump stroke, a dynamometer load 30 % above what the motors can hold:
-  // the wheels slow to a crawl, the cross-port relief (set to max_dp) caps the pressure and the
-  // dynamometer reads the drive's maximum torque.
+  // Motors at Vg max, part pump stroke, a dynamometer (a holding brake) 30 % above what the motors
+  // can give: the wheels stall, the cross-port relief (set to max_dp) caps the pressure and the
+  // dynamometer reads the drive's maximum torque. At a standstill the plugin's losses vanish: the
+  // motor friction of eq. 2.15 goes with the sign of the speed (smoothed over w_thresh) and the
+  // hub's efficiency blends to 1 at zero power, so the stalled drive gives the ideal torque, the
+  // sized one over the running efficiencies eta_hm eta_hub the sizing uses (a real motor's
+  // starting torque is below its running torque: breakaway friction is not modelled).
   const RigMeans m = rig(s, "traction", 30, 100, 1.3 * s.r.wheel_torque_Nm);
   if (!m.front_drive) GTEST_SKIP() << "hydrostatic plugin binding not built yet (makeFrontDrive gives no front drive)";
   const double F_N = m.dyno_torque_Nm / s.spec.wheel_radius_m;
-  std::printf("round trip traction: sized %.0f N, simulated %.0f N (%+.2f %%), dp %.0f bar, wheel %.1f rpm\n",
-              s.r.F_max_N, F_N, 100 * (F_N / s.r.F_max_N - 1), m.dp_bar, m.wheel_rpm);
-  EXPECT_NEAR(F_N, s.r.F_max_N, kRoundTripTol * s.r.F_max_N);
+  const double F_stall = s.r.F_max_N / (s.spec.eta_motor_hm * s.spec.eta_hub);
+  std::printf("round trip traction: sized %.0f N running, %.0f N stalled (losses 0), simulated %.0f N (%+.2f %%), dp %.0f bar, wheel %.2f rpm\n",
+              s.r.F_max_N, F_stall, F_N, 100 * (F_N / F_stall - 1), m.dp_bar, m.wheel_rpm);
+  EXPECT_LT(m.wheel_rpm, 0.5) << "the wheels must stall";
+  EXPECT_NEAR(F_N, F_stall, kRoundTripTol * F_stall);
 }
