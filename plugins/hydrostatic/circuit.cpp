@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Dense>
+
 #include "hydrostatic/hydro_units.h"
 
 namespace gs::hyd {
@@ -78,6 +80,7 @@ struct Circuit::Work {
   double w_motor[2] = {}, w_motor0[2] = {};
   int speed_index[2] = {-1, -1};    // unknown index of a free motor's speed, -1 = locked
   double clutch_torque[2] = {};     // on the motor shaft, explicit in the step
+  double slip0[2] = {};             // wheel-side minus motor speed at the step's start (free motors)
   int divider_pos = 1;
   double cav_fixed[kMaxNodes] = {};  // 1 = node pinned at the cavitation floor
   // evaluation results
@@ -227,42 +230,28 @@ void Circuit::evaluate(Work& w, bool book) const {
 
 namespace {
 
-// Dense Gaussian elimination with partial pivoting (n <= kMaxUnknowns); solves J dx = b in place.
-bool solveDense(int n, double J[kMaxUnknowns][kMaxUnknowns], double* b) {
-  for (int c = 0; c < n; ++c) {
-    int piv = c;
-    for (int i = c + 1; i < n; ++i)
-      if (std::fabs(J[i][c]) > std::fabs(J[piv][c])) piv = i;
-    if (!(std::fabs(J[piv][c]) > 0)) return false;
-    if (piv != c) {
-      for (int j = 0; j < n; ++j) std::swap(J[c][j], J[piv][j]);
-      std::swap(b[c], b[piv]);
-    }
-    const double inv = 1.0 / J[c][c];
-    for (int i = c + 1; i < n; ++i) {
-      const double f = J[i][c] * inv;
-      if (f == 0) continue;
-      for (int j = c; j < n; ++j) J[i][j] -= f * J[c][j];
-      b[i] -= f * b[c];
-    }
-  }
-  for (int c = n - 1; c >= 0; --c) {
-    double s = b[c];
-    for (int j = c + 1; j < n; ++j) s -= J[c][j] * b[j];
-    b[c] = s / J[c][c];
-  }
+// The Newton step's linear system, at most kMaxUnknowns square: Eigen with a fixed maximum size
+// keeps the storage on the stack (no allocation per step), LU with partial pivoting.
+using Jacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxUnknowns, kMaxUnknowns>;
+using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxUnknowns, 1>;
+static_assert(Jacobian::MaxRowsAtCompileTime == kMaxUnknowns && Vector::MaxRowsAtCompileTime == kMaxUnknowns,
+              "fixed-maximum storage: nothing allocated per step");
+
+// Solves J dx = b in place of b; false if a pivot is zero (singular J).
+bool solveLinear(const Jacobian& J, Vector& b) {
+  const Eigen::PartialPivLU<Jacobian> lu(J);
+  const auto d = lu.matrixLU().diagonal();
+  for (Eigen::Index i = 0; i < d.size(); ++i)
+    if (!(std::fabs(d[i]) > 0)) return false;
+  b = lu.solve(b);
   return true;
 }
 
 }  // namespace
 
-CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const CircuitInput& in) const {
-  if (s.initialized == 0) initialize(s);
-  const double dt = in.dt_s;
+// --- actuators and valves that move on the previous step's pressures
+void Circuit::advanceActuators(CircuitState& s, const DriveCommand& cmd, double dt) const {
   const Topology& t = topo_;
-  const double ratio = hubModel_.ratio();
-
-  // --- actuators and valves that move on the previous step's pressures
   for (int k = 0; k < npumps_; ++k) {
     s.stroke[k] = pumpModel_.advanceStroke(s.stroke[k], pumpModel_.strokeForCurrent(cmd.pump_current_mA[k]), dt);
     s.flush_s[k] = flushModel_.advance(s.flush_s[k], s.p[t.pumpA[k]] - s.p[t.pumpB[k]], dt);
@@ -270,21 +259,12 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
   for (int m = 0; m < 2; ++m) s.motor_disp[m] = motorModel_.advanceDisplacement(s.motor_disp[m], cmd.motor_cmd[m], dt);
   const double supply = ControlBlock::supplyPa(cmd.direction, s.p[t.pumpA[0]], s.p[t.pumpB[0]]);
   s.clutch_p = controlBlock_.advanceClutch(s.clutch_p, cmd.clutch_valve, supply, dt);
+}
 
-  Work w;
-  w.dt = dt;
-  w.w_pump = in.pump_speed_radps;
-  w.divider_pos = cmd.divider_position;
-  for (int k = 0; k < 2; ++k) {
-    w.stroke[k] = s.stroke[k];
-    w.flush[k] = s.flush_s[k];
-    w.mdisp[k] = s.motor_disp[k];
-  }
-  for (int k = 0; k < kMaxNodes; ++k) w.x[k] = w.p0[k] = s.p[k];
-
-  // --- hub clutches: lock / open / slip (explicit torque)
+// --- hub clutches: lock / open / slip (explicit torque). A free motor's speed becomes an unknown.
+void Circuit::setUpClutches(CircuitState& s, const CircuitInput& in, Work& w) const {
+  const double ratio = hubModel_.ratio();
   int n = kMaxNodes;
-  double slip0[2] = {0, 0};
   for (int m = 0; m < 2; ++m) {
     const double cap = hubModel_.clutchCapacityNm(s.clutch_p);
     const double wl = ratio * in.wheel_speed_radps[m];
@@ -296,60 +276,64 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
       w.w_motor0[m] = s.motor_speed[m];
       w.speed_index[m] = n;
       w.x[n++] = s.motor_speed[m];
-      slip0[m] = wl - s.motor_speed[m];
-      w.clutch_torque[m] = cap > 0 ? std::copysign(cap / ratio, slip0[m]) : 0.0;
+      w.slip0[m] = wl - s.motor_speed[m];
+      w.clutch_torque[m] = cap > 0 ? std::copysign(cap / ratio, w.slip0[m]) : 0.0;
     }
   }
   w.n = n;
+}
 
-  // --- Newton on the implicit residual
-  const double Jm = p_.motor.rotor_inertia_kgm2;
-  auto residual = [&](double* R) {
-    double norm = 0;
-    for (int k = 0; k < kMaxNodes; ++k) {
-      if (w.cav_fixed[k] != 0) {
-        R[k] = w.x[k] - p_.fluid.cavitation_floor_Pa;
-      } else {
-        R[k] = cap_[k] * (w.x[k] - w.p0[k]) / dt - w.F[k];
-        norm = std::max(norm, std::fabs(R[k]) * dt / cap_[k]);  // in Pa
-      }
+// Implicit residual of the step (node volumes, free rotors) and its norm in Pa.
+double Circuit::residual(const Work& w, double* R) const {
+  const double Jm = p_.motor.rotor_inertia_kgm2, dt = w.dt;
+  double norm = 0;
+  for (int k = 0; k < kMaxNodes; ++k) {
+    if (w.cav_fixed[k] != 0) {
+      R[k] = w.x[k] - p_.fluid.cavitation_floor_Pa;
+    } else {
+      R[k] = cap_[k] * (w.x[k] - w.p0[k]) / dt - w.F[k];
+      norm = std::max(norm, std::fabs(R[k]) * dt / cap_[k]);  // in Pa
     }
-    for (int m = 0; m < 2; ++m) {
-      const int u = w.speed_index[m];
-      if (u < 0) continue;
-      R[u] = Jm * (w.x[u] - w.w_motor0[m]) / dt - w.T[m] - w.clutch_torque[m];
-      norm = std::max(norm, std::fabs(R[u]) * dt / Jm * 1e5);  // 1 rad/s ~ 1 bar
-    }
-    return norm;
-  };
-  CircuitReport rep;
+  }
+  for (int m = 0; m < 2; ++m) {
+    const int u = w.speed_index[m];
+    if (u < 0) continue;
+    R[u] = Jm * (w.x[u] - w.w_motor0[m]) / dt - w.T[m] - w.clutch_torque[m];
+    norm = std::max(norm, std::fabs(R[u]) * dt / Jm * 1e5);  // 1 rad/s ~ 1 bar
+  }
+  return norm;
+}
+
+// --- Newton on the implicit residual, with residual backtracking (valve knees); nodes that fall
+// below the cavitation floor are pinned there and the solve repeated. Throws if it fails.
+void Circuit::solve(Work& w, CircuitReport& rep) const {
+  const double Jm = p_.motor.rotor_inertia_kgm2, dt = w.dt;
+  const int n = w.n;
   int iter = 0;
   double R[kMaxUnknowns], resid = 0;
   for (int pass = 0; pass <= kMaxNodes; ++pass) {
     evaluate(w, false);
-    resid = residual(R);
+    resid = residual(w, R);
     bool converged = false;
     for (iter = 0; iter < p_.newton_max_iterations; ++iter) {
-      double J[kMaxUnknowns][kMaxUnknowns];
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) J[i][j] = 0;
+      Jacobian J = Jacobian::Zero(n, n);
       for (int k = 0; k < kMaxNodes; ++k) {
         if (w.cav_fixed[k] != 0) {
-          J[k][k] = 1;
+          J(k, k) = 1;
           continue;
         }
-        for (int j = 0; j < n; ++j) J[k][j] = -w.dF[k][j];
-        J[k][k] += cap_[k] / dt;
+        for (int j = 0; j < n; ++j) J(k, j) = -w.dF[k][j];
+        J(k, k) += cap_[k] / dt;
       }
       for (int m = 0; m < 2; ++m) {
         const int u = w.speed_index[m];
         if (u < 0) continue;
-        for (int j = 0; j < n; ++j) J[u][j] = -w.dT[m][j];
-        J[u][u] += Jm / dt;
+        for (int j = 0; j < n; ++j) J(u, j) = -w.dT[m][j];
+        J(u, u) += Jm / dt;
       }
-      double dx[kMaxUnknowns];
+      Vector dx(n);
       for (int i = 0; i < n; ++i) dx[i] = -R[i];
-      if (!solveDense(n, J, dx)) {
+      if (!solveLinear(J, dx)) {
         std::string msg = "hydraulic Newton solve: singular Jacobian; x =";
         for (int i = 0; i < n; ++i) msg += " " + std::to_string(w.x[i]);
         msg += "; R =";
@@ -362,7 +346,7 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
       for (int ls = 0; ls < 8; ++ls) {  // residual backtracking (valve knees)
         for (int i = 0; i < n; ++i) w.x[i] = xold[i] + step * dx[i];
         evaluate(w, false);
-        newResid = residual(R);
+        newResid = residual(w, R);
         if (newResid < resid || newResid < p_.newton_tolerance_Pa) break;
         step *= 0.5;
       }
@@ -393,8 +377,12 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
   }
   rep.newton_iterations = iter;
   rep.newton_residual_Pa = resid;
+}
 
-  // --- book-keeping at the converged state
+// --- book-keeping at the converged state (the report's flows and powers): the new pressures,
+// stored and cavitation energy
+void Circuit::commitPressures(CircuitState& s, Work& w, CircuitReport& rep) const {
+  const double dt = w.dt;
   w.r = &rep;
   evaluate(w, true);
   for (int k = 0; k < kMaxNodes; ++k) {
@@ -411,8 +399,11 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
     s.p[k] = w.x[k];
     rep.p_node_Pa[k] = w.x[k];
   }
+}
 
-  // --- motor speeds, clutch lock, wheel torques (hub gear)
+// --- motor speeds, clutch lock, wheel torques (hub gear), the energy ledger
+void Circuit::motorsAndWheels(CircuitState& s, const CircuitInput& in, const Work& w, CircuitReport& rep) const {
+  const double Jm = p_.motor.rotor_inertia_kgm2, dt = w.dt, ratio = hubModel_.ratio();
   for (int m = 0; m < 2; ++m) {
     const int u = w.speed_index[m];
     double tw = 0;
@@ -422,7 +413,7 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
       rep.power_W[E_HUB] += w.T[m] * w.w_motor[m] - tw * in.wheel_speed_radps[m];
     } else {
       const double wl = ratio * in.wheel_speed_radps[m];
-      if (w.clutch_torque[m] != 0 && (wl - w.x[u]) * slip0[m] <= 0) {
+      if (w.clutch_torque[m] != 0 && (wl - w.x[u]) * w.slip0[m] <= 0) {
         // The rotor reached the wheel's speed within the step: the clutch sticks. It carried only
         // the torque that brought the rotor there (J_m (w_l - w0)/dt less the motor's own), not
         // its full capacity: a friction clutch cannot drive the rotor past synchronism, and the
@@ -445,8 +436,11 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
   rep.power_W[E_PUMP_SHAFT] = rep.pump_shaft_torque_Nm * w.w_pump;
   for (int e = 0; e < kEnergyKinds; ++e) s.energy_J[e] += rep.power_W[e] * dt;
   s.steps += 1;
+}
 
-  // --- summary pressures
+// --- summary pressures
+void Circuit::summarize(const CircuitState& s, CircuitReport& rep) const {
+  const Topology& t = topo_;
   double hi = -1e300, lo = 1e300;
   for (int k = 0; k < npumps_; ++k)
     for (int node : {t.pumpA[k], t.pumpB[k]}) {
@@ -463,6 +457,27 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
   rep.stroke = s.stroke[0];
   rep.pump_disp_m3_per_rad = pumpModel_.displacement(s.stroke[0]);
   rep.clutch_Pa = s.clutch_p;
+}
+
+CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const CircuitInput& in) const {
+  if (s.initialized == 0) initialize(s);
+  advanceActuators(s, cmd, in.dt_s);
+  Work w;
+  w.dt = in.dt_s;
+  w.w_pump = in.pump_speed_radps;
+  w.divider_pos = cmd.divider_position;
+  for (int k = 0; k < 2; ++k) {
+    w.stroke[k] = s.stroke[k];
+    w.flush[k] = s.flush_s[k];
+    w.mdisp[k] = s.motor_disp[k];
+  }
+  for (int k = 0; k < kMaxNodes; ++k) w.x[k] = w.p0[k] = s.p[k];
+  setUpClutches(s, in, w);
+  CircuitReport rep;
+  solve(w, rep);
+  commitPressures(s, w, rep);
+  motorsAndWheels(s, in, w, rep);
+  summarize(s, rep);
   return rep;
 }
 

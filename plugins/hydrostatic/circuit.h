@@ -148,8 +148,16 @@ class Circuit {
   const Topology& topology() const { return topo_; }
 
  private:
+  // The step's parts, in order (step()).
   struct Work;
-  void evaluate(Work& w, bool book) const;
+  void advanceActuators(CircuitState& s, const DriveCommand& cmd, double dt) const;
+  void setUpClutches(CircuitState& s, const CircuitInput& in, Work& w) const;
+  void evaluate(Work& w, bool book) const;  // flows and torques at w.x (book: the report's terms)
+  double residual(const Work& w, double* R) const;
+  void solve(Work& w, CircuitReport& rep) const;
+  void commitPressures(CircuitState& s, Work& w, CircuitReport& rep) const;
+  void motorsAndWheels(CircuitState& s, const CircuitInput& in, const Work& w, CircuitReport& rep) const;
+  void summarize(const CircuitState& s, CircuitReport& rep) const;
 
   Layout layout_;
   CircuitParams p_;
