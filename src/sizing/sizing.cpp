@@ -1,60 +1,18 @@
-// The sizing formulas (thesis 2.2) and the forward sizing: requirements -> theoretical sizes ->
-// catalogue units (or the theoretical unit where the catalogue falls short) -> performance.
-#include "sizing/sizing.h"
-
+// The forward sizing (thesis 2.2): requirements -> theoretical sizes -> catalogue units (or the
+// theoretical unit where the catalogue falls short) -> performance, limits and margins. The
+// formulas are in formulas.cpp, the catalogue in catalogue.cpp, the performance in performance.cpp.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "core/input_error.h"
+#include "sizing/sizing.h"
 
 namespace gs::sizing {
 
-// ---------------------------------------------------------------------------------- formulas
-
-double conversionRange(double v_max_kmh, double F_max_N, double eta_t, double eta_g, double P_kW) {
-  return v_max_kmh * F_max_N / (kKmhNToKw * eta_t * eta_g * P_kW);
-}
-
-double pumpDisplacementCc(double v_max_kmh, double F_max_N, double dp_bar, double n_pump_rpm,
-                          double eta_t, double eta_g, double R_pump) {
-  return kDisplacementConst * v_max_kmh * F_max_N /
-         (dp_bar * n_pump_rpm * eta_t * eta_g * R_pump);
-}
-
-double motorDisplacementCc(double v_max_kmh, double F_max_N, double dp_bar, double n_motor_rpm,
-                           double eta_hm, double eta_g) {
-  return kDisplacementConst * v_max_kmh * F_max_N / (dp_bar * n_motor_rpm * eta_hm * eta_g);
-}
-
-double motorSpeedRpm(double v_kmh, double hub_ratio, double r_w_m) {
-  return kMotorSpeedConst * v_kmh * hub_ratio / r_w_m;
-}
-
-double vehicleSpeedKmh(double n_motor_rpm, double hub_ratio, double r_w_m) {
-  return n_motor_rpm * r_w_m / (kMotorSpeedConst * hub_ratio);
-}
-
-double flowLpm(double V_cc, double n_rpm, double eta_vol) { return V_cc * n_rpm * eta_vol / kCcRpmToLpm; }
-
-double hydraulicPowerKw(double dp_bar, double Q_lpm) { return dp_bar * Q_lpm / kBarLpmToKw; }
-
-double motorTorqueNm(double V_cc, double dp_bar) { return V_cc * dp_bar / kTorqueDenom; }
-
-double dpForTorqueBar(double T_Nm, double V_cc) { return T_Nm * kTorqueDenom / V_cc; }
-
-// ------------------------------------------------------------------------------------ sizing
-
-std::string shortNumber(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
-// ------------------------------------------------------------------------------------ sizing
-
 namespace {
+
+const auto fmt = shortNumber;
 
 std::string pct(double x) {
   std::ostringstream os;
@@ -64,27 +22,10 @@ std::string pct(double x) {
   return os.str();
 }
 
-const auto fmt = shortNumber;
-
-// A unit the catalogue does not have: the theoretical size, rated for what the design asks.
-CatalogueUnit theoretical(double size_cc, double speed_rpm, double dp_bar) {
-  CatalogueUnit u;
-  u.series = "theoretical";
-  u.source = "no catalogue unit fits: theoretical size (eq 2.3/2.4), rated for the design's speed and pressure";
-  u.size_cc = size_cc;
-  u.max_speed_rpm = u.max_speed_reduced_rpm = speed_rpm;
-  u.nominal_pressure_bar = u.max_pressure_bar = dp_bar;
-  return u;
-}
-
-}  // namespace
-
-Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
-            const std::vector<CatalogueUnit>& motors) {
-  Result r;
+// The traction to size for: the resistances (eq 2.6) or the given traction, capped by adhesion.
+void requiredTraction(const Spec& s, Result& r) {
   const std::string& file = s.file;
   const double g = s.gravity_mps2;
-
   // eq 2.6: rolling + climbing + acceleration (whole machine); the hydrostatic drive's share.
   r.grade_rad = std::atan(s.grade_percent / 100.0);
   r.F_rolling_N = s.rolling_resistance * s.mass_kg * g * std::cos(r.grade_rad);
@@ -111,7 +52,10 @@ Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
                          " N) is below the required traction (" +
                          fmt(std::round(r.F_front_required_N)) +
                          " N): the drive is sized to the adhesion limit");
+}
 
+// Efficiencies, corner power, conversion range and the configuration it asks for.
+void configuration(const Spec& s, Result& r) {
   // eq 2.1, Table 2.1, eq 2.2
   r.eta_t = s.eta_pump_vol * s.eta_pump_hm * s.eta_motor_vol * s.eta_motor_hm;
   r.eta_g = s.eta_hub;
@@ -130,7 +74,11 @@ Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
   if (r.R < 1)
     r.warnings.push_back("conversion range R = " + fmt(r.R) +
                          " < 1: the power regulation covers full traction at full speed; the power limit never acts");
+}
 
+// Theoretical displacements and the motor speed at v_max.
+void theoreticalSizes(const Spec& s, Result& r) {
+  const double v = s.max_speed_kmh, F = r.F_design_N;
   // eq 2.5, 2.3, 2.4 (eq 2.3's R_pump is, strictly, the range the motors cover below full pump
   // flow; the thesis' even split makes it equal to R_motor). Eq 2.3 is the total over the pumps.
   r.engine_speed_rpm = s.pump_speed_rpm / s.pto_ratio;
@@ -142,46 +90,24 @@ Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
   r.V_motor_total_req_cc_thesis = 170.0 * v * F /
       (s.max_dp_bar * r.n_motor_max_rpm_thesis * s.eta_motor_hm * r.eta_g);
   r.V_motor_req_cc = r.V_motor_total_req_cc / s.motors;
+}
 
-  // Catalogue choice: the smallest size not below the requirement that meets speed and pressure.
-  // None: the theoretical unit, and the shortfall named (a warning, not an error).
-  auto pick = [&](const std::vector<CatalogueUnit>& units, double need_cc, double speed_rpm,
-                  bool reduced, const std::string& what, bool& found) {
-    const CatalogueUnit* bySize = nullptr;
-    for (const CatalogueUnit& u : units) {
-      if (u.size_cc < need_cc * (1 - 1e-9)) continue;
-      if (!bySize) bySize = &u;
-      if (u.max_pressure_bar < s.max_dp_bar) continue;
-      if ((reduced ? u.max_speed_reduced_rpm : u.max_speed_rpm) < speed_rpm) continue;
-      found = true;
-      return u;
-    }
-    found = false;
-    const std::string& cat = what == "pump" ? s.pumps_file : s.motors_file;
-    std::string why;
-    if (!bySize)
-      why = "no " + what + " in " + cat + " is large enough (needs " + fmt(std::round(need_cc * 10) / 10) +
-            " cc, the largest is " + fmt(units.back().size_cc) + " cc)";
-    else if (bySize->max_pressure_bar < s.max_dp_bar)
-      why = "max_dp_bar " + fmt(s.max_dp_bar) + " bar is above the peak pressure of every " + what +
-            " large enough (" + fmt(bySize->max_pressure_bar) + " bar for " + bySize->series + ")";
-    else
-      why = what + " speed " + fmt(std::round(speed_rpm)) + " rpm is above the limit of every " + what +
-            " large enough (" + fmt(reduced ? bySize->max_speed_reduced_rpm : bySize->max_speed_rpm) +
-            " rpm for " + bySize->series + " " + fmt(bySize->size_cc) + " cc" +
-            (what == "motor" ? "; lower hub_ratio or max_speed_kmh)" : "; lower pump_speed_rpm or pto_ratio)");
-    r.shortfalls.push_back(why + ": using the theoretical " + fmt(std::round(need_cc * 10) / 10) + " cc");
-    return theoretical(need_cc, speed_rpm, s.max_dp_bar);
-  };
-  r.motor = pick(motors, r.V_motor_req_cc, r.n_motor_max_rpm, r.variable_motor, "motor", r.motor_from_catalogue);
+// The catalogue units: the motor first (a fixed motor's flow may need a larger pump).
+void chooseUnits(const Spec& s, Result& r, const std::vector<CatalogueUnit>& pumps,
+                 const std::vector<CatalogueUnit>& motors) {
+  r.motor = chooseUnit(s, r, motors, r.V_motor_req_cc, r.n_motor_max_rpm, r.variable_motor, "motor", r.motor_from_catalogue);
   // A fixed motor larger than eq 2.4 asks for takes more flow at v_max than eq 2.3 provides: the
   // pump must deliver it (eq 2.8 backwards, both volumetric efficiencies).
   r.V_pump_flow_cc = s.motors * r.motor.size_cc * r.n_motor_max_rpm /
                      (s.eta_motor_vol * s.eta_pump_vol * s.pump_speed_rpm * s.pumps);
   const double pumpNeed = r.variable_motor ? r.V_pump_req_cc : std::max(r.V_pump_req_cc, r.V_pump_flow_cc);
-  r.pump = pick(pumps, pumpNeed, s.pump_speed_rpm, false, "pump", r.pump_from_catalogue);
+  r.pump = chooseUnit(s, r, pumps, pumpNeed, s.pump_speed_rpm, false, "pump", r.pump_from_catalogue);
+}
 
-  // Vg min of a variable motor: full pump flow (eq 2.8, both volumetric efficiencies) reaches v_max.
+// Vg min of a variable motor, and the pump stroke cap where full flow overshoots v_max.
+void minimumDisplacementAndStroke(const Spec& s, Result& r) {
+  const double v = s.max_speed_kmh;
+  // Full pump flow (eq 2.8, both volumetric efficiencies) reaches v_max.
   const double motorFlowCc = s.pumps * flowLpm(r.pump.size_cc, s.pump_speed_rpm, s.eta_pump_vol) *
                              s.eta_motor_vol * kCcRpmToLpm / s.motors;  // cc*rpm per motor
   const double Vm = r.motor.size_cc;
@@ -207,10 +133,11 @@ Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
                          " km/h, above max_speed_kmh: cap the pump stroke at " + pct(r.pump_stroke_limit) +
                          " (stroke limiter or ECU); the performance below is with the cap");
   }
+}
 
-  performance(s, r);
-
-  // Limits and margins of the chosen units.
+// Limits and margins of the chosen units.
+void limitsAndMargins(const Spec& s, Result& r) {
+  const double Vm = r.motor.size_cc;
   const double motorLimit = r.variable_motor ? r.motor.max_speed_reduced_rpm : r.motor.max_speed_rpm;
   r.pump_speed_margin = 1 - s.pump_speed_rpm / r.pump.max_speed_rpm;
   r.motor_speed_margin = 1 - r.n_motor_at_vmax_rpm / motorLimit;
@@ -232,6 +159,20 @@ Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
     r.warnings.push_back("at max_dp_bar the chosen motors exceed the driven axles' adhesion by " + pct(r.adhesion_use - 1) +
                          ": the AWD controller must limit torque or the wheels spin");
   for (const std::string& sf : r.shortfalls) r.warnings.push_back("catalogue shortfall: " + sf);
+}
+
+}  // namespace
+
+Result size(const Spec& s, const std::vector<CatalogueUnit>& pumps,
+            const std::vector<CatalogueUnit>& motors) {
+  Result r;
+  requiredTraction(s, r);
+  configuration(s, r);
+  theoreticalSizes(s, r);
+  chooseUnits(s, r, pumps, motors);
+  minimumDisplacementAndStroke(s, r);
+  performance(s, r);
+  limitsAndMargins(s, r);
   return r;
 }
 

@@ -236,6 +236,12 @@ Result check(const Spec& s);
 // Performance of the drive in r.pump, r.motor, r.V_motor_min_cc (both modes).
 void performance(const Spec& s, Result& r);
 
+// The smallest unit of `units` (sorted by size) not below need_cc that meets the SPEC's pressure
+// and speed_rpm (`reduced`: the speed limit at reduced displacement); else the theoretical unit,
+// with the shortfall named in r.shortfalls. `what` = "pump" or "motor"; found: from the catalogue.
+CatalogueUnit chooseUnit(const Spec& s, Result& r, const std::vector<CatalogueUnit>& units, double need_cc,
+                         double speed_rpm, bool reduced, const std::string& what, bool& found);
+
 // Traction force the chosen design can deliver at speed v [km/h] (Fig 2.3 characteristic):
 // min(pressure limit, power regulation), zero above the maximum speed.
 TractionPoint tractionAt(const Spec& s, const Result& r, double v_kmh);

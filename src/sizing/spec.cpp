@@ -1,4 +1,4 @@
-// Reading the sizing inputs: the pump / motor catalogues and the SPEC (src/sizing/README.md).
+// Reading the SPEC (src/sizing/README.md).
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -11,10 +11,9 @@
 #include "core/xml_util.h"
 #include "scenario/scenario.h"
 #include "sizing/sizing.h"
+#include "sizing/xml_read.h"
 
 namespace gs::sizing {
-
-// --------------------------------------------------------------------------------- catalogue
 
 namespace {
 
@@ -27,77 +26,6 @@ std::string dirOf(const std::string& path) {
   return slash == std::string::npos ? "." : path.substr(0, slash);
 }
 
-// A numeric attribute that must be present, in [lo, hi].
-double requiredNumber(const XMLElement* e, const char* attr, const std::string& file, double lo,
-                      double hi) {
-  xml::required(e, attr, file);
-  return xml::number(e, attr, file, lo, hi, 0);
-}
-
-int integerAttr(const XMLElement* e, const char* attr, const std::string& file, int lo, int hi,
-                int def) {
-  if (!xml::hasAttr(e, attr)) return def;
-  const double x = xml::number(e, attr, file, lo, hi, def);
-  if (x != std::floor(x))
-    throw InputError(file, e->GetLineNum(),
-                     std::string(attr) + " must be a whole number (got " + e->Attribute(attr) +
-                         ", expected an integer " + std::to_string(lo) + " .. " +
-                         std::to_string(hi) + ")");
-  return static_cast<int>(x);
-}
-
-}  // namespace
-
-std::vector<CatalogueUnit> loadCatalogue(const std::string& path, const std::string& kind) {
-  tinyxml2::XMLDocument doc;
-  const XMLElement* root = xml::loadRoot(doc, path, kind.c_str());
-  xml::allowOnly(root, {}, path);
-  const bool motors = kind == "motors";
-  std::vector<CatalogueUnit> out;
-  for (const XMLElement* s = root->FirstChildElement(); s; s = s->NextSiblingElement()) {
-    xml::expectName(s, "series", path);
-    xml::allowOnly(s, {"name", "source"}, path);
-    const std::string series = xml::required(s, "name", path);
-    xml::required(s, "source", path);
-    std::map<double, int> sizes;  // size -> line, within this series
-    for (const XMLElement* e = s->FirstChildElement(); e; e = e->NextSiblingElement()) {
-      xml::expectName(e, "unit", path);
-      if (motors)
-        xml::allowOnly(e, {"size_cc", "max_speed_rpm", "max_speed_reduced_rpm",
-                           "min_displacement_fraction", "nominal_pressure_bar", "max_pressure_bar",
-                           "source"}, path);
-      else
-        xml::allowOnly(e, {"size_cc", "max_speed_rpm", "nominal_pressure_bar", "max_pressure_bar",
-                           "source"}, path);
-      CatalogueUnit u;
-      u.series = series;
-      u.file = path;
-      u.line = e->GetLineNum();
-      u.source = xml::required(e, "source", path);
-      u.size_cc = requiredNumber(e, "size_cc", path, 1, 10000);
-      if (!sizes.emplace(u.size_cc, u.line).second)
-        throw InputError(path, u.line, "duplicate unit size " + std::string(e->Attribute("size_cc")) + " cc in series " +
-                                           series + " (first at line " + std::to_string(sizes[u.size_cc]) + ")");
-      u.max_speed_rpm = requiredNumber(e, "max_speed_rpm", path, 100, 30000);
-      u.max_speed_reduced_rpm =
-          motors ? requiredNumber(e, "max_speed_reduced_rpm", path, u.max_speed_rpm, 30000)
-                 : u.max_speed_rpm;
-      u.min_displacement_fraction =
-          motors ? requiredNumber(e, "min_displacement_fraction", path, 0, 1) : 0;
-      u.nominal_pressure_bar = requiredNumber(e, "nominal_pressure_bar", path, 10, 1000);
-      u.max_pressure_bar = requiredNumber(e, "max_pressure_bar", path, u.nominal_pressure_bar, 1000);
-      out.push_back(u);
-    }
-  }
-  if (out.empty()) throw InputError(path, root->GetLineNum(), "catalogue is empty (expected <series> with <unit> entries)");
-  std::stable_sort(out.begin(), out.end(),
-                   [](const CatalogueUnit& a, const CatalogueUnit& b) { return a.size_cc < b.size_cc; });
-  return out;
-}
-
-// -------------------------------------------------------------------------------------- SPEC
-
-namespace {
 
 // "55 35.5 17.4": displacements, each in (0, hi].
 std::vector<double> numberList(const XMLElement* e, const char* attr, const std::string& file, double hi) {
