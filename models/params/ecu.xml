@@ -126,6 +126,8 @@
          source="[est] re-enable below max_speed_kmh minus this"/>
   <param name="ecu.decel_filter_time_s" value="0.2" min="0.001" max="10"
          source="[est] derivative filter of the CCVS1 speed (1/256 km/h quantisation: 0.005 m/s2 per count)"/>
+  <param name="ecu.brake_standstill_kmh" value="0.5" min="0" max="10"
+         source="[est] the service brake suspends the AWD only above this speed (Fig 4.27: no front push against braking in motion); at a standstill a hill start takes up the front's torque against the held brakes"/>
   <param name="ecu.decel_on_mps2" value="0.3" min="0" max="10"
          source="[est] deceleration that sets the pump to zero (thesis simulation 3)"/>
   <param name="ecu.decel_off_mps2" value="0.1" min="0" max="10"

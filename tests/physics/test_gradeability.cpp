@@ -139,16 +139,23 @@ TEST(Gradeability, AllWheelDriveSteadyClimbReachesMuMinusC) {
   EXPECT_GT(r[0].grade / 100, rearDriveClosedForm(0.3) + 0.03);
 }
 
-// Written but off: with today's AWD controller the hill start cannot reach mu - c. The ECU keeps
-// the pump at zero while the service brake is applied (Fig 4.27 state machine), so the front drive
-// only comes in after the brakes are off, when the rear axle alone must already hold the machine:
-// measured 21.6 % at mu 0.3 (-23 %) and 43.8 % at mu 0.6 (-25 %; there the rear-only service
-// brakes cannot hold the machine at rest either). To be enabled (and tightened) with the lead's
-// AWD rewrite.
-TEST(Gradeability, DISABLED_AllWheelDriveHillStartReachesMuMinusC) {
-  const auto r = bisectBoth("slope_base.xml", "single_pump_divider", awdReference);
-  expectNear(r[0], 0.3 - kRR, "AWD hill start", 0.3);
-  expectNear(r[1], 0.6 - kRR, "AWD hill start", 0.6);
+// The hill start with AWD is limited by what holds the machine before the drive does: the
+// service brakes, on the tandems only. The service brake no longer suspends the front at a
+// standstill (ecu.brake_standstill_kmh), so the front engages against the held brakes and its
+// hydrostat (pump at zero flow, clutches closed) stops a slide the rear brakes cannot; but where
+// the braked rear axle cannot hold the machine at rest (its adhesion, the RWD closed form), the
+// machine is already sliding when the schedule starts. Measured: 22.8 % at mu 0.3 (RWD 20.9 %),
+// 44.7 % at mu 0.6 (RWD 43.8 %); the steady climb reaches mu - c (above). So: within 10 % of the
+// rear axle's adhesion limit, and not below RWD (0.5 %, the bisection's resolution).
+TEST(Gradeability, AllWheelDriveHillStartIsHeldByTheRearBrakes) {
+  const auto awd = bisectBoth("slope_base.xml", "single_pump_divider", rearDriveClosedForm);
+  const auto rwd = bisectBoth("slope_base.xml", "none", rearDriveClosedForm);
+  for (int k = 0; k < 2; ++k) {
+    const double mu = k == 0 ? 0.3 : 0.6;
+    expectNear(awd[k], rearDriveClosedForm(mu), "AWD hill start", mu);
+    EXPECT_GE(awd[k].grade, rwd[k].grade - 0.5) << "mu " << mu;
+    EXPECT_LT(awd[k].rollback_m, 0.1);
+  }
 }
 
 // The hill start itself, 2 points below the RWD limit at mu 0.3 (20 %): the brakes stay fully on

@@ -386,6 +386,25 @@ TEST(EcuLogic, NeutralParkBrakeEngineStopReleaseTheDrive) {
   }
 }
 
+// The service brake stops the front drive in motion only: at a standstill (at or below
+// brake_standstill_kmh, a hill start with the brakes held) the drive engages and stays engaged;
+// above it the brake releases it (the case above, at 5 km/h).
+TEST(EcuLogic, BrakeAtAStandstillLetsTheDriveEngage) {
+  const EcuParams& p = defaultParams();
+  EcuState s{};
+  Machine mc;
+  mc.speed_kmh = 0;
+  mc.brake = true;
+  const EcuOutput o = engage(p, s, mc);
+  EXPECT_EQ(o.state, AwdState::Active);
+  EXPECT_FALSE(o.reasons & kReasonBrake);
+  EXPECT_TRUE(o.cmd.clutch_valve);
+  mc.speed_kmh = p.brake_standstill_kmh + 0.1;  // the machine moves with the brake on
+  const EcuOutput m = run(p, s, mc, kDt);
+  EXPECT_EQ(m.state, AwdState::Release);
+  EXPECT_TRUE(m.reasons & kReasonBrake);
+}
+
 // Release (README): the torque target ramps down over release_ramp_time_s with the clutches
 // closed; the clutch valve opens only once the target is 0 (and the estimate below
 // release_torque_Nm), the pump staying stroked for clutch_release_time_s; then the pump is 0.
@@ -1013,6 +1032,7 @@ TEST(EcuLogic, SkidLocksTheDividerWithHysteresis) {
   m2.nL_rpm = 1000;
   EXPECT_EQ(run(p, s2, m2, kDt).cmd.divider_position, 2);
   m2.brake = true;
+  m2.speed_kmh = 2;  // the brake suspends the drive in motion only (brake_standstill_kmh)
   EXPECT_EQ(run(p, s2, m2, kDt).cmd.divider_position, 2);
   o = run(p, s2, m2, releaseTime(p) + 0.02);
   EXPECT_EQ(o.state, AwdState::Standby);

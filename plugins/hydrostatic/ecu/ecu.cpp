@@ -173,6 +173,10 @@ void motion(const EcuParams& p, EcuState& s, Cycle& c, EcuOutput& o) {
 void reasons(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c) {
   const bool work = in.mode == Mode::WorkTravel;
   const bool creep = in.mode == Mode::Creep;
+  // The service brake stops the front drive in motion (Fig 4.27: the front must not push against
+  // the braking); at a standstill it does not, so in a hill start the front takes up its torque
+  // against the held brakes, as the rear does, before the operator lets go.
+  const bool braking = c.brake && c.kmh > p.brake_standstill_kmh;
   std::uint32_t r = 0;
   if (!work && !creep) {
     r |= kReasonMode;
@@ -187,7 +191,7 @@ void reasons(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c) {
       r |= kReasonPark;
     else if (c.sel == 0 || (c.shifting && s.shift_s > p.shift_timeout_s))
       r |= kReasonNeutral;
-    if (c.brake) r |= kReasonBrake;
+    if (braking) r |= kReasonBrake;
     if (s.decel) r |= kReasonDecel;
     if (s.overspeed) r |= kReasonOverspeed;
     if (c.we_rpm < p.min_engine_speed_rpm) r |= kReasonEngineStopped;
@@ -197,7 +201,7 @@ void reasons(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c) {
     if (c.park) r |= kReasonPark;
     if (c.sel != 0 || c.cur != 0) r |= kReasonGearInCreep;
     if (c.want_dir == 0) r |= kReasonNoDirection;
-    if (c.brake) r |= kReasonBrake;
+    if (braking) r |= kReasonBrake;
     if (c.we_rpm < p.min_engine_speed_rpm) r |= kReasonEngineStopped;
   }
   c.reasons = r;

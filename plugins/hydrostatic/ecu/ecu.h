@@ -114,6 +114,7 @@ struct EcuParams {
   double torque_rate_filter_time_s = 0;
   double eec1_torque_resolution_pct = 0;
   double torque_average_time_s = 0;
+  double brake_standstill_kmh = 0;
   double torque_loop_damping = 0;
   double torque_integral_gain_per_s = 0;  // integral of the feedback (0 = the pure eq. 4.26 law)
   double torque_integral_limit = 0;       // |integral| <= this fraction of full stroke

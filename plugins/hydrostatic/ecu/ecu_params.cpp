@@ -68,6 +68,7 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   GS_ECU_SCALAR(torque_rate_filter_time_s);
   GS_ECU_SCALAR(eec1_torque_resolution_pct);
   GS_ECU_SCALAR(torque_average_time_s);
+  GS_ECU_SCALAR(brake_standstill_kmh);
   GS_ECU_SCALAR(torque_loop_damping);
   GS_ECU_SCALAR(torque_integral_gain_per_s);
   GS_ECU_SCALAR(torque_integral_limit);
