@@ -39,16 +39,18 @@ void BM_RenderFrame(benchmark::State& state) {
   gs::Simulation sim(videoScenario(10), GRADER_SIM_MODELS_DIR);
   sim.settle();
   while (sim.time() < 2.0) sim.step();
-  gs::render::FrameRenderer r(sim.model(), 1280, 720, quality(state));
+  mjModel* visual = sim.compileVisualModel();
+  gs::render::FrameRenderer r(visual, 1280, 720, quality(state));
+  mj_deleteModel(visual);
   gs::render::SceneCapture cap(r.model(), "chase");
   mjvScene scn;
   mjv_defaultScene(&scn);
-  mjv_makeScene(sim.model(), &scn, 2000);
+  mjv_makeScene(r.model(), &scn, 2000);
   double slip[6];
   cap.displaySlip(sim.signals(), slip);
   const gs::render::HudData hud = gs::render::hudData(sim.signals(), slip, "bench");
   for (auto _ : state) {
-    cap.capture(sim.data(), slip, 0, 1.0 / 30, &scn);
+    cap.capture(sim.posedQpos(), slip, 0, 1.0 / 30, &scn);
     benchmark::DoNotOptimize(r.render(&scn, &hud).data());
   }
   mjv_freeScene(&scn);
@@ -61,13 +63,15 @@ BENCHMARK(BM_RenderFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRea
 void BM_Fxaa(benchmark::State& state) {
   gs::Simulation sim(videoScenario(10), GRADER_SIM_MODELS_DIR);
   sim.settle();
-  gs::render::FrameRenderer r(sim.model(), 1280, 720, gs::render::Quality::Draft);
+  mjModel* visual = sim.compileVisualModel();
+  gs::render::FrameRenderer r(visual, 1280, 720, gs::render::Quality::Draft);
+  mj_deleteModel(visual);
   gs::render::SceneCapture cap(r.model(), "chase");
   mjvScene scn;
   mjv_defaultScene(&scn);
-  mjv_makeScene(sim.model(), &scn, 2000);
+  mjv_makeScene(r.model(), &scn, 2000);
   const double slip[6] = {};
-  cap.capture(sim.data(), slip, 0, 1.0 / 30, &scn);
+  cap.capture(sim.posedQpos(), slip, 0, 1.0 / 30, &scn);
   const std::vector<unsigned char> in = r.render(&scn, nullptr);
   mjv_freeScene(&scn);
   std::vector<unsigned char> out(in.size());

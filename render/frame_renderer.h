@@ -18,6 +18,7 @@ namespace gs::render {
 class FrameRenderer {
  public:
   // Creates the GL context (current on this thread) and uploads the model's meshes and textures.
+  // m: the visual model (Simulation::compileVisualModel) or a render model made from it.
   FrameRenderer(const mjModel* m, int width, int height, Quality quality);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;

@@ -54,7 +54,9 @@ VideoRecorder::~VideoRecorder() {
 
 void VideoRecorder::begin(const Simulation& sim) {
   const VideoSettings& v = opt_.video;
-  model_ = makeRenderModel(sim.model(), v.width, v.height, v.quality);
+  mjModel* visual = sim.compileVisualModel();
+  model_ = makeRenderModel(visual, v.width, v.height, v.quality);
+  mj_deleteModel(visual);
   capture_ = std::make_unique<SceneCapture>(model_, v.camera);
   totalFrames_ = std::max(1L, std::lround(sim.scenario().duration_s * opt_.video.fps));
   halfStep_ = 0.5 * model_->opt.timestep;
@@ -98,12 +100,10 @@ void VideoRecorder::capture(const Simulation& sim) {
     s = free_.front();
     free_.pop_front();
   }
-  // Simulation::data() is the one accessor of the state; the capture only reads it.
-  const mjData* d = const_cast<Simulation&>(sim).data();
   const Signals& sig = sim.signals();
   double slip[kWheels];
   capture_->displaySlip(sig, slip);
-  capture_->capture(d, slip, sig.in.blade_force_N, nextFrame_ == 0 ? 0.0 : 1.0 / opt_.video.fps, &s->scn);
+  capture_->capture(sim.posedQpos(), slip, sig.in.blade_force_N, nextFrame_ == 0 ? 0.0 : 1.0 / opt_.video.fps, &s->scn);
   s->hud = hudData(sig, slip, opt_.title);
   s->hud.grade_pct = 100 * std::tan(terrainPitch(sim.scenario().terrain, sig.x_m));
   s->index = nextFrame_++;

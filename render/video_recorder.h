@@ -58,7 +58,7 @@ class VideoRecorder : public StepObserver {
 
   RecorderOptions opt_;
   VideoEncoder encoder_;
-  mjModel* model_ = nullptr;  // makeRenderModel() copy for the captures (physics thread)
+  mjModel* model_ = nullptr;  // makeRenderModel() of the visual model, for the captures (physics thread)
   std::unique_ptr<SceneCapture> capture_;
   long nextFrame_ = 0, totalFrames_ = 0;
   double halfStep_ = 0;

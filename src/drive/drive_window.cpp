@@ -104,13 +104,15 @@ int fontScaleFor(int height) { return std::clamp(int(100.0 * height / 720.0 / 50
 
 nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const DriveOptions& opt) {
   Simulation sim(sc, modelsDir);  // input errors before the window opens or a file is written
+  std::unique_ptr<mjModel, void (*)(mjModel*)> visual(sim.compileVisualModel(), mj_deleteModel);
   Window win(opt.width, opt.height, "grader-sim drive: " + sc.name);
   LiveKeys live;
   glfwSetWindowUserPointer(win.get(), &live);
   glfwSetKeyCallback(win.get(), onKey);
 
   const render::QualityPreset preset = render::presetFor(opt.quality);
-  mjModel* rm = render::makeRenderModel(sim.model(), opt.width, opt.height, opt.quality);
+  mjModel* rm = render::makeRenderModel(visual.get(), opt.width, opt.height, opt.quality);
+  visual.reset();
   mjvScene scn;
   mjv_defaultScene(&scn);
   mjv_makeScene(rm, &scn, kMaxGeom);
@@ -210,7 +212,7 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
       const Signals& sig = sim.signals();
       double slip[kWheels];
       capture->displaySlip(sig, slip);
-      capture->capture(sim.data(), slip, sig.in.blade_force_N, firstFrame ? 0.0 : kFrameS, &scn);
+      capture->capture(sim.posedQpos(), slip, sig.in.blade_force_N, firstFrame ? 0.0 : kFrameS, &scn);
       firstFrame = false;
       scn.flags[mjRND_SHADOW] = preset.shadows;
       scn.flags[mjRND_REFLECTION] = preset.reflections;

@@ -64,12 +64,15 @@ double terrainHeight(const TerrainSpec& t, double x) {
   }
 }
 
-std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
+namespace {
+
+// The scene with `machineFile` as its include.
+std::string sceneXml(const Scenario& sc, const std::string& machineFile) {
   const double L = sc.params.get("terrain.ground_size_m");
   std::ostringstream os;
   os.precision(10);
   os << "<mujoco model=\"" << sc.name << "\">\n"
-     << "  <include file=\"" << modelsDir << "/grader.xml\"/>\n"
+     << "  <include file=\"" << machineFile << "\"/>\n"
      << "  <option timestep=\"" << sc.timestep_s << "\"/>\n"
      << "  <size nuserdata=\"" << frontDriveStateSize(sc.hydraulics) << "\"/>\n"
      << "  <visual><headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.5 0.5 0.5\"/><quality shadowsize=\"4096\"/></visual>\n"
@@ -133,24 +136,54 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
   return os.str();
 }
 
-mjModel* compileScene(const Scenario& sc, const std::string& modelsDir) {
-  const std::string xml = buildSceneXml(sc, modelsDir);
+// The name the scene includes the machine by; both files are in a MuJoCo virtual file system.
+constexpr const char* kMachineVfsName = "grader.xml";
+constexpr const char* kSceneVfsName = "scene.xml";
+
+// Compiles `scene` with `machine` as the file it includes; null and MuJoCo's message on failure.
+mjModel* loadFromMemory(const std::string& scene, const std::string& machine, std::string* error) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
-  const char* name = "scene.xml";
-  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0)
-    throw InputError(sc.file, 0, "cannot build the scene in memory");
-  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], xml.data(), xml.size());
-  char err[1024] = "";
-  mjModel* m = mj_loadXML(name, &vfs, err, sizeof(err));
-  mj_deleteVFS(&vfs);
-  if (!m) {
-    std::string e = err;
-    for (char& c : e)
-      if (c == '\n') c = ' ';
-    throw InputError(modelsDir + "/grader.xml", 0, "MuJoCo rejected the scene (" + e + ")");
+  for (const auto& [name, text] : {std::pair{kSceneVfsName, &scene}, std::pair{kMachineVfsName, &machine}}) {
+    if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(text->size())) != 0) {
+      mj_deleteVFS(&vfs);
+      *error = "cannot build the scene in memory";
+      return nullptr;
+    }
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], text->data(), text->size());
   }
+  char err[1024] = "";
+  mjModel* m = mj_loadXML(kSceneVfsName, &vfs, err, sizeof(err));
+  mj_deleteVFS(&vfs);
+  *error = err;
+  for (char& c : *error)
+    if (c == '\n') c = ' ';
   return m;
+}
+
+}  // namespace
+
+std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
+  return sceneXml(sc, modelsDir + "/grader.xml");
+}
+
+mjModel* compileScene(const Scenario& sc, const std::string& modelsDir, MachineModel which) {
+  const std::string machineFile = modelsDir + "/grader.xml";
+  const std::string scene = sceneXml(sc, kMachineVfsName);
+  std::string err;
+  mjModel* m = loadFromMemory(scene, machineXml(machineFile, which), &err);
+  if (m) return m;
+  if (which == MachineModel::Physics) {
+    // MuJoCo's message names lines of the filtered copy: the file as written gives its own lines.
+    std::string fullErr;
+    if (mjModel* full = loadFromMemory(scene, machineXml(machineFile, MachineModel::Visual), &fullErr)) {
+      mj_deleteModel(full);
+      err += " (in the physics model, without the drawn-only geoms)";
+    } else {
+      err = fullErr;
+    }
+  }
+  throw InputError(machineFile, 0, "MuJoCo rejected the scene (" + err + ")");
 }
 
 }  // namespace gs

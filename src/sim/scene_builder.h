@@ -1,19 +1,23 @@
 #pragma once
-// Builds the MuJoCo scene for a scenario: the machine (models/grader.xml, included unchanged) on
-// the scenario's terrain, and places the machine on it.
+// Builds the MuJoCo scene for a scenario: the machine (models/grader.xml) on the scenario's
+// terrain, and places the machine on it.
 #include <mujoco/mujoco.h>
 
 #include <string>
 
 #include "scenario/scenario.h"
+#include "sim/machine_mjcf.h"
 
 namespace gs {
 
-// MJCF text of the scene (for inspection: `grader-sim scene X.xml` writes it).
+// MJCF text of the scene (for inspection: `grader-sim scene X.xml` writes it), including the
+// machine file as it is: it opens in mujoco-simulate with every geom.
 std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir);
 
-// Compiles the scene; throws InputError if MuJoCo rejects it. Caller owns the model.
-mjModel* compileScene(const Scenario& sc, const std::string& modelsDir);
+// Compiles the scene with the machine as `which` needs it (machine_mjcf.h): the physics model
+// unless asked for the visual one. Throws InputError if MuJoCo rejects it. Caller owns the model.
+mjModel* compileScene(const Scenario& sc, const std::string& modelsDir,
+                      MachineModel which = MachineModel::Physics);
 
 // Height of the terrain surface at x (tandem-centre track), for the initial placement and tests.
 double terrainHeight(const TerrainSpec& t, double x_m);

@@ -10,6 +10,7 @@ namespace gs {
 
 Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
     : sc_(sc),
+      modelsDir_(modelsDir),
       fallLimit_(sc.params.get("sim.fall_limit_m")),
       maxDofSpeed_(sc.params.get("sim.max_dof_speed")),
       maxEngineRpm_(sc.params.get("sim.max_engine_speed_rpm")),
@@ -24,11 +25,23 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
     frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params, sc.hydraulics_control);
     vehicle_->reset(model_, data_);
     if (frontDrive_) frontDrive_->reset(model_, data_);
+    posedQpos_.assign(data_->qpos, data_->qpos + model_->nq);  // reset() ran mj_forward on it
   } catch (...) {
     if (data_) mj_deleteData(data_);
     mj_deleteModel(model_);
     throw;
   }
+}
+
+mjModel* Simulation::compileVisualModel() const {
+  mjModel* m = compileScene(sc_, modelsDir_, MachineModel::Visual);
+  try {
+    applyVehicleParams(m, VehicleIds::resolve(m, modelsDir_ + "/grader.xml"), sc_.params);
+  } catch (...) {
+    mj_deleteModel(m);
+    throw;
+  }
+  return m;
 }
 
 Simulation::~Simulation() {
@@ -73,6 +86,7 @@ void Simulation::step(const OperatorInputs& scheduled) {
   // Kept apart from data_->time: MuJoCo resets mjData (time 0) when it finds a bad state.
   stepEndTime_ = data_->time + dt;
   mj_step1(model_, data_);
+  mju_copy(posedQpos_.data(), data_->qpos, model_->nq);
   double pumpLoad = 0;
   if (frontDrive_) {
     FrontDriveInput fi;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
 #include "operator/hill_start.h"
@@ -40,8 +41,16 @@ class Simulation {
   double time() const { return data_->time; }
   const Signals& signals() const { return signals_; }
   bool hasFrontDrive() const { return frontDrive_ != nullptr; }
+  // The physics model: the scene without the machine's drawn-only geoms (machine_mjcf.h).
   const mjModel* model() const { return model_; }
   mjData* data() { return data_; }
+  // The qpos that data()'s frames (xpos, xmat, geom and site frames) were computed from: the
+  // positions at the last mj_step1, one step behind data()->qpos once mj_step2 has integrated.
+  // A renderer poses its own model from these, so it draws what the physics saw.
+  const mjtNum* posedQpos() const { return posedQpos_.data(); }
+  // The same scene with every geom of the MJCF, adjusted by the same parameters (mass, centre of
+  // mass): the same bodies, joints and qpos layout, for renderers. Caller owns it.
+  mjModel* compileVisualModel() const;
   Vehicle& vehicle() { return *vehicle_; }
   const Scenario& scenario() const { return sc_; }
   long steps() const { return steps_; }
@@ -50,10 +59,12 @@ class Simulation {
   void checkHealth();
   OperatorInputs inputsAt(std::size_t* scheduleHint) const;
   Scenario sc_;
+  std::string modelsDir_;
   // Divergence limits (sim.*), read once rather than looked up every step.
   double fallLimit_, maxDofSpeed_, maxEngineRpm_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  std::vector<mjtNum> posedQpos_;
   std::unique_ptr<Vehicle> vehicle_;
   std::unique_ptr<FrontDrive> frontDrive_;
   HillStart hillStart_;

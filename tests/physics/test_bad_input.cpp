@@ -213,8 +213,8 @@ std::string caseName(const ::testing::TestParamInfo<Case>& info) { return info.p
 INSTANTIATE_TEST_SUITE_P(Classes, BadInput, ::testing::ValuesIn(kCases), caseName);
 
 // The MJCF and parameter files the simulator loads from the models directory ($GRADER_SIM_MODELS):
-// missing or broken, they are bad input too, named by their path (no line: MuJoCo's own message,
-// quoted in the line, gives the XML line).
+// missing or broken, they are bad input too, named by their path (with the line where the XML
+// itself is malformed; MuJoCo's own message, quoted in the line, gives the line of what it rejects).
 TEST(BadInput, ModelsDirectory) {
   const std::string models = dir() + "_models", out = dir() + "_outdir";
   const std::string sc = writeTemp("ok.xml", "<scenario name=\"ok\" duration=\"0.2\"/>\n");
@@ -224,7 +224,7 @@ TEST(BadInput, ModelsDirectory) {
     const auto r = runCli("run " + sc + " -q -o " + out, "GRADER_SIM_MODELS='" + models + "' ");
     const std::string& err = r.err;
     EXPECT_EQ(r.rc, 2) << err;
-    EXPECT_EQ(err.rfind(expectFile + ": ", 0), 0u) << err;
+    EXPECT_EQ(err.rfind(expectFile + ":", 0), 0u) << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
     EXPECT_FALSE(exists(out));
   };

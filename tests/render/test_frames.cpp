@@ -34,9 +34,11 @@ struct Rig {
     sim = std::make_unique<Simulation>(sc, GRADER_SIM_MODELS_DIR);
     sim->settle();
     for (int i = 0; i < 250; ++i) sim->step();  // 0.5 s: moving
-    renderer = std::make_unique<render::FrameRenderer>(sim->model(), kW, kH, render::Quality::Draft);
+    mjModel* visual = sim->compileVisualModel();
+    renderer = std::make_unique<render::FrameRenderer>(visual, kW, kH, render::Quality::Draft);
+    mj_deleteModel(visual);
     mjv_defaultScene(&scn);
-    mjv_makeScene(sim->model(), &scn, 2000);
+    mjv_makeScene(renderer->model(), &scn, 2000);
     mjv_defaultOption(&opt);
   }
   ~Rig() { mjv_freeScene(&scn); }
@@ -48,7 +50,7 @@ struct Rig {
     mjvOption o = opt;
     o.geomgroup[2] = machine;  // group 2: every visual geom of the machine
     const double zero[6] = {};
-    capture.capture(sim->data(), slip ? slip : zero, blade_N, 0, &scn, &o);
+    capture.capture(sim->posedQpos(), slip ? slip : zero, blade_N, 0, &scn, &o);
     return renderer->render(&scn, hud);
   }
 };
