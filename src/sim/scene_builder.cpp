@@ -66,8 +66,10 @@ double terrainHeight(const TerrainSpec& t, double x) {
 
 namespace {
 
-// The scene with `machineFile` as its include.
-std::string sceneXml(const Scenario& sc, const std::string& machineFile) {
+// The scene with `machineFile` as its include. The physics model gets no textures: they are drawn
+// only, and MuJoCo builds their pixels at compile time (the two here were 90 % of a compile).
+std::string sceneXml(const Scenario& sc, const std::string& machineFile, MachineModel which) {
+  const bool visual = which == MachineModel::Visual;
   const double L = sc.params.get("terrain.ground_size_m");
   std::ostringstream os;
   os.precision(10);
@@ -76,10 +78,12 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile) {
      << "  <option timestep=\"" << sc.timestep_s << "\"/>\n"
      << "  <size nuserdata=\"" << frontDriveStateSize(sc.hydraulics) << "\"/>\n"
      << "  <visual><headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.5 0.5 0.5\"/><quality shadowsize=\"4096\"/></visual>\n"
-     << "  <asset>\n"
-     << "    <texture name=\"scene_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.9\" rgb2=\"0.95 0.95 1\" width=\"512\" height=\"512\"/>\n"
-     << "    <texture name=\"scene_ground\" type=\"2d\" builtin=\"checker\" rgb1=\"0.62 0.52 0.38\" rgb2=\"0.55 0.46 0.33\" mark=\"edge\" markrgb=\"0.4 0.33 0.24\" width=\"512\" height=\"512\"/>\n"
-     << "    <material name=\"scene_ground\" texture=\"scene_ground\" texrepeat=\"0.5 0.5\" texuniform=\"true\" reflectance=\"0\"/>\n"
+     << "  <asset>\n";
+  if (visual)
+    os << "    <texture name=\"scene_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.9\" rgb2=\"0.95 0.95 1\" width=\"512\" height=\"512\"/>\n"
+       << "    <texture name=\"scene_ground\" type=\"2d\" builtin=\"checker\" rgb1=\"0.62 0.52 0.38\" rgb2=\"0.55 0.46 0.33\" mark=\"edge\" markrgb=\"0.4 0.33 0.24\" width=\"512\" height=\"512\"/>\n";
+  os << "    <material name=\"scene_ground\"" << (visual ? " texture=\"scene_ground\" texrepeat=\"0.5 0.5\" texuniform=\"true\"" : "")
+     << " reflectance=\"0\"/>\n"
      << "  </asset>\n"
      << "  <default><default class=\"terrain\"><geom material=\"scene_ground\" contype=\"1\" conaffinity=\"1\" condim=\"1\"/></default></default>\n"
      << "  <worldbody>\n"
@@ -164,19 +168,19 @@ mjModel* loadFromMemory(const std::string& scene, const std::string& machine, st
 }  // namespace
 
 std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
-  return sceneXml(sc, modelsDir + "/grader.xml");
+  return sceneXml(sc, modelsDir + "/grader.xml", MachineModel::Visual);
 }
 
 mjModel* compileScene(const Scenario& sc, const std::string& modelsDir, MachineModel which) {
   const std::string machineFile = modelsDir + "/grader.xml";
-  const std::string scene = sceneXml(sc, kMachineVfsName);
   std::string err;
-  mjModel* m = loadFromMemory(scene, machineXml(machineFile, which), &err);
+  mjModel* m = loadFromMemory(sceneXml(sc, kMachineVfsName, which), machineXml(machineFile, which), &err);
   if (m) return m;
   if (which == MachineModel::Physics) {
     // MuJoCo's message names lines of the filtered copy: the file as written gives its own lines.
     std::string fullErr;
-    if (mjModel* full = loadFromMemory(scene, machineXml(machineFile, MachineModel::Visual), &fullErr)) {
+    if (mjModel* full = loadFromMemory(sceneXml(sc, kMachineVfsName, MachineModel::Visual),
+                                       machineXml(machineFile, MachineModel::Visual), &fullErr)) {
       mj_deleteModel(full);
       err += " (in the physics model, without the drawn-only geoms)";
     } else {
