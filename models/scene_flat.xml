@@ -2,8 +2,9 @@
 <mujoco model="grader_flat">
   <include file="grader.xml"/>
 
-  <!-- 2 ms implicit step; elliptic cone: friction is heading-independent (docs/design.md section 7) -->
-  <option timestep="0.002" integrator="implicit" cone="elliptic"/>
+  <!-- the options every scenario runs with (src/sim/scene_builder.cpp; a test compares them):
+       2 ms semi-implicit Euler step; elliptic cone: friction is heading-independent (docs/design.md section 7) -->
+  <option timestep="0.002" integrator="Euler" cone="elliptic"/>
   <size nuserdata="0"/>
   <statistic center="2.5 0 1.2" extent="12"/>
 

@@ -4,10 +4,14 @@
 <mujoco model="grader_slope">
   <include file="grader.xml"/>
 
-  <!-- 2 ms implicit step; elliptic cone: friction is heading-independent (docs/design.md section 7).
-       noslip_iterations 10: with the file's condim 3 tyres a wheel-locked machine crept down the
-       grade at 42 mm/s without it, 0 with it (no effect on condim-1 contacts: no friction rows) -->
-  <option timestep="0.002" integrator="implicit" cone="elliptic" noslip_iterations="10"/>
+  <!-- the options every scenario runs with (src/sim/scene_builder.cpp; a test compares them):
+       2 ms semi-implicit Euler step; elliptic cone: friction is heading-independent (docs/design.md
+       section 7). No noslip iterations: the runs' tyre contacts are normal-only (condim 1), so they
+       would have nothing to do there. With this file's condim-3 tyres alone in mujoco-simulate, a
+       wheel-locked machine creeps down the grade on MuJoCo's friction (42 mm/s, measured with the
+       earlier implicit step; noslip_iterations="10" stops it for a look in the viewer); the host's
+       tyre model holds it (TyreContact.BrakedMachineHoldsOn20PercentGrade) -->
+  <option timestep="0.002" integrator="Euler" cone="elliptic"/>
   <size nuserdata="0"/>
   <statistic center="12 0 2" extent="25"/>
 

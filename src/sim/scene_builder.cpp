@@ -66,6 +66,15 @@ double terrainHeight(const TerrainSpec& t, double x) {
 
 namespace {
 
+// The solver options of every scene, the shipped scene files' too (a test compares them).
+// Semi-implicit Euler: MuJoCo 2.2.2 integrates joint damping implicitly in it, which is where this
+// machine is stiff (articulation, lean and steer dampers); "implicit" adds only the velocity
+// derivatives of actuators and passive forces, and the position servos and motors have none. Every
+// physics check was made with it. The cone only shapes MuJoCo's own friction: the runs have none
+// (tyre and terrain contacts are normal-only), so elliptic and pyramidal give the same bytes, and
+// elliptic keeps a scene file's friction independent of the heading in mujoco-simulate.
+constexpr const char* kSceneOptions = "integrator=\"Euler\" cone=\"elliptic\"";
+
 // The scene with `machineFile` as its include. The physics model gets no textures: they are drawn
 // only, and MuJoCo builds their pixels at compile time (the two here were 90 % of a compile).
 std::string sceneXml(const Scenario& sc, const std::string& machineFile, MachineModel which) {
@@ -75,7 +84,7 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile, Machine
   os.precision(10);
   os << "<mujoco model=\"" << sc.name << "\">\n"
      << "  <include file=\"" << machineFile << "\"/>\n"
-     << "  <option timestep=\"" << sc.timestep_s << "\"/>\n"
+     << "  <option timestep=\"" << sc.timestep_s << "\" " << kSceneOptions << "/>\n"
      << "  <size nuserdata=\"" << frontDriveStateSize(sc.hydraulics) << "\"/>\n"
      << "  <visual><headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.5 0.5 0.5\"/><quality shadowsize=\"4096\"/></visual>\n"
      << "  <asset>\n";

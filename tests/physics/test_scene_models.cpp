@@ -1,0 +1,182 @@
+// The two models compiled from the one MJCF (src/sim/machine_mjcf.h) and the scene options:
+//  - the physics model is the visual model less drawn-only geoms: the same bodies, joints,
+//    masses, constraints and solver scale, and every geom it leaves out collides with nothing;
+//  - the renderer's pose (the visual model at Simulation::posedQpos, kinematics only) is the
+//    physics' own frames, bit for bit: a frame shows exactly what the physics saw;
+//  - the shipped scene files set the options every scenario runs with.
+// Exact comparisons throughout: the same inputs through the same MuJoCo code give the same bits.
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+
+#include <cstring>
+#include <map>
+#include <string>
+
+#include "harness.h"
+#include "sim/scene_builder.h"
+
+namespace {
+
+using namespace gs;
+using namespace gs::test;
+
+const char* kTerrains[] = {
+    R"(<terrain type="flat" surface="dry_clay_loam"/>)",
+    R"(<terrain type="slope" grade_percent="20" surface="dry_clay_loam"/>)",
+    R"(<terrain type="ramp" grade_percent="15" flat_m="5" slope_m="10" top_m="5" surface="dry_clay_loam"/>
+       <obstacle x_m="3" y_m="1.25" length_m="0.5" width_m="0.5" height_m="0.1"/>)",
+    R"(<terrain type="platform" surface="dry_clay_loam"/>)",
+};
+
+Scenario onTerrain(const std::string& terrain) {
+  return scenario("scene_models", "<scenario name=\"s\" duration=\"1\">" + terrain +
+                                      "<schedule><at t=\"0\" gear=\"3\" throttle=\"40\"/></schedule></scenario>");
+}
+
+struct Models {
+  mjModel* physics;
+  mjModel* visual;
+  explicit Models(const Scenario& sc)
+      : physics(compileScene(sc, GRADER_SIM_MODELS_DIR, MachineModel::Physics)),
+        visual(compileScene(sc, GRADER_SIM_MODELS_DIR, MachineModel::Visual)) {}
+  ~Models() {
+    mj_deleteModel(physics);
+    mj_deleteModel(visual);
+  }
+};
+
+template <class T>
+bool same(const T* a, const T* b, int n) {
+  return n == 0 || std::memcmp(a, b, sizeof(T) * n) == 0;
+}
+
+bool sameGeom(const mjModel* p, int i, const mjModel* v, int j) {
+  return p->geom_type[i] == v->geom_type[j] && p->geom_bodyid[i] == v->geom_bodyid[j] &&
+         p->geom_contype[i] == v->geom_contype[j] && p->geom_conaffinity[i] == v->geom_conaffinity[j] &&
+         p->geom_condim[i] == v->geom_condim[j] && p->geom_priority[i] == v->geom_priority[j] &&
+         same(p->geom_size + 3 * i, v->geom_size + 3 * j, 3) && same(p->geom_pos + 3 * i, v->geom_pos + 3 * j, 3) &&
+         same(p->geom_quat + 4 * i, v->geom_quat + 4 * j, 4) &&
+         same(p->geom_friction + 3 * i, v->geom_friction + 3 * j, 3) &&
+         same(p->geom_solref + mjNREF * i, v->geom_solref + mjNREF * j, mjNREF) &&
+         same(p->geom_solimp + mjNIMP * i, v->geom_solimp + mjNIMP * j, mjNIMP) &&
+         p->geom_margin[i] == v->geom_margin[j] && p->geom_gap[i] == v->geom_gap[j];
+}
+
+TEST(SceneModels, PhysicsModelLeavesOutOnlyDrawnGeoms) {
+  for (const char* terrain : kTerrains) {
+    SCOPED_TRACE(terrain);
+    Models m(onTerrain(terrain));
+    const mjModel *p = m.physics, *v = m.visual;
+    // The tree, the actuators, the constraints and the state layout are the same.
+    EXPECT_EQ(p->nbody, v->nbody);
+    EXPECT_EQ(p->njnt, v->njnt);
+    EXPECT_EQ(p->nq, v->nq);
+    EXPECT_EQ(p->nv, v->nv);
+    EXPECT_EQ(p->nu, v->nu);
+    EXPECT_EQ(p->neq, v->neq);
+    EXPECT_EQ(p->ntendon, v->ntendon);
+    EXPECT_EQ(p->nsite, v->nsite);
+    EXPECT_EQ(p->ncam, v->ncam);
+    EXPECT_EQ(p->nexclude, v->nexclude);
+    EXPECT_EQ(p->nuserdata, v->nuserdata);
+    EXPECT_TRUE(same(p->body_mass, v->body_mass, p->nbody));
+    EXPECT_TRUE(same(p->body_inertia, v->body_inertia, 3 * p->nbody));
+    EXPECT_TRUE(same(p->body_ipos, v->body_ipos, 3 * p->nbody));
+    EXPECT_TRUE(same(p->body_pos, v->body_pos, 3 * p->nbody));
+    EXPECT_TRUE(same(p->body_quat, v->body_quat, 4 * p->nbody));
+    EXPECT_TRUE(same(p->jnt_axis, v->jnt_axis, 3 * p->njnt));
+    EXPECT_TRUE(same(p->dof_damping, v->dof_damping, p->nv));
+    EXPECT_TRUE(same(p->qpos0, v->qpos0, p->nq));
+    EXPECT_TRUE(same(p->actuator_gainprm, v->actuator_gainprm, mjNGAIN * p->nu));
+    EXPECT_TRUE(same(p->actuator_biasprm, v->actuator_biasprm, mjNBIAS * p->nu));
+    // The constraint solver scales its tolerance by the mean inertia at qpos0.
+    EXPECT_EQ(p->stat.meaninertia, v->stat.meaninertia);
+    // Every physics geom is a visual geom, in the same order; every geom left out collides with
+    // nothing and is in group 2 (the machine's drawn geoms).
+    int j = 0, dropped = 0;
+    for (int i = 0; i < p->ngeom; ++i, ++j) {
+      for (; j < v->ngeom && !sameGeom(p, i, v, j); ++j) {
+        EXPECT_EQ(v->geom_contype[j], 0) << "visual geom " << j;
+        EXPECT_EQ(v->geom_conaffinity[j], 0) << "visual geom " << j;
+        EXPECT_EQ(v->geom_group[j], 2) << "visual geom " << j;
+        ++dropped;
+      }
+      ASSERT_LT(j, v->ngeom) << "physics geom " << i << " has no twin in the visual model";
+    }
+    dropped += v->ngeom - j;
+    // grader.xml: 184 drawn-only geoms (the rest are the 6 tyres and the scene's terrain).
+    EXPECT_EQ(dropped, 184);
+    EXPECT_EQ(p->ngeom + dropped, v->ngeom);
+    for (const char* tyre : {"tyre_fl", "tyre_fr", "tyre_rl_f", "tyre_rl_b", "tyre_rr_f", "tyre_rr_b"})
+      EXPECT_GE(mj_name2id(p, mjOBJ_GEOM, tyre), 0) << tyre;
+  }
+}
+
+TEST(SceneModels, RendererPoseIsThePhysicsFrames) {
+  for (const char* terrain : {kTerrains[0], kTerrains[3]}) {
+    SCOPED_TRACE(terrain);
+    Simulation sim(onTerrain(terrain), GRADER_SIM_MODELS_DIR);
+    sim.settle();
+    for (int k = 0; k < 200; ++k) sim.step();  // moving: the pose lags qpos by one step
+    const mjModel* pm = sim.model();
+    const mjData* pd = sim.data();
+    mjModel* vm = sim.compileVisualModel();
+    mjData* vd = mj_makeData(vm);
+    mju_copy(vd->qpos, sim.posedQpos(), vm->nq);
+    mj_kinematics(vm, vd);
+    mj_comPos(vm, vd);
+    mj_camlight(vm, vd);
+    EXPECT_TRUE(same(vd->xpos, pd->xpos, 3 * pm->nbody));
+    EXPECT_TRUE(same(vd->xquat, pd->xquat, 4 * pm->nbody));
+    EXPECT_TRUE(same(vd->xmat, pd->xmat, 9 * pm->nbody));
+    EXPECT_TRUE(same(vd->subtree_com, pd->subtree_com, 3 * pm->nbody));
+    EXPECT_TRUE(same(vd->site_xpos, pd->site_xpos, 3 * pm->nsite));
+    EXPECT_TRUE(same(vd->cam_xpos, pd->cam_xpos, 3 * pm->ncam));
+    const int tp = mj_name2id(pm, mjOBJ_GEOM, "tyre_fl"), tv = mj_name2id(vm, mjOBJ_GEOM, "tyre_fl");
+    EXPECT_TRUE(same(vd->geom_xpos + 3 * tv, pd->geom_xpos + 3 * tp, 3));
+    // And the current qpos is a step ahead of what the frames show.
+    EXPECT_FALSE(same(pd->qpos, sim.posedQpos(), pm->nq));
+    mj_deleteData(vd);
+    mj_deleteModel(vm);
+  }
+}
+
+std::map<std::string, std::string> optionOf(const std::string& xml, const std::string& label) {
+  tinyxml2::XMLDocument doc;
+  EXPECT_EQ(doc.Parse(xml.c_str()), tinyxml2::XML_SUCCESS) << label;
+  std::map<std::string, std::string> out;
+  const tinyxml2::XMLElement* o = doc.RootElement() ? doc.RootElement()->FirstChildElement("option") : nullptr;
+  EXPECT_NE(o, nullptr) << label << " has no <option>";
+  for (const tinyxml2::XMLAttribute* a = o ? o->FirstAttribute() : nullptr; a; a = a->Next()) out[a->Name()] = a->Value();
+  return out;
+}
+
+// The scene files are what mujoco-simulate and the mujoco_testspeed ctests load: they step with
+// the options the scenarios run with (the default 2 ms step).
+TEST(SceneModels, SceneFilesSetTheOptionsTheRunsUse) {
+  const std::map<std::string, const char*> files = {
+      {"flat", kTerrains[0]}, {"slope", kTerrains[1]}, {"platform", kTerrains[3]}};
+  for (const auto& [name, terrain] : files) {
+    const std::string path = std::string(GRADER_SIM_MODELS_DIR) + "/scene_" + name + ".xml";
+    const Scenario sc = onTerrain(terrain);
+    EXPECT_EQ(optionOf(readAll(path), path), optionOf(buildSceneXml(sc, GRADER_SIM_MODELS_DIR), "builder")) << path;
+    // And MuJoCo reads them alike.
+    char err[512] = "";
+    mjModel* file = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
+    ASSERT_NE(file, nullptr) << err;
+    mjModel* run = compileScene(sc, GRADER_SIM_MODELS_DIR);
+    EXPECT_EQ(file->opt.timestep, run->opt.timestep) << path;
+    EXPECT_EQ(file->opt.integrator, run->opt.integrator) << path;
+    EXPECT_EQ(file->opt.cone, run->opt.cone) << path;
+    EXPECT_EQ(file->opt.solver, run->opt.solver) << path;
+    EXPECT_EQ(file->opt.iterations, run->opt.iterations) << path;
+    EXPECT_EQ(file->opt.noslip_iterations, run->opt.noslip_iterations) << path;
+    EXPECT_EQ(file->opt.jacobian, run->opt.jacobian) << path;
+    EXPECT_EQ(file->opt.impratio, run->opt.impratio) << path;
+    EXPECT_EQ(run->opt.integrator, mjINT_EULER);
+    mj_deleteModel(file);
+    mj_deleteModel(run);
+  }
+}
+
+}  // namespace
