@@ -23,7 +23,9 @@ double smoothstep01(double t) {
   return t * t * (3.0 - 2.0 * t);
 }
 
-void require(bool ok, const std::string& what) {
+// A literal, not a std::string: step() checks its input on every call, and building the message
+// when nothing is wrong cost two heap allocations per tyre per step.
+void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
