@@ -1,7 +1,9 @@
-// Step cost: the bare MuJoCo step of the scene the host builds, and one whole host step
-// (mj_step1 + powertrain + brakes + tyre model + mj_step2 + signals). Their ratio is the host
-// overhead. The machine drives in F3 at 40 % throttle on flat ground, so contacts, tyres and the
-// driveline are all in play.
+// Step cost: the bare MuJoCo step of the physics model the host builds (the scene without the
+// machine's drawn-only geoms, src/sim/machine_mjcf.h), the same step on the full visual model
+// (what every run stepped before the two were split), and one whole host step (mj_step1 +
+// powertrain + brakes + tyre model + mj_step2 + signals). (HostStep - MjStepScene) / MjStepScene
+// is the host's share (docs/performance.md). The machine drives in F3 at 40 % throttle on flat
+// ground, so contacts, tyres and the driveline are all in play.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -26,14 +28,19 @@ void warmUp(gs::Simulation& sim) {
   while (sim.time() < 5.0) sim.step();
 }
 
-void BM_MjStepScene(benchmark::State& state) {
-  gs::Simulation sim(benchScenario(), GRADER_SIM_MODELS_DIR);
-  warmUp(sim);
-  const mjModel* m = sim.model();
-  mjData* d = sim.data();
-  // The host's last forces and controls stay applied; without the host the machine would drift
-  // off the driving state, so it goes back to the warm snapshot every 0.2 s of simulated time.
-  mjData* warm = mj_copyData(nullptr, m, d);
+// Steps `m` from the warm state in `from` (a model with the same bodies and joints). The host's
+// last forces and controls stay applied; without the host the machine would drift off the
+// driving state, so it goes back to the warm snapshot every 0.2 s of simulated time.
+void stepBare(benchmark::State& state, const mjModel* m, const mjModel* fromModel, const mjData* from) {
+  mjData* warm = mj_makeData(m);
+  warm->time = from->time;
+  mju_copy(warm->qpos, from->qpos, fromModel->nq);
+  mju_copy(warm->qvel, from->qvel, fromModel->nv);
+  mju_copy(warm->qacc_warmstart, from->qacc_warmstart, fromModel->nv);
+  mju_copy(warm->qfrc_applied, from->qfrc_applied, fromModel->nv);
+  mju_copy(warm->ctrl, from->ctrl, fromModel->nu);
+  mju_copy(warm->userdata, from->userdata, fromModel->nuserdata);
+  mjData* d = mj_copyData(nullptr, m, warm);
   long k = 0;
   for (auto _ : state) {
     mj_step(m, d);
@@ -44,10 +51,26 @@ void BM_MjStepScene(benchmark::State& state) {
       state.ResumeTiming();
     }
   }
+  mj_deleteData(d);
   mj_deleteData(warm);
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_MjStepScene(benchmark::State& state) {
+  gs::Simulation sim(benchScenario(), GRADER_SIM_MODELS_DIR);
+  warmUp(sim);
+  stepBare(state, sim.model(), sim.model(), sim.data());
+}
 BENCHMARK(BM_MjStepScene)->MinTime(2.0);
+
+void BM_MjStepVisualModel(benchmark::State& state) {
+  gs::Simulation sim(benchScenario(), GRADER_SIM_MODELS_DIR);
+  warmUp(sim);
+  mjModel* visual = sim.compileVisualModel();  // with the physics model's parameters applied
+  stepBare(state, visual, sim.model(), sim.data());
+  mj_deleteModel(visual);
+}
+BENCHMARK(BM_MjStepVisualModel)->MinTime(2.0);
 
 void BM_HostStep(benchmark::State& state) {
   gs::Simulation sim(benchScenario(), GRADER_SIM_MODELS_DIR);
