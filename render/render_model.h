@@ -1,9 +1,9 @@
 #pragma once
 // The model as the renderer wants it: a private copy of the visual model (every geom of the
 // MJCF; Simulation::compileVisualModel), never stepped but posed from the simulation's qpos (the
-// same layout), with the visual settings a video needs. The scene files size the view for a 400 m ground, which would put the near clip
-// plane 4 m from the camera and spread the shadow map over 800 m; here both are set for a
-// machine seen from metres away.
+// same layout), with the visual settings a video needs. The scene files size the view for a
+// 400 m ground, which would put the near clip plane 4 m from the camera and spread the shadow map
+// over 800 m; here both are set for a machine seen from metres away.
 #include <mujoco/mujoco.h>
 
 #include "render/video_settings.h"

@@ -3,7 +3,7 @@
 // the only source; the physics model is that file without the geoms of class "visual" (and of the
 // classes defined inside it: tread, lug, bolt, ...). Those are drawn only: they never collide and
 // carry no mass (the bodies' masses are <inertial> elements), yet MuJoCo would compute their
-// frames and pass them through collision every step (184 of the 199 geoms; a third of a step).
+// frames and pass them through collision every step (184 of its 190 geoms; a third of a step).
 #include <string>
 
 namespace gs {
