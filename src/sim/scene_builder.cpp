@@ -64,19 +64,35 @@ double terrainHeight(const TerrainSpec& t, double x) {
   }
 }
 
-std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
+namespace {
+
+// The solver options of every scene, the shipped scene files' too (a test compares them).
+// Semi-implicit Euler: MuJoCo 2.2.2 integrates joint damping implicitly in it, which is where this
+// machine is stiff (articulation, lean and steer dampers); "implicit" adds only the velocity
+// derivatives of actuators and passive forces, and the position servos and motors have none. Every
+// physics check was made with it. The cone only shapes MuJoCo's own friction: the runs have none
+// (tyre and terrain contacts are normal-only), so elliptic and pyramidal give the same bytes, and
+// elliptic keeps a scene file's friction independent of the heading in mujoco-simulate.
+constexpr const char* kSceneOptions = "integrator=\"Euler\" cone=\"elliptic\"";
+
+// The scene with `machineFile` as its include. The physics model gets no textures: they are drawn
+// only, and MuJoCo builds their pixels at compile time (the two here were 90 % of a compile).
+std::string sceneXml(const Scenario& sc, const std::string& machineFile, MachineModel which) {
+  const bool visual = which == MachineModel::Visual;
   const double L = sc.params.get("terrain.ground_size_m");
   std::ostringstream os;
   os.precision(10);
   os << "<mujoco model=\"" << sc.name << "\">\n"
-     << "  <include file=\"" << modelsDir << "/grader.xml\"/>\n"
-     << "  <option timestep=\"" << sc.timestep_s << "\"/>\n"
+     << "  <include file=\"" << machineFile << "\"/>\n"
+     << "  <option timestep=\"" << sc.timestep_s << "\" " << kSceneOptions << "/>\n"
      << "  <size nuserdata=\"" << frontDriveStateSize(sc.hydraulics) << "\"/>\n"
      << "  <visual><headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.5 0.5 0.5\"/><quality shadowsize=\"4096\"/></visual>\n"
-     << "  <asset>\n"
-     << "    <texture name=\"scene_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.9\" rgb2=\"0.95 0.95 1\" width=\"512\" height=\"512\"/>\n"
-     << "    <texture name=\"scene_ground\" type=\"2d\" builtin=\"checker\" rgb1=\"0.62 0.52 0.38\" rgb2=\"0.55 0.46 0.33\" mark=\"edge\" markrgb=\"0.4 0.33 0.24\" width=\"512\" height=\"512\"/>\n"
-     << "    <material name=\"scene_ground\" texture=\"scene_ground\" texrepeat=\"0.5 0.5\" texuniform=\"true\" reflectance=\"0\"/>\n"
+     << "  <asset>\n";
+  if (visual)
+    os << "    <texture name=\"scene_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.9\" rgb2=\"0.95 0.95 1\" width=\"512\" height=\"512\"/>\n"
+       << "    <texture name=\"scene_ground\" type=\"2d\" builtin=\"checker\" rgb1=\"0.62 0.52 0.38\" rgb2=\"0.55 0.46 0.33\" mark=\"edge\" markrgb=\"0.4 0.33 0.24\" width=\"512\" height=\"512\"/>\n";
+  os << "    <material name=\"scene_ground\"" << (visual ? " texture=\"scene_ground\" texrepeat=\"0.5 0.5\" texuniform=\"true\"" : "")
+     << " reflectance=\"0\"/>\n"
      << "  </asset>\n"
      << "  <default><default class=\"terrain\"><geom material=\"scene_ground\" contype=\"1\" conaffinity=\"1\" condim=\"1\"/></default></default>\n"
      << "  <worldbody>\n"
@@ -133,24 +149,54 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
   return os.str();
 }
 
-mjModel* compileScene(const Scenario& sc, const std::string& modelsDir) {
-  const std::string xml = buildSceneXml(sc, modelsDir);
+// The name the scene includes the machine by; both files are in a MuJoCo virtual file system.
+constexpr const char* kMachineVfsName = "grader.xml";
+constexpr const char* kSceneVfsName = "scene.xml";
+
+// Compiles `scene` with `machine` as the file it includes; null and MuJoCo's message on failure.
+mjModel* loadFromMemory(const std::string& scene, const std::string& machine, std::string* error) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
-  const char* name = "scene.xml";
-  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0)
-    throw InputError(sc.file, 0, "cannot build the scene in memory");
-  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], xml.data(), xml.size());
-  char err[1024] = "";
-  mjModel* m = mj_loadXML(name, &vfs, err, sizeof(err));
-  mj_deleteVFS(&vfs);
-  if (!m) {
-    std::string e = err;
-    for (char& c : e)
-      if (c == '\n') c = ' ';
-    throw InputError(modelsDir + "/grader.xml", 0, "MuJoCo rejected the scene (" + e + ")");
+  for (const auto& [name, text] : {std::pair{kSceneVfsName, &scene}, std::pair{kMachineVfsName, &machine}}) {
+    if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(text->size())) != 0) {
+      mj_deleteVFS(&vfs);
+      *error = "cannot build the scene in memory";
+      return nullptr;
+    }
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], text->data(), text->size());
   }
+  char err[1024] = "";
+  mjModel* m = mj_loadXML(kSceneVfsName, &vfs, err, sizeof(err));
+  mj_deleteVFS(&vfs);
+  *error = err;
+  for (char& c : *error)
+    if (c == '\n') c = ' ';
   return m;
+}
+
+}  // namespace
+
+std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
+  return sceneXml(sc, modelsDir + "/grader.xml", MachineModel::Visual);
+}
+
+mjModel* compileScene(const Scenario& sc, const std::string& modelsDir, MachineModel which) {
+  const std::string machineFile = modelsDir + "/grader.xml";
+  std::string err;
+  mjModel* m = loadFromMemory(sceneXml(sc, kMachineVfsName, which), machineXml(machineFile, which), &err);
+  if (m) return m;
+  if (which == MachineModel::Physics) {
+    // MuJoCo's message names lines of the filtered copy: the file as written gives its own lines.
+    std::string fullErr;
+    if (mjModel* full = loadFromMemory(sceneXml(sc, kMachineVfsName, MachineModel::Visual),
+                                       machineXml(machineFile, MachineModel::Visual), &fullErr)) {
+      mj_deleteModel(full);
+      err += " (in the physics model, without the drawn-only geoms)";
+    } else {
+      err = fullErr;
+    }
+  }
+  throw InputError(machineFile, 0, "MuJoCo rejected the scene (" + err + ")");
 }
 
 }  // namespace gs
