@@ -40,17 +40,16 @@ find_package(Threads REQUIRED)
 # Where the CLI and tests find models/ (overridable at run time by GRADER_SIM_MODELS).
 add_compile_definitions(GRADER_SIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
-# Pure physics (no MuJoCo): powertrain, tyre, hydrostatic circuit, core utilities.
+# Pure physics (no MuJoCo): powertrain, tyre, core utilities, scenario and sizing.
 file(GLOB PHYSICS_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/powertrain/*.cpp src/implement/*.cpp src/operator/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp src/replay/*.cpp
-  plugins/hydrostatic/*.cpp plugins/hydrostatic/ecu/*.cpp)
+  src/core/*.cpp src/powertrain/*.cpp src/implement/*.cpp src/operator/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp)
 add_library(gs_physics STATIC ${PHYSICS_SOURCES})
-target_include_directories(gs_physics PUBLIC src plugins)
+target_include_directories(gs_physics PUBLIC src)
 target_link_libraries(gs_physics PUBLIC tinyxml2::tinyxml2 Eigen3::Eigen)
 target_compile_options(gs_physics PRIVATE -Wall -Wextra)
 
-# MuJoCo glue: scene builder, vehicle binding, simulation loop, logging.
-file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp src/sweep/*.cpp plugins/hydrostatic/binding/*.cpp)
+# MuJoCo glue: scene builder, vehicle binding, simulation loop, logging, the front-drive registry.
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS src/sim/*.cpp src/sweep/*.cpp)
 add_library(gs_sim STATIC ${SIM_SOURCES})
 target_link_libraries(gs_sim PUBLIC gs_physics mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(gs_sim PRIVATE -Wall -Wextra)
@@ -60,31 +59,44 @@ set_target_properties(gs_physics gs_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(gs_physics PRIVATE -fno-semantic-interposition)
 target_compile_options(gs_sim PRIVATE -fno-semantic-interposition)
 
+# The hydrostatic front-drive plugin (plugins/hydrostatic/CMakeLists.txt: gs_hydrostatic_core,
+# gs_hydrostatic). gs_machine is the whole machine, host and plugin: the plugin is linked whole,
+# so its register file runs (nothing in the host refers to it). Link gs_machine, never
+# gs_hydrostatic itself, in a program that simulates.
+add_subdirectory(plugins/hydrostatic)
+add_library(gs_machine INTERFACE)
+target_link_libraries(gs_machine INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,gs_hydrostatic>" gs_sim)
+
 if(GS_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
 
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+# The command line (cli/): on top of everything, so nothing in src/ includes render/ or plugins/.
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(grader-sim ${CLI_SOURCES})
-target_link_libraries(grader-sim PRIVATE gs_sim CLI11::CLI11)
+target_include_directories(grader-sim PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(grader-sim PRIVATE gs_machine CLI11::CLI11)
 
 enable_testing()
 include(GoogleTest)
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
 add_executable(unit_tests ${UNIT_TESTS})
-target_link_libraries(unit_tests PRIVATE gs_physics GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE gs_hydrostatic_core GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB PHYSICS_TESTS CONFIGURE_DEPENDS tests/physics/*.cpp)
 if(PHYSICS_TESTS)
   add_executable(physics_tests ${PHYSICS_TESTS})
-  target_link_libraries(physics_tests PRIVATE gs_sim GTest::gtest_main)
+  target_link_libraries(physics_tests PRIVATE gs_machine GTest::gtest_main)
   target_compile_definitions(physics_tests PRIVATE GRADER_SIM_BIN="$<TARGET_FILE:grader-sim>"
     GRADER_SIM_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios" GRADER_SIM_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
   add_dependencies(physics_tests grader-sim)
   gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+# src/ includes neither plugins/, render/ nor cli/; plugins/ neither render/ nor cli/ (one-way seams).
+add_test(NAME SeamIncludes COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/check_seams.sh ${CMAKE_SOURCE_DIR})
 
 # A sweep through a real single-node Slurm cluster the test starts and stops (tests/slurm/, as
 # root; skipped, exit 77, without slurm-wlm and munge). One cluster at a time: RESOURCE_LOCK
@@ -96,7 +108,7 @@ set_tests_properties(SlurmSweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 RESO
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(BENCH_SOURCES)
   add_executable(benchmarks ${BENCH_SOURCES})
-  target_link_libraries(benchmarks PRIVATE gs_sim benchmark::benchmark)
+  target_link_libraries(benchmarks PRIVATE gs_machine benchmark::benchmark)
 endif()
 
 # Stand-alone MJCF checker (mass, static loads, deflection): build/check_model models/scene_flat.xml
@@ -105,7 +117,7 @@ target_link_libraries(check_model PRIVATE mujoco::mujoco)
 
 # Long seeded soak of the whole machine (tools/soak.cpp; not a ctest: an hour of simulated time).
 add_executable(soak tools/soak.cpp)
-target_link_libraries(soak PRIVATE gs_sim)
+target_link_libraries(soak PRIVATE gs_machine)
 
 # Every scene file loads and steps in MuJoCo's own tools, without our code.
 find_program(MUJOCO_TESTSPEED mujoco-testspeed)
@@ -135,9 +147,9 @@ else()
   target_link_libraries(gs_render PUBLIC gs_sim ${OSMESA_LIBRARY})
 endif()
 target_link_libraries(grader-sim PRIVATE gs_render)
-# `grader-sim drive` (src/drive/): the machine in a GLFW window, driven from the keyboard.
+# `grader-sim drive` (cli/drive/): the machine in a GLFW window, driven from the keyboard.
 find_package(glfw3 REQUIRED)
-file(GLOB DRIVE_SOURCES CONFIGURE_DEPENDS src/drive/*.cpp)
+file(GLOB DRIVE_SOURCES CONFIGURE_DEPENDS cli/drive/*.cpp)
 add_library(gs_drive STATIC ${DRIVE_SOURCES})
 target_compile_options(gs_drive PRIVATE -Wall -Wextra)
 target_link_libraries(gs_drive PUBLIC gs_render glfw)
@@ -149,7 +161,7 @@ endif()
 file(GLOB RENDER_TESTS CONFIGURE_DEPENDS tests/render/*.cpp)
 if(RENDER_TESTS)
   add_executable(render_tests ${RENDER_TESTS})
-  target_link_libraries(render_tests PRIVATE gs_render GTest::gtest_main)
+  target_link_libraries(render_tests PRIVATE gs_render gs_machine GTest::gtest_main)
   target_compile_definitions(render_tests PRIVATE GRADER_SIM_BIN="$<TARGET_FILE:grader-sim>")
   add_dependencies(render_tests grader-sim)
   gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -181,7 +193,7 @@ if(NOT GS_SANITIZE)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(grader_sim python/grader_sim.cpp)
-  target_link_libraries(grader_sim PRIVATE gs_sim)
+  target_link_libraries(grader_sim PRIVATE gs_machine)
   set_target_properties(grader_sim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   set(PYTEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR};GRADER_SIM_BIN=$<TARGET_FILE:grader-sim>;GRADER_SIM_SCENARIOS=${CMAKE_SOURCE_DIR}/scenarios")
   # Each pytest run in its own --basetemp: ctest -j runs them side by side.
@@ -198,7 +210,7 @@ if(NOT GS_SANITIZE)
 endif()
 # `cmake --install build [--prefix P]`: P/bin/grader-sim, P/share/grader-sim/{models,scenarios},
 # P/share/doc/grader_sim. The installed binary finds its models at ../share/grader-sim/models
-# relative to itself (src/cli/main.cpp), unless GRADER_SIM_MODELS says otherwise.
+# relative to itself (cli/main.cpp), unless GRADER_SIM_MODELS says otherwise.
 include(GNUInstallDirs)
 install(TARGETS grader-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/grader-sim)

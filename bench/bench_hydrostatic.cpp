@@ -8,7 +8,7 @@
 #include <string>
 
 #include "scenario/scenario.h"
-#include "sim/front_drive.h"
+#include "sim/drive_registry.h"
 #include "sim/simulation.h"
 
 namespace {
@@ -45,9 +45,10 @@ void BM_HydroCompute(benchmark::State& state, const char* config, gs::Hydraulics
   fi.in = &in;
   fi.prev = &sim.signals();
   fi.engine_speed_radps = sim.vehicle().engineSpeedRadps();
-  gs::HydraulicSignals out;
+  gs::FrontDriveSignals out;
+  double detail[gs::kMaxDriveColumns];
   for (auto _ : state) {
-    benchmark::DoNotOptimize(drive->compute(sim.model(), d, fi, out));
+    benchmark::DoNotOptimize(drive->compute(sim.model(), d, fi, out, detail));
   }
   mj_deleteData(d);
 }

@@ -1,8 +1,8 @@
-// ecu-replay logs (raw J1939 frames + sensors, src/cli/cmd_replay.cpp): parsed, then the AWD
+// ecu-replay logs (raw J1939 frames + sensors, cli/cmd_replay.cpp): parsed, then the AWD
 // controller run over every row from power-on (the J1939 decoders see arbitrary bytes).
 #include "fuzz/fuzz_common.h"
 #include "hydrostatic/ecu/ecu_params.h"
-#include "replay/replay_log.h"
+#include "hydrostatic/replay/replay_log.h"
 #include "scenario/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,7 +1,7 @@
-// hydro-replay logs (engine speed + pump command, src/cli/cmd_replay.cpp): parsed into the rig's
+// hydro-replay logs (engine speed + pump command, cli/cmd_replay.cpp): parsed into the rig's
 // manual-control schedule, which is then queried across the log.
 #include "fuzz/fuzz_common.h"
-#include "replay/replay_log.h"
+#include "hydrostatic/replay/replay_log.h"
 #include "scenario/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -77,7 +77,7 @@ class PySimulation {
     std::lock_guard<std::mutex> lk(mu_);
     py::dict d;
     const Signals& s = sim_->signals();
-    for (const TimeseriesColumn& c : timeseriesColumns()) d[c.name] = c.get(s);
+    for (const TimeseriesColumn& c : timeseriesColumns()) d[c.name] = c.value(s);
     return d;
   }
 
@@ -128,7 +128,7 @@ class PySimulation {
   }
   void sample() {
     const Signals& s = sim_->signals();
-    for (const TimeseriesColumn& c : timeseriesColumns()) rec_.push_back(c.get(s));
+    for (const TimeseriesColumn& c : timeseriesColumns()) rec_.push_back(c.value(s));
   }
 
   std::unique_ptr<Simulation> sim_;

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/circuit.h"
 #include "scenario/scenario.h"
@@ -114,8 +115,9 @@ Segment makeSegment(std::mt19937_64& rng, double seconds, int k) {
 }
 
 bool finiteSignals(const Signals& s) {
+  const HydraulicSignals h = hydraulicSignals(s);
   const double v[] = {s.engine_speed_rpm, s.vehicle_speed_kmh, s.x_m, s.y_m, s.z_m, s.hyd.pressure_high_bar,
-                      s.hyd.pressure_a_bar, s.hyd.pressure_b_bar, s.hyd.front_torque_actual_Nm,
+                      h.pressure_a_bar, h.pressure_b_bar, s.hyd.front_torque_actual_Nm,
                       s.hyd.pump_displacement_cc, s.wheel_speed_rpm[0], s.wheel_speed_rpm[1]};
   for (double d : v)
     if (!std::isfinite(d)) return false;

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/drive_registry.h"
 #include "sim/timeseries.h"
 
 namespace gs {
@@ -62,48 +63,11 @@ const std::map<std::string, std::string>& meanings() {
         {"rear_diff_lock", "rear differential lock (schedule, 0/1)"},
         {"sprocket_torque_left_Nm", "drive torque into the left tandem (at the wheels)"},
         {"sprocket_torque_right_Nm", "drive torque into the right tandem (at the wheels)"},
-        {"pressure_a_bar", "pump port A pressure"},
-        {"pressure_b_bar", "pump port B pressure"},
-        {"pressure_motor_left_bar", "left wheel-motor port pressure"},
-        {"pressure_motor_right_bar", "right wheel-motor port pressure"},
-        {"pressure_charge_bar", "charge circuit pressure"},
-        {"clutch_pressure_bar", "hub clutch actuation pressure"},
-        {"motor_speed_left_rpm", "left wheel-motor shaft speed"},
-        {"motor_speed_right_rpm", "right wheel-motor shaft speed"},
-        {"motor_torque_left_Nm", "left wheel-motor shaft torque"},
-        {"motor_torque_right_Nm", "right wheel-motor shaft torque"},
-        {"wheel_torque_fl_Nm", "front-left wheel torque after the hub planetary"},
-        {"wheel_torque_fr_Nm", "front-right wheel torque after the hub planetary"},
-        {"pump_torque_engine_Nm", "pump torque on the engine shaft"},
-        {"pump_flow_ideal_lpm", "pump geometric flow (displacement x speed)"},
-        {"leakage_flow_lpm", "internal leakage of pump and motors"},
-        {"charge_flow_lpm", "charge pump delivery"},
-        {"charge_relief_flow_lpm", "flow over the charge relief valve"},
-        {"makeup_flow_lpm", "make-up flow through the check valves into the low side"},
-        {"divider_flow_left_lpm", "flow divider output to the left motor"},
-        {"divider_flow_right_lpm", "flow divider output to the right motor"},
-        {"cavitation_flow_lpm", "flow the low side lacks (cavitation)"},
-        {"divider_position", "flow divider valve position: 1 differential, 2 locked split"},
-        {"pump_shaft_power_kW", "mechanical power into the pump shaft"},
-        {"motor_shaft_power_kW", "mechanical power out of the motor shafts"},
-        {"loss_leakage_kW", "power lost to leakage"},
-        {"loss_relief_kW", "power lost over the relief valves"},
-        {"loss_charge_relief_kW", "power lost over the charge relief valve"},
-        {"loss_makeup_kW", "power lost in the make-up checks"},
-        {"loss_flushing_kW", "power lost through the flushing valve"},
-        {"loss_divider_kW", "power lost in the flow divider"},
-        {"loss_friction_kW", "mechanical friction loss of pump and motors"},
-        {"loss_hub_kW", "power lost in the hub planetaries"},
-        {"stored_power_kW", "rate of energy stored in the line compressibility"},
         {"load_speed_kmh", "load car set speed (schedule; 0 = no load car)"},
         {"draft_demand_N", "draft asked of the blade or load car (schedule or load-car controller)"},
         {"draft_force_N", "draft actually applied: a resistance, zero at standstill (models/params/vehicle.xml blade.*)"},
         {"draft_power_kW", "draft force x travel speed: the drawbar work rate"},
         {"fuel_rate_lph", "engine fuel flow from the BSFC map at this speed and torque (models/params/engine.xml)"},
-        {"awd_state", "AWD controller state: 0 off, 1 standby, 2 active, 3 creep, 4 fault, 5 sync, 6 engage, 7 ramp, 8 release (plugins/hydrostatic/ecu/README.md)"},
-        {"ecu_load_share", "the controller's estimate of the front axle's share of the normal load"},
-        {"ecu_rear_torque_Nm", "the controller's estimate of the rear wheels' torque (net engine torque x gear x efficiency)"},
-        {"ecu_slip_relative", "front motor speed over the expected (rear wheels x turn geometry), minus 1"},
     };
     const char* wheels[][2] = {{"fl", "front left"},      {"fr", "front right"},    {"rl_f", "left tandem, front"},
                                {"rl_b", "left tandem, back"}, {"rr_f", "right tandem, front"}, {"rr_b", "right tandem, back"}};
@@ -135,8 +99,12 @@ std::vector<ColumnDoc> timeseriesColumnDocs() {
   std::stringstream ss(TimeseriesWriter::header());
   for (std::string c; std::getline(ss, c, ',');) {
     const auto it = meanings().find(c);
-    if (it == meanings().end()) throw std::logic_error("timeseries column " + c + " has no meaning in src/sim/columns.cpp");
-    out.push_back({c, unitOfColumn(c), it->second});
+    std::string meaning = it == meanings().end() ? "" : it->second;
+    for (const DriveColumn& dc : frontDriveColumns())
+      if (c == dc.name) meaning = dc.meaning;
+    if (meaning.empty())
+      throw std::logic_error("timeseries column " + c + " has no meaning in src/sim/columns.cpp or its drive plugin's table");
+    out.push_back({c, unitOfColumn(c), meaning});
   }
   return out;
 }

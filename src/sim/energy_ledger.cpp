@@ -14,7 +14,7 @@ void EnergyLedger::add(const Signals& s, double dt) {
   fuel_l_ += s.fuel_rate_lph * dt / 3600;
   engine_kJ_ += (s.engine_torque_Nm - s.engine_friction_Nm) * w / 1000 * dt;  // brake work
   friction_kJ_ += s.engine_friction_Nm * w / 1000 * dt;
-  const HydraulicSignals& h = s.hyd;
+  const FrontDriveSignals& h = s.hyd;
   hyd_in_kJ_ += h.hydraulic_power_in_kW * dt;
   hyd_out_kJ_ += h.hydraulic_power_out_kW * dt;
   pump_shaft_kJ_ += h.pump_shaft_power_kW * dt;

@@ -85,8 +85,6 @@ RunLog::RunLog(const Simulation& sim, const RunOptions& opt) : dir_(opt.out_dir)
   j_["surface"] = sc.terrain.left.name;
   if (sc.terrain.split) j_["surface_right"] = sc.terrain.right.name;
   j_["hydraulics"] = toString(sc.hydraulics);
-  if (sc.hydraulics != HydraulicsConfig::None && !sim.hasFrontDrive())
-    j_["front_drive_note"] = "no hydrostatic front-drive plugin in this build: the front wheels roll free";
   t0_ = std::chrono::steady_clock::now();
 }
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
-#include "sim/front_drive.h"
+#include "sim/drive_registry.h"
 
 namespace gs {
 

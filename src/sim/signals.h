@@ -1,5 +1,6 @@
 #pragma once
-// Everything the logger writes for one sample; filled once per step by the vehicle binding.
+// Everything the logger writes for one sample; filled once per step by the vehicle binding and
+// the front-drive plugin.
 // SI units except where the name says otherwise (rpm, km/h, bar, cc, L/min, kW, %).
 #include <array>
 
@@ -10,8 +11,12 @@ namespace gs {
 enum Wheel { FL = 0, FR, RL_F, RL_B, RR_F, RR_B, kWheels };
 inline bool isFront(int w) { return w == FL || w == FR; }
 
-// What the hydrostatic front drive reports each step (docs/design.md section 4 columns).
-struct HydraulicSignals {
+// What the front drive reports each step that the host itself uses (front_drive.h): the drive
+// columns of the CSV contract (README "Outputs", docs/design.md section 4), which the logger
+// writes among its own, and the power flows the energy ledger integrates into summary.json.
+// Zero when the configuration is none. The drive's own detail is not here: it goes into
+// Signals::drive_detail, in the order of the column table its plugin registers.
+struct FrontDriveSignals {
   bool awd_active = false;
   double pump_displacement_cc = 0, motor_displacement_left_cc = 0, motor_displacement_right_cc = 0;
   double pressure_high_bar = 0, pressure_low_bar = 0;
@@ -19,28 +24,14 @@ struct HydraulicSignals {
   bool diff_lock = false;
   double pump_flow_lpm = 0, relief_flow_lpm = 0, flushing_flow_lpm = 0;
   double hydraulic_power_in_kW = 0, hydraulic_power_out_kW = 0;
-  double pump_torque_Nm = 0;  // load on the engine shaft
-  // Per-component detail (plugins/hydrostatic/README.md); appended to the CSV after the contract.
-  double pressure_a_bar = 0, pressure_b_bar = 0;            // pump 1 ports
-  double pressure_motor_left_bar = 0, pressure_motor_right_bar = 0;  // motor A ports
-  double pressure_charge_bar = 0, clutch_pressure_bar = 0;
-  double motor_speed_left_rpm = 0, motor_speed_right_rpm = 0;
-  double motor_torque_left_Nm = 0, motor_torque_right_Nm = 0;  // motor shaft output
-  double wheel_torque_left_Nm = 0, wheel_torque_right_Nm = 0;  // after the hub gear
-  double pump_flow_ideal_lpm = 0, leakage_flow_lpm = 0, charge_flow_lpm = 0, charge_relief_flow_lpm = 0;
-  double makeup_flow_lpm = 0, divider_flow_left_lpm = 0, divider_flow_right_lpm = 0, cavitation_flow_lpm = 0;
-  double pump_shaft_power_kW = 0, motor_shaft_power_kW = 0;
+  // Energy ledger (sim/energy_ledger.h): shaft powers, the rate stored in the lines, the losses.
+  double pump_shaft_power_kW = 0, motor_shaft_power_kW = 0, stored_power_kW = 0;
   double loss_leakage_kW = 0, loss_relief_kW = 0, loss_charge_relief_kW = 0, loss_makeup_kW = 0;
   double loss_flushing_kW = 0, loss_divider_kW = 0, loss_friction_kW = 0, loss_hub_kW = 0;
-  double stored_power_kW = 0;
-  int divider_position = 0;
-  int newton_iterations = 0;
-  // The AWD controller's view (ECU control only): state code (ecu::AwdState: 0 off, 1 standby,
-  // 2 active, 3 creep, 4 fault, 5 sync, 6 engage, 7 ramp, 8 release), its load share estimate,
-  // its rear wheel torque estimate, the front's speed relative to the expected one.
-  int awd_state = 0;
-  double ecu_load_share = 0, ecu_rear_torque_Nm = 0, ecu_slip_relative = 0;
 };
+
+// Room for a drive plugin's own columns (its DriveColumn table, drive_registry.h).
+constexpr int kMaxDriveColumns = 48;
 
 struct Signals {
   double t_s = 0;
@@ -61,7 +52,8 @@ struct Signals {
   double lateral_N[kWheels] = {};
   double slip[kWheels] = {};
   double brake_torque_Nm[kWheels] = {};
-  HydraulicSignals hyd;  // filled by the front-drive plugin; zero when the configuration is none
+  FrontDriveSignals hyd;  // filled by the front-drive plugin; zero when the configuration is none
+  std::array<double, kMaxDriveColumns> drive_detail{};  // the plugin's own columns, in its table's order
   double x_m = 0, y_m = 0, z_m = 0, pitch_deg = 0, heading_deg = 0;
   double articulation_deg = 0;
 };

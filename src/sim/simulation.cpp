@@ -48,6 +48,7 @@ void Simulation::settle() {
   vehicle_->afterStep(model_, data_);  // signals at t = 0
   signals_ = vehicle_->signals();
   signals_.hyd = hyd_;
+  signals_.drive_detail = driveDetail_;
 }
 
 OperatorInputs Simulation::inputsAt(std::size_t* hint) const {
@@ -80,7 +81,7 @@ void Simulation::step(const OperatorInputs& scheduled) {
     fi.in = &in;
     fi.prev = &signals_;
     fi.engine_speed_radps = vehicle_->engineSpeedRadps();
-    pumpLoad = frontDrive_->compute(model_, data_, fi, hyd_);
+    pumpLoad = frontDrive_->compute(model_, data_, fi, hyd_, driveDetail_.data());
   }
   try {
     vehicle_->beforeStep(model_, data_, in, dt, pumpLoad);
@@ -95,6 +96,7 @@ void Simulation::step(const OperatorInputs& scheduled) {
   vehicle_->afterStep(model_, data_);
   signals_ = vehicle_->signals();
   signals_.hyd = hyd_;
+  signals_.drive_detail = driveDetail_;
   ++steps_;
   checkHealth();
 }

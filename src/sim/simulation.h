@@ -8,7 +8,7 @@
 
 #include "scenario/scenario.h"
 #include "operator/hill_start.h"
-#include "sim/front_drive.h"
+#include "sim/drive_registry.h"
 #include "sim/input_override.h"
 #include "sim/vehicle.h"
 
@@ -58,7 +58,8 @@ class Simulation {
   std::unique_ptr<FrontDrive> frontDrive_;
   HillStart hillStart_;
   bool hillStartOn_ = false;
-  HydraulicSignals hyd_;
+  FrontDriveSignals hyd_;
+  std::array<double, kMaxDriveColumns> driveDetail_{};
   Signals signals_;
   std::size_t scheduleHint_ = 0;
   InputOverride override_;

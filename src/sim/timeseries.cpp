@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "sim/drive_registry.h"
 
 namespace gs {
 
@@ -30,8 +31,9 @@ double sumOf(const double* v, std::initializer_list<int> idx) {
 #define FRONT(a) sumOf(s.a, {FL, FR})
 #define REAR(a) sumOf(s.a, {RL_F, RL_B, RR_F, RR_B})
 
-const std::vector<Column>& columns() {
-  static const std::vector<Column> cols = {
+// The host's columns up to the per-wheel ones, in file order.
+std::vector<Column> hostColumns() {
+  return {
       {"t_s", "%.4f", [](const Signals& s) { return s.t_s; }},
       {"throttle_pct", "%.4g", [](const Signals& s) { return s.in.throttle_pct; }},
       {"brake_pct", "%.4g", [](const Signals& s) { return s.in.brake_pct; }},
@@ -91,54 +93,29 @@ const std::vector<Column>& columns() {
       PER_WHEEL("slip", slip, "", "%.5g"),
       PER_WHEEL("wheel_speed", wheel_speed_rpm, "_rpm", "%.6g"),
 #undef PER_WHEEL
-      // Hydrostatic front drive detail (plugins/hydrostatic/README.md), appended after the contract.
-#define HYD(name, field, fmt) {name, fmt, [](const Signals& s) { return double(s.hyd.field); }}
-      HYD("pressure_a_bar", pressure_a_bar, "%.6g"),
-      HYD("pressure_b_bar", pressure_b_bar, "%.6g"),
-      HYD("pressure_motor_left_bar", pressure_motor_left_bar, "%.6g"),
-      HYD("pressure_motor_right_bar", pressure_motor_right_bar, "%.6g"),
-      HYD("pressure_charge_bar", pressure_charge_bar, "%.6g"),
-      HYD("clutch_pressure_bar", clutch_pressure_bar, "%.6g"),
-      HYD("motor_speed_left_rpm", motor_speed_left_rpm, "%.6g"),
-      HYD("motor_speed_right_rpm", motor_speed_right_rpm, "%.6g"),
-      HYD("motor_torque_left_Nm", motor_torque_left_Nm, "%.6g"),
-      HYD("motor_torque_right_Nm", motor_torque_right_Nm, "%.6g"),
-      HYD("wheel_torque_fl_Nm", wheel_torque_left_Nm, "%.6g"),
-      HYD("wheel_torque_fr_Nm", wheel_torque_right_Nm, "%.6g"),
-      HYD("pump_torque_engine_Nm", pump_torque_Nm, "%.6g"),
-      HYD("pump_flow_ideal_lpm", pump_flow_ideal_lpm, "%.6g"),
-      HYD("leakage_flow_lpm", leakage_flow_lpm, "%.6g"),
-      HYD("charge_flow_lpm", charge_flow_lpm, "%.6g"),
-      HYD("charge_relief_flow_lpm", charge_relief_flow_lpm, "%.6g"),
-      HYD("makeup_flow_lpm", makeup_flow_lpm, "%.6g"),
-      HYD("divider_flow_left_lpm", divider_flow_left_lpm, "%.6g"),
-      HYD("divider_flow_right_lpm", divider_flow_right_lpm, "%.6g"),
-      HYD("cavitation_flow_lpm", cavitation_flow_lpm, "%.6g"),
-      HYD("divider_position", divider_position, "%.0f"),
-      HYD("pump_shaft_power_kW", pump_shaft_power_kW, "%.6g"),
-      HYD("motor_shaft_power_kW", motor_shaft_power_kW, "%.6g"),
-      HYD("loss_leakage_kW", loss_leakage_kW, "%.6g"),
-      HYD("loss_relief_kW", loss_relief_kW, "%.6g"),
-      HYD("loss_charge_relief_kW", loss_charge_relief_kW, "%.6g"),
-      HYD("loss_makeup_kW", loss_makeup_kW, "%.6g"),
-      HYD("loss_flushing_kW", loss_flushing_kW, "%.6g"),
-      HYD("loss_divider_kW", loss_divider_kW, "%.6g"),
-      HYD("loss_friction_kW", loss_friction_kW, "%.6g"),
-      HYD("loss_hub_kW", loss_hub_kW, "%.6g"),
-      HYD("stored_power_kW", stored_power_kW, "%.6g"),
-      // The AWD controller's view (plugins/hydrostatic/ecu/README.md); 0 without the ECU.
-      HYD("awd_state", awd_state, "%.0f"),
-      HYD("ecu_load_share", ecu_load_share, "%.6g"),
-      HYD("ecu_rear_torque_Nm", ecu_rear_torque_Nm, "%.6g"),
-      HYD("ecu_slip_relative", ecu_slip_relative, "%.6g"),
-#undef HYD
-      // Draft as a reaction, load car and fuel (issue 14), appended after the hydrostatic detail.
+  };
+}
+
+// Draft as a reaction, load car and fuel (issue 14), appended later: after the drive's columns.
+std::vector<Column> draftAndFuelColumns() {
+  return {
       {"load_speed_kmh", "%.4g", [](const Signals& s) { return s.in.load_speed_kmh; }},
       {"draft_demand_N", "%.6g", [](const Signals& s) { return s.draft_demand_N; }},
       {"draft_force_N", "%.6g", [](const Signals& s) { return s.draft_force_N; }},
       {"draft_power_kW", "%.6g", [](const Signals& s) { return s.draft_power_kW; }},
       {"fuel_rate_lph", "%.5g", [](const Signals& s) { return s.fuel_rate_lph; }},
   };
+}
+
+const std::vector<Column>& columns() {
+  static const std::vector<Column> cols = [] {
+    std::vector<Column> cols = hostColumns();
+    const std::vector<DriveColumn>& drive = frontDriveColumns();
+    for (std::size_t i = 0; i < drive.size(); ++i)
+      cols.push_back({drive[i].name, drive[i].fmt, nullptr, static_cast<int>(i)});
+    for (const Column& c : draftAndFuelColumns()) cols.push_back(c);
+    return cols;
+  }();
   return cols;
 }
 
@@ -170,7 +147,7 @@ void TimeseriesWriter::write(const Signals& s) {
   char* p = buf;
   char* const end = buf + sizeof(buf) - 1;
   for (const Column& c : columns()) {
-    double v = c.get(s);
+    double v = c.value(s);
     if (v == 0) v = 0;  // no "-0" in the file
     p = format(p, end - 1, c.fmt, v);
     *p++ = ',';

@@ -9,11 +9,14 @@
 
 namespace gs {
 
-// One column: its name (with unit), its printf format and how to read it from the signals.
+// One column: its name (with unit), its printf format and how to read it from the signals: a
+// host column by `get`, a drive plugin's column (drive_registry.h) from Signals::drive_detail.
 struct TimeseriesColumn {
   const char* name;
   const char* fmt;  // "%.Ng" (N significant digits), "%.Nf" (N decimals) or "%.0f" (integer)
   double (*get)(const Signals&);
+  int detail = -1;  // index into Signals::drive_detail when get is null
+  double value(const Signals& s) const { return get ? get(s) : s.drive_detail[detail]; }
 };
 // Every column of timeseries.csv, in file order (the Python module reads the same table).
 const std::vector<TimeseriesColumn>& timeseriesColumns();

@@ -9,11 +9,15 @@
 #include <vector>
 
 #include "harness.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 #include "powertrain/units.h"
 
 namespace gs::test {
 
-inline double frontTorque(const Signals& s) { return s.hyd.wheel_torque_left_Nm + s.hyd.wheel_torque_right_Nm; }
+inline double frontTorque(const Signals& s) {
+  const HydraulicSignals h = hydraulicSignals(s);
+  return h.wheel_torque_left_Nm + h.wheel_torque_right_Nm;
+}
 inline double rearTorque(const Signals& s) { return s.sprocket_torque_left_Nm + s.sprocket_torque_right_Nm; }
 inline double util(const Signals& s, bool front) {
   double t = 0, n = 0;
@@ -37,8 +41,9 @@ inline double slipAxle(const Signals& s, bool front) {
 // Power flowing backwards through a driven axle (the ground driving the drive) [W], summed over
 // its wheels: front = each wheel's hub torque x spin, rear = each tandem's sprocket x its spin.
 inline double backPowerFront(const Signals& s) {
-  return std::max(0.0, -s.hyd.wheel_torque_left_Nm * s.wheel_speed_rpm[FL] * kRadpsPerRpm) +
-         std::max(0.0, -s.hyd.wheel_torque_right_Nm * s.wheel_speed_rpm[FR] * kRadpsPerRpm);
+  const HydraulicSignals h = hydraulicSignals(s);
+  return std::max(0.0, -h.wheel_torque_left_Nm * s.wheel_speed_rpm[FL] * kRadpsPerRpm) +
+         std::max(0.0, -h.wheel_torque_right_Nm * s.wheel_speed_rpm[FR] * kRadpsPerRpm);
 }
 inline double backPowerRear(const Signals& s) {
   return std::max(0.0, -s.sprocket_torque_left_Nm * s.wheel_speed_rpm[RL_F] * kRadpsPerRpm) +
@@ -82,9 +87,9 @@ struct Window {
     hyd_in_kW += s.hyd.hydraulic_power_in_kW;
     motor_out_kW += s.hyd.motor_shaft_power_kW;
     min_rear_T = std::min(min_rear_T, rearTorque(s));
-    max_cavitation_lpm = std::max(max_cavitation_lpm, s.hyd.cavitation_flow_lpm);
+    max_cavitation_lpm = std::max(max_cavitation_lpm, hydraulicSignals(s).cavitation_flow_lpm);
     max_relief_lpm = std::max(max_relief_lpm, s.hyd.relief_flow_lpm);
-    max_divider = std::max(max_divider, s.hyd.divider_position);
+    max_divider = std::max(max_divider, hydraulicSignals(s).divider_position);
   }
   double mean(double sum) const { return sum / std::max(1, n); }
   double share() const { return front_T / (front_T + rear_T); }

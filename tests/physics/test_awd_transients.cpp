@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "awd_run.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/ecu/ecu.h"
 
 namespace gs::test {
@@ -35,7 +36,7 @@ TEST(AwdAcceptance, EngagementAtSpeedWithoutJolt) {
           T_min = std::min(T_min, T);
           if (T < -50) opposite_s += 0.002;  // the desired torque is >= 0 here: braking is opposite
           relief = std::max(relief, s.hyd.relief_flow_lpm);
-          suspend = suspend || (s.hyd.awd_active && suspended(s.hyd.awd_state));
+          suspend = suspend || (s.hyd.awd_active && suspended(hydraulicSignals(s).awd_state));
         } else {  // from 1 s after the button: tracking
           err_sum += std::fabs(T - s.hyd.front_torque_desired_Nm);
           des_sum += s.hyd.front_torque_desired_Nm;

@@ -25,7 +25,7 @@ TEST(EcuDual, Simulation1TracksTheDesiredTorque) {
   int n[4] = {};
   while (sim.time() < 25) {
     sim.step();
-    const HydraulicSignals& h = sim.signals().hyd;
+    const FrontDriveSignals& h = sim.signals().hyd;
     for (int k = 0; k < 4; ++k)
       if (sim.time() >= phases[k][0] && sim.time() < phases[k][1]) {
         const double e = h.front_torque_actual_Nm - h.front_torque_desired_Nm;

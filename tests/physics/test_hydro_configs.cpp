@@ -4,6 +4,7 @@
 #include <string>
 
 #include "harness.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/circuit.h"
 
@@ -52,8 +53,8 @@ TEST(HydroConfigs, DualPumpDrivesBothWheels) {
   EXPECT_GT(s.wheel_speed_rpm[FL], 5);
   EXPECT_NEAR(s.wheel_speed_rpm[FL] / s.wheel_speed_rpm[FR], 1.0, 0.01);
   EXPECT_TRUE(s.hyd.awd_active);
-  EXPECT_GT(s.hyd.pump_torque_Nm, 20);
-  EXPECT_EQ(s.pump_load_torque_Nm, s.hyd.pump_torque_Nm);
+  EXPECT_GT(hydraulicSignals(s).pump_torque_Nm, 20);
+  EXPECT_EQ(s.pump_load_torque_Nm, hydraulicSignals(s).pump_torque_Nm);
 }
 
 // The state lives in mjData: a copy made mid-run continues exactly like the original.
@@ -104,7 +105,7 @@ TEST_P(HydroStability, SixHundredSecondsBounded) {
   double pmax = -1e9, pmin = 1e9;
   while (sim.time() < 600) {
     sim.step();
-    const HydraulicSignals& h = sim.signals().hyd;
+    const HydraulicSignals h = hydraulicSignals(sim.signals());
     for (double v : {h.pressure_high_bar, h.pressure_low_bar, h.pressure_motor_left_bar, h.pressure_motor_right_bar,
                      h.pressure_charge_bar}) {
       ASSERT_TRUE(std::isfinite(v)) << sim.time();

@@ -8,6 +8,7 @@
 
 #include "harness.h"
 #include "hydrostatic/binding/ecu_link.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/circuit.h"
 #include "hydrostatic/hydro_units.h"
 
@@ -50,7 +51,7 @@ struct Rig {
       sim.step(in);
     }
   }
-  const HydraulicSignals& h() const { return sim.signals().hyd; }
+  HydraulicSignals h() const { return hydraulicSignals(sim.signals()); }
   CircuitState state() {
     CircuitState s;
     readCircuitState(sim.model(), sim.data(), &s);

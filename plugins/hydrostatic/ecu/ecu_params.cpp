@@ -25,7 +25,7 @@ void table(const ParamSet& ps, const std::string& name, double (&out)[N]) {
 
 }  // namespace
 
-EcuParams loadEcuParams(const ParamSet& ps) {
+EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   EcuParams p;
   auto get = [&](const char* n) { return ps.get(std::string("ecu.") + n); };
 #define GS_ECU_SCALAR(field) p.field = get(#field)
@@ -114,7 +114,14 @@ EcuParams loadEcuParams(const ParamSet& ps) {
   const double retard = get("hydrostatic_retarding");
   if (retard != 0 && retard != 1) fail(ps, "ecu.hydrostatic_retarding", "must be 0 or 1 (got " + std::to_string(retard) + ")");
   p.hydrostatic_retarding = retard == 1;
-  p.pump_loops = 1;  // the binding sets 2 for dual_pump_pto (one pump per motor)
+  if (circuit == PumpCircuit::DualPump) {
+    // One pump per motor, each commanded on its own (one loop each), and no divider valve
+    // between the pumps and the motors.
+    p.pump_loops = 2;
+    p.divider_loss_a_bar = p.divider_loss_b_bar_per_lpm = p.divider_loss_c_bar_per_lpm2 = 0;
+  } else {
+    p.pump_loops = 1;
+  }
   table(ps, "ecu.rear_ratio_forward", p.rear_ratio_forward);
   table(ps, "ecu.rear_ratio_reverse", p.rear_ratio_reverse);
   table(ps, "ecu.motor_cmd_forward", p.motor_cmd_forward);

@@ -7,6 +7,10 @@
 
 namespace gs::ecu {
 
-EcuParams loadEcuParams(const ParamSet& ps);
+// The circuit the controller commands: one pump feeding both motors through the divider
+// (single_pump_divider), or one pump per motor (dual_pump_pto: a loop per pump, no divider).
+enum class PumpCircuit { SinglePumpDivider, DualPump };
+
+EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit = PumpCircuit::SinglePumpDivider);
 
 }  // namespace gs::ecu

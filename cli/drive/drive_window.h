@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "drive/key_script.h"
+#include "cli/drive/key_script.h"
 #include "render/video_settings.h"
 #include "scenario/scenario.h"
 

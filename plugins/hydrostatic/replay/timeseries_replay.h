@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/params.h"
-#include "replay/replay_log.h"
+#include "hydrostatic/replay/replay_log.h"
 
 namespace gs {
 

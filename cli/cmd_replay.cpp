@@ -31,9 +31,9 @@
 //   pump_flow_lpm.
 //
 // Both also read a grader-sim timeseries.csv (`run -o DIR` writes DIR/timeseries.csv): ecu-replay
-// rebuilds the J1939 frames and sensors from its signals (src/sim/timeseries_replay.h),
+// rebuilds the J1939 frames and sensors from its signals (plugins/hydrostatic/replay/timeseries_replay.h),
 // hydro-replay takes the pump and motor commands from the logged displacements
-// (src/replay/replay_log.cpp). Sample logs: tests/data/ecu_replay_sim1.csv,
+// (plugins/hydrostatic/replay/replay_log.cpp). Sample logs: tests/data/ecu_replay_sim1.csv,
 // tests/data/hydro_replay_rig.csv.
 //
 // Both logs: '#' comment lines and blank lines are skipped; a column not listed here, or one
@@ -47,11 +47,12 @@
 
 #include "cli/commands.h"
 #include "core/input_error.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/ecu/ecu_params.h"
-#include "replay/replay_log.h"
+#include "hydrostatic/replay/replay_log.h"
+#include "hydrostatic/replay/timeseries_replay.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
-#include "sim/timeseries_replay.h"
 
 namespace gs::cli {
 
@@ -109,10 +110,11 @@ std::string hydroReplay(const std::string& path, const std::string& config) {
   for (std::size_t r = 0; r < t.size(); ++r) {
     while (sim.time() < t[r] - t0 - 0.5 * dt) sim.step();
     const Signals& s = sim.signals();
+    const HydraulicSignals h = hydraulicSignals(s);
     std::snprintf(buf, sizeof buf, "%.6f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t[r],
-                  log.engine_speed_rpm[r], s.engine_speed_rpm, s.in.pump_cmd_pct, s.hyd.pump_displacement_cc, s.hyd.pressure_a_bar,
-                  s.hyd.pressure_b_bar, s.hyd.pressure_high_bar, s.hyd.motor_speed_left_rpm, s.hyd.motor_speed_right_rpm,
-                  s.wheel_speed_rpm[FL], s.wheel_speed_rpm[FR], s.hyd.front_torque_actual_Nm, s.hyd.pump_flow_lpm);
+                  log.engine_speed_rpm[r], s.engine_speed_rpm, s.in.pump_cmd_pct, h.pump_displacement_cc, h.pressure_a_bar,
+                  h.pressure_b_bar, h.pressure_high_bar, h.motor_speed_left_rpm, h.motor_speed_right_rpm,
+                  s.wheel_speed_rpm[FL], s.wheel_speed_rpm[FR], h.front_torque_actual_Nm, h.pump_flow_lpm);
     out += buf;
   }
   return out;

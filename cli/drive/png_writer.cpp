@@ -1,4 +1,4 @@
-#include "drive/png_writer.h"
+#include "cli/drive/png_writer.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "sim/timeseries_replay.h"
+#include "hydrostatic/replay/timeseries_replay.h"
 
 #include <algorithm>
 #include <cmath>

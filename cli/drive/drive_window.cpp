@@ -1,4 +1,4 @@
-#include "drive/drive_window.h"
+#include "cli/drive/drive_window.h"
 
 #include <GLFW/glfw3.h>
 
@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "core/input_error.h"
-#include "drive/png_writer.h"
+#include "cli/drive/png_writer.h"
 #include "render/flag_error.h"
 #include "render/hud.h"
 #include "render/render_model.h"

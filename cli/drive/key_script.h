@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "drive/drive_controls.h"
+#include "cli/drive/drive_controls.h"
 
 namespace gs::drive {
 

@@ -1,4 +1,4 @@
-#include "replay/replay_log.h"
+#include "hydrostatic/replay/replay_log.h"
 
 #include <algorithm>
 #include <cmath>

@@ -81,8 +81,6 @@ int run(const RunArgs& a) {
     std::printf("  distance %s m, max speed %s km/h, final speed %s km/h, engine %s rpm\n",
                 num("distance_m", 1).c_str(), num("max_speed_kmh", 2).c_str(), num("final_speed_kmh", 2).c_str(),
                 num("final_engine_speed_rpm", 0).c_str());
-    if (s.contains("front_drive_note"))
-      std::printf("  note: %s\n", s["front_drive_note"].get<std::string>().c_str());
     std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", opt.out_dir.c_str(),
                 opt.out_dir.c_str());
     if (rec)

@@ -1,4 +1,4 @@
-#include "drive/key_script.h"
+#include "cli/drive/key_script.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,7 +1,7 @@
 #pragma once
 // Recorded logs replayed as model input (thesis 4.1.6, Figs 4.19-4.22). Parsing and validation
 // only (no MuJoCo): `grader-sim ecu-replay` / `hydro-replay` and the fuzz targets share it.
-// Column contracts are in src/cli/cmd_replay.cpp's header comment.
+// Column contracts are in cli/cmd_replay.cpp's header comment.
 #include <string>
 #include <vector>
 

@@ -1,13 +1,13 @@
 // grader-sim drive SCENARIO.xml [-o DIR] [--keys FILE] [--screenshot PNG --at T] [--exit-at T]
 // [--size WxH] [--quality draft|high] [--camera C] [--speed X]: drive the machine in a window
-// (src/drive/drive_window.h); on exit DIR/timeseries.csv and DIR/summary.json as `run` writes.
+// (cli/drive/drive_window.h); on exit DIR/timeseries.csv and DIR/summary.json as `run` writes.
 #include <unistd.h>
 
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.h"
-#include "drive/drive_window.h"
+#include "cli/drive/drive_window.h"
 #include "render/flag_error.h"
 
 namespace gs::cli {

@@ -1,18 +1,21 @@
-// MuJoCo binding of the hydrostatic front drive (the FrontDrive seam, src/sim/front_drive.h).
-// Shaped like a MuJoCo plugin: named parameters (models/params/hydraulics.xml), a declared state
-// size (frontDriveStateSize, reserved by the host as <size nuserdata>), bound to the model by the
-// names of the front wheel joints and drive actuators; reset / compute per mjData, the state in
-// d->userdata (so mj_copyData copies it and mj_resetData clears it; all-zero = start afresh).
+// The hydrostatic front drive on the machine: the MuJoCo adapter of the circuit and its AWD
+// controller (the FrontDrive seam, src/sim/front_drive.h). Shaped like a MuJoCo plugin: named
+// parameters (models/params/hydraulics.xml), a declared state size (reserved by the host as
+// <size nuserdata>), bound to the model by the names of the front wheel joints and drive
+// actuators; reset / compute per mjData, the state in d->userdata (so mj_copyData copies it and
+// mj_resetData clears it; all-zero = start afresh). Registered by ../register.cpp.
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "hydrostatic/binding/hydrostatic_drive.h"
+
 #include "hydrostatic/binding/ecu_link.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/circuit.h"
 #include "hydrostatic/ecu/ecu_params.h"
 #include "hydrostatic/hydro_units.h"
-#include "sim/front_drive.h"
 
 namespace gs {
 
@@ -33,16 +36,10 @@ class HydrostaticDrive : public FrontDrive {
   HydrostaticDrive(Layout layout, HydraulicsControl control, const mjModel* m, const ParamSet& p)
       : circuit_(layout, CircuitParams::from(p)), control_(control) {
     if (control_ == HydraulicsControl::Ecu) {
-      ecuParams_ = ecu::loadEcuParams(p);
+      ecuParams_ = ecu::loadEcuParams(p, layout == Layout::DualPumpPto ? ecu::PumpCircuit::DualPump
+                                                                        : ecu::PumpCircuit::SinglePumpDivider);
       // The ECU's pump displacement is per engine revolution (through the PTO gear).
       ecuParams_.pump_max_displacement_cc *= p.get("pump.pto_ratio");
-      if (layout == Layout::DualPumpPto) {
-        // One pump per motor, each commanded on its own (one loop each), and no divider valve
-        // between the pumps and the motors.
-        ecuParams_.pump_loops = 2;
-        ecuParams_.divider_loss_a_bar = ecuParams_.divider_loss_b_bar_per_lpm =
-            ecuParams_.divider_loss_c_bar_per_lpm2 = 0;
-      }
       link_.engine_reference_torque_Nm = ecuParams_.engine_reference_torque_Nm;
       link_.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
       link_.ccvs1_wheel_radius_m = p.get("ecu_link.ccvs1_wheel_radius_m");
@@ -69,7 +66,8 @@ class HydrostaticDrive : public FrontDrive {
     std::memset(d->userdata + kEcuLinkOffset, 0, sizeof(mjtNum) * kEcuLinkDoubles);  // ECU power-on
   }
 
-  double compute(const mjModel*, mjData* d, const FrontDriveInput& fi, HydraulicSignals& out) override {
+  double compute(const mjModel*, mjData* d, const FrontDriveInput& fi, FrontDriveSignals& host,
+                 double* detail) override {
     CircuitState s;
     std::memcpy(&s, d->userdata + kCircuitStateOffset, sizeof s);
     const DriveCommand cmd = control_ == HydraulicsControl::Ecu ? ecuCommand(d, s, fi) : command(*fi.in);
@@ -85,6 +83,7 @@ class HydrostaticDrive : public FrontDrive {
     }
     store(d, s);
     for (int m = 0; m < 2; ++m) d->ctrl[act_[m]] = r.wheel_torque_Nm[m];
+    HydraulicSignals out;
     fill(r, cmd, out);
     if (control_ == HydraulicsControl::Ecu) {
       // Logged: the controller's view (README.md "Outputs").
@@ -97,6 +96,7 @@ class HydrostaticDrive : public FrontDrive {
       out.ecu_rear_torque_Nm = ls.output.rear_torque_Nm;
       out.ecu_slip_relative = ls.output.slip_relative;
     }
+    publish(out, host, detail);
     return out.pump_torque_Nm;
   }
 
@@ -114,9 +114,10 @@ class HydrostaticDrive : public FrontDrive {
     EcuLinkState ls;
     std::memcpy(static_cast<void*>(&ls), d->userdata + kEcuLinkOffset, sizeof ls);
     const Signals& prev = *fi.prev;
+    const HydraulicSignals prevHyd = hydraulicSignals(prev);
     EcuSensors sn;
-    sn.motor_speed_left_rpm = prev.hyd.motor_speed_left_rpm;
-    sn.motor_speed_right_rpm = prev.hyd.motor_speed_right_rpm;
+    sn.motor_speed_left_rpm = prevHyd.motor_speed_left_rpm;
+    sn.motor_speed_right_rpm = prevHyd.motor_speed_right_rpm;
     const auto& t = circuit_.topology();
     for (int k = 0; k < circuit_.pumps(); ++k) {
       sn.port_a_bar[k] = s.p[t.pumpA[k]] / kPaPerBar;
@@ -204,7 +205,6 @@ class HydrostaticDrive : public FrontDrive {
     o.loss_friction_kW = r.power_W[E_FRICTION] * kW;
     o.loss_hub_kW = r.power_W[E_HUB] * kW;
     o.stored_power_kW = r.power_W[E_STORED] * kW;
-    o.newton_iterations = r.newton_iterations;
   }
 
   Circuit circuit_;
@@ -216,21 +216,21 @@ class HydrostaticDrive : public FrontDrive {
 
 }  // namespace
 
-int frontDriveStateSize(HydraulicsConfig config) {
+int hydrostaticStateSize(HydraulicsConfig config) {
   return config == HydraulicsConfig::None ? 0 : kFrontDriveDoubles;
 }
 
-std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjModel* m,
-                                           const ParamSet& p, HydraulicsControl control) {
+std::unique_ptr<FrontDrive> makeHydrostaticDrive(HydraulicsConfig config, const mjModel* m, const ParamSet& p,
+                                                 HydraulicsControl control) {
   switch (config) {
-    case HydraulicsConfig::None:
-      return nullptr;  // front axle dead: the wheels freewheel
     case HydraulicsConfig::SinglePumpDivider:
       return std::make_unique<HydrostaticDrive>(Layout::SinglePumpDivider, control, m, p);
     case HydraulicsConfig::DualPumpPto:
       return std::make_unique<HydrostaticDrive>(Layout::DualPumpPto, control, m, p);
+    case HydraulicsConfig::None:
+      break;
   }
-  return nullptr;
+  return nullptr;  // front axle dead: the wheels freewheel
 }
 
 }  // namespace gs

@@ -1,4 +1,4 @@
-#include "drive/drive_controls.h"
+#include "cli/drive/drive_controls.h"
 
 #include <algorithm>
 
