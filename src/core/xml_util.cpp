@@ -50,13 +50,16 @@ void expectName(const tinyxml2::XMLElement* e, const char* name, const std::stri
 
 void allowOnly(const tinyxml2::XMLElement* e, std::initializer_list<const char*> names,
                const std::string& file) {
+  allowOnly(e, std::vector<std::string>(names.begin(), names.end()), file);
+}
+
+void allowOnly(const tinyxml2::XMLElement* e, const std::vector<std::string>& all, const std::string& file) {
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     bool ok = false;
-    for (const char* n : names) ok = ok || std::string(a->Name()) == n;
+    for (const std::string& n : all) ok = ok || a->Name() == n;
     if (!ok) {
       std::string list;
-      std::vector<std::string> all;
-      for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string(n), all.push_back(n);
+      for (const std::string& n : all) list += (list.empty() ? "" : ", ") + n;
       throw InputError(file, e->GetLineNum(),
                        "unknown attribute of <" + std::string(e->Name()) + "> (got \"" +
                            a->Name() + "\", expected " + (all.empty() ? "none" : "one of " + list) +

@@ -4,6 +4,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace gs::xml {
 
@@ -16,6 +17,7 @@ const tinyxml2::XMLElement* parseRoot(tinyxml2::XMLDocument& doc, const std::str
 void expectName(const tinyxml2::XMLElement* e, const char* name, const std::string& file);
 void allowOnly(const tinyxml2::XMLElement* e, std::initializer_list<const char*> names,
                const std::string& file);
+void allowOnly(const tinyxml2::XMLElement* e, const std::vector<std::string>& names, const std::string& file);
 std::string required(const tinyxml2::XMLElement* e, const char* attr, const std::string& file);
 // Numeric attribute in [lo, hi]; `def` when absent.
 double number(const tinyxml2::XMLElement* e, const char* attr, const std::string& file, double lo,

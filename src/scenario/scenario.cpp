@@ -12,6 +12,7 @@
 #include "core/input_error.h"
 #include "core/suggest.h"
 #include "core/xml_util.h"
+#include "scenario/fields.h"
 
 namespace gs {
 
@@ -74,17 +75,6 @@ std::string dirOf(const std::string& path) {
   return pos == std::string::npos ? "." : path.substr(0, pos);
 }
 
-int integer(const XMLElement* e, const char* attr, const std::string& file, int lo, int hi) {
-  const std::string v = xml::required(e, attr, file);
-  const double x = parseNumber(v, file, e->GetLineNum(), attr);
-  if (x != std::floor(x) || x < lo || x > hi) {
-    std::ostringstream os;
-    os << attr << " out of range (got " << v << ", expected an integer " << lo << " .. " << hi << ")";
-    throw InputError(file, e->GetLineNum(), os.str());
-  }
-  return static_cast<int>(x);
-}
-
 }  // namespace
 
 int parseGear(const std::string& v, const std::string& file, int line, const std::string& what) {
@@ -107,19 +97,6 @@ int parseGear(const std::string& v, const std::string& file, int line, const std
   return static_cast<int>(x);
 }
 
-namespace {
-
-Mode parseMode(const XMLElement* e, const std::string& file) {
-  const std::string v = xml::required(e, "mode", file);
-  if (v == "park") return Mode::Park;
-  if (v == "work") return Mode::Work;
-  if (v == "travel") return Mode::Travel;
-  if (v == "creep") return Mode::Creep;
-  throw InputError(file, e->GetLineNum(), "unknown mode (got \"" + v + "\", expected park, work, travel or creep)");
-}
-
-}  // namespace
-
 void checkDraftChannels(const OperatorInputs& in, const std::string& file, int line) {
   if (in.blade_force_N > 0 && in.load_speed_kmh > 0) {
     char got[96];
@@ -131,6 +108,21 @@ void checkDraftChannels(const OperatorInputs& in, const std::string& file, int l
 
 namespace {
 
+// <at>'s attributes: t and the schedule channels.
+const std::vector<std::string>& atAttributes() {
+  static const std::vector<std::string> a = [] {
+    std::vector<std::string> v = {"t"};
+    for (const ScheduleChannel& ch : scheduleChannels()) v.push_back(ch.name);
+    return v;
+  }();
+  return a;
+}
+
+// Sets the scenario field `name` from attribute `attr` of `e`, when `e` has it.
+void setField(Scenario& sc, const XMLElement* e, const char* attr, const std::string& name, const std::string& file) {
+  if (const char* v = e->Attribute(attr)) findScenarioField(name)->set(sc, v, file, e->GetLineNum(), attr);
+}
+
 void parseSchedule(const XMLElement* s, const std::string& file, double duration, Schedule& out) {
   xml::allowOnly(s, {}, file);
   OperatorInputs cur;
@@ -138,10 +130,7 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
   bool first = true;
   for (const XMLElement* e = s->FirstChildElement(); e; e = e->NextSiblingElement()) {
     xml::expectName(e, "at", file);
-    xml::allowOnly(e, {"t", "gear", "throttle", "brake", "inching", "awd", "mode", "steer_deg",
-                       "blade_force_N", "diff_lock", "pump_cmd_pct", "motor_cmd_pct",
-                       "front_load_Nm", "direction", "divider_pos", "load_speed_kmh",
-                       "hill_start"}, file);
+    xml::allowOnly(e, atAttributes(), file);
     const int line = e->GetLineNum();
     const double t = xml::number(e, "t", file, 0, duration, NAN);
     if (!xml::hasAttr(e, "t")) throw InputError(file, line, "missing attribute t of <at>");
@@ -149,27 +138,9 @@ void parseSchedule(const XMLElement* s, const std::string& file, double duration
       throw InputError(file, line, "schedule times must not decrease (got t=" + std::string(e->Attribute("t")) +
                                        " after t=" + formatTime(lastT) + ")");
     if (first && t > 0) out.add({0.0, cur});  // defaults hold until the first row
-    if (xml::hasAttr(e, "gear")) cur.gear = parseGear(e->Attribute("gear"), file, line, "gear");
-    cur.throttle_pct = xml::number(e, "throttle", file, 0, 100, cur.throttle_pct);
-    cur.brake_pct = xml::number(e, "brake", file, 0, 100, cur.brake_pct);
-    cur.inching_pct = xml::number(e, "inching", file, 0, 100, cur.inching_pct);
-    if (xml::hasAttr(e, "awd")) cur.awd = integer(e, "awd", file, 0, 1) == 1;
-    if (xml::hasAttr(e, "hill_start")) cur.hill_start = integer(e, "hill_start", file, 0, 1) == 1;
-    if (xml::hasAttr(e, "diff_lock")) cur.diff_lock = integer(e, "diff_lock", file, 0, 1) == 1;
-    if (xml::hasAttr(e, "mode")) cur.mode = parseMode(e, file);
-    if (xml::hasAttr(e, "direction")) {
-      const int dir = integer(e, "direction", file, -1, 1);
-      if (dir == 0) throw InputError(file, line, "direction must be 1 or -1 (got 0)");
-      cur.direction = dir;
-    }
-    if (xml::hasAttr(e, "divider_pos")) cur.divider_pos = integer(e, "divider_pos", file, 0, 2);
-    cur.steer_deg = xml::number(e, "steer_deg", file, -25, 25, cur.steer_deg);
-    cur.blade_force_N = xml::number(e, "blade_force_N", file, 0, 5e5, cur.blade_force_N);
-    cur.load_speed_kmh = xml::number(e, "load_speed_kmh", file, 0, 40, cur.load_speed_kmh);
+    for (const ScheduleChannel& ch : scheduleChannels())
+      if (const char* v = e->Attribute(ch.name)) ch.set(cur, v, file, line, ch.name);
     checkDraftChannels(cur, file, line);
-    cur.pump_cmd_pct = xml::number(e, "pump_cmd_pct", file, -100, 100, cur.pump_cmd_pct);
-    cur.motor_cmd_pct = xml::number(e, "motor_cmd_pct", file, 0, 100, cur.motor_cmd_pct);
-    cur.front_load_Nm = xml::number(e, "front_load_Nm", file, 0, 1e5, cur.front_load_Nm);
     out.add({t, cur});
     lastT = t;
     first = false;
@@ -192,8 +163,9 @@ SurfaceRef parseSurface(const XMLElement* e, const std::string& file, const Para
       throw InputError(file, line, std::string("a custom surface needs both ") + muAttr + " and " + rrAttr);
     SurfaceRef s;
     s.name = "custom";
-    s.mu = xml::number(e, muAttr, file, 0.01, 2.0, 0);
-    s.rolling_resistance = xml::number(e, rrAttr, file, 0, 0.5, 0);
+    s.mu = parseRanged(muAttr, e->Attribute(muAttr), file, line, kFrictionRange.lo, kFrictionRange.hi);
+    s.rolling_resistance =
+        parseRanged(rrAttr, e->Attribute(rrAttr), file, line, kRollingResistanceRange.lo, kRollingResistanceRange.hi);
     s.slip_peak = xml::number(e, "slip_peak", file, 0.01, 0.9, p.get("terrain.custom_slip_peak"));
     s.slide_ratio = xml::number(e, "slide_ratio", file, 0.3, 1.0, p.get("terrain.custom_slide_ratio"));
     return s;
@@ -202,24 +174,15 @@ SurfaceRef parseSurface(const XMLElement* e, const std::string& file, const Para
   return surfaceFromParams(p, "dry_clay_loam", file, line);
 }
 
-void parseTerrain(const XMLElement* e, const std::string& file, const ParamSet& p, TerrainSpec& t) {
+void parseTerrain(const XMLElement* e, const std::string& file, Scenario& sc) {
   xml::allowOnly(e, {"type", "grade_percent", "flat_m", "slope_m", "top_m", "surface", "friction",
                      "rolling_resistance", "slip_peak", "slide_ratio", "surface_right",
                      "friction_right", "rolling_resistance_right"}, file);
-  const int line = e->GetLineNum();
-  const std::string type = e->Attribute("type") ? e->Attribute("type") : "flat";
-  if (type == "flat") t.type = TerrainType::Flat;
-  else if (type == "slope") t.type = TerrainType::Slope;
-  else if (type == "ramp") t.type = TerrainType::Ramp;
-  else if (type == "platform") t.type = TerrainType::Platform;
-  else throw InputError(file, line, "unknown terrain type (got \"" + type + "\", expected flat, slope, ramp or platform)");
-  // 100 % (45 deg) is far past any grader's traction; steeper is almost surely a typo.
-  t.grade_percent = xml::number(e, "grade_percent", file, -100, 100, 0);
-  if ((t.type == TerrainType::Flat || t.type == TerrainType::Platform) && t.grade_percent != 0)
-    throw InputError(file, line, "grade_percent needs type slope or ramp (got type " + type + ")");
-  t.flat_m = xml::number(e, "flat_m", file, 0, 1e4, t.flat_m);
-  t.slope_m = xml::number(e, "slope_m", file, 1, 1e4, t.slope_m);
-  t.top_m = xml::number(e, "top_m", file, 1, 1e4, t.top_m);
+  TerrainSpec& t = sc.terrain;
+  const ParamSet& p = sc.params;
+  for (const char* a : {"type", "grade_percent", "flat_m", "slope_m", "top_m"})
+    setField(sc, e, a, std::string("terrain.") + a, file);
+  checkGrade(t, file, e->GetLineNum());
   t.left = parseSurface(e, file, p, "surface", "friction", "rolling_resistance", nullptr);
   t.split = xml::hasAttr(e, "surface_right") || xml::hasAttr(e, "friction_right");
   t.right = parseSurface(e, file, p, "surface_right", "friction_right", "rolling_resistance_right", &t.left);
@@ -241,8 +204,10 @@ Scenario parseScenario(const XMLElement* root, const std::string& path, const Pa
   if (sc.name.empty() || sc.name.find_first_of("/\\ \t\"") != std::string::npos)
     throw InputError(path, root->GetLineNum(), "name must be a non-empty word without spaces, quotes or slashes (got \"" + sc.name + "\")");
   if (!xml::hasAttr(root, "duration")) throw InputError(path, root->GetLineNum(), "missing attribute duration of <scenario>");
-  sc.duration_s = xml::number(root, "duration", path, 1e-3, 1e6, 0);
-  sc.timestep_s = xml::number(root, "timestep", path, 1e-4, 0.005, 0.002);
+  setField(sc, root, "duration", "duration", path);
+  setField(sc, root, "timestep", "timestep", path);
+  // output_dt's range starts at the timestep here (the field's own range and checkConsistency's
+  // output_dt >= timestep in one message); default 0.01 s.
   sc.output_dt_s = xml::number(root, "output_dt", path, sc.timestep_s, 10.0, std::max(0.01, sc.timestep_s));
 
   sc.params = defaults;
@@ -270,7 +235,7 @@ Scenario parseScenario(const XMLElement* root, const std::string& path, const Pa
       sc.terrain.obstacles.push_back(o);
     } else if (n == "initial") {
       xml::allowOnly(e, {"heading_deg"}, path);
-      sc.initial.heading_deg = xml::number(e, "heading_deg", path, -180, 180, 0);
+      setField(sc, e, "heading_deg", "initial.heading_deg", path);
     } else if (n == "param") {
       xml::allowOnly(e, {"name", "value"}, path);
       const std::string pn = xml::required(e, "name", path);
@@ -289,21 +254,15 @@ Scenario parseScenario(const XMLElement* root, const std::string& path, const Pa
   }
   if (terrain) {
     auto obstacles = std::move(sc.terrain.obstacles);
-    parseTerrain(terrain, path, sc.params, sc.terrain);
+    parseTerrain(terrain, path, sc);
     sc.terrain.obstacles = std::move(obstacles);
   }
   else sc.terrain.left = sc.terrain.right = surfaceFromParams(sc.params, "dry_clay_loam", path, root->GetLineNum());
   if (hydraulics) {
     xml::allowOnly(hydraulics, {"config", "control"}, path);
-    const std::string ctl = hydraulics->Attribute("control") ? hydraulics->Attribute("control") : "ecu";
-    if (ctl == "ecu") sc.hydraulics_control = HydraulicsControl::Ecu;
-    else if (ctl == "manual") sc.hydraulics_control = HydraulicsControl::Manual;
-    else throw InputError(path, hydraulics->GetLineNum(), "unknown hydraulics control (got \"" + ctl + "\", expected ecu or manual)");
-    const std::string c = xml::required(hydraulics, "config", path);
-    if (c == "none") sc.hydraulics = HydraulicsConfig::None;
-    else if (c == "single_pump_divider") sc.hydraulics = HydraulicsConfig::SinglePumpDivider;
-    else if (c == "dual_pump_pto") sc.hydraulics = HydraulicsConfig::DualPumpPto;
-    else throw InputError(path, hydraulics->GetLineNum(), "unknown hydraulics config (got \"" + c + "\", expected single_pump_divider, dual_pump_pto or none)");
+    setField(sc, hydraulics, "control", "hydraulics.control", path);  // default ecu
+    xml::required(hydraulics, "config", path);
+    setField(sc, hydraulics, "config", "hydraulics.config", path);
   }
   if (schedule) parseSchedule(schedule, path, sc.duration_s, sc.schedule);
   else sc.schedule.add({0.0, OperatorInputs{}});

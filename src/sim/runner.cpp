@@ -12,6 +12,7 @@
 #include "core/input_error.h"
 #include "core/progress.h"
 #include "sim/energy_ledger.h"
+#include "sim/run_metrics.h"
 #include "sim/simulation.h"
 #include "sim/timeseries.h"
 
@@ -46,28 +47,8 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
 
 }  // namespace
 
-struct RunLog::Stats {
-  double max_speed_kmh = 0, max_pressure_bar = 0, max_engine_rpm = 0, min_engine_rpm = 1e9;
-  double x0 = 0, z0 = 0, path_m = 0, last_x = 0, last_y = 0, max_x = -1e9, min_x = 1e9, max_z = -1e9;
-  void add(const Signals& s, bool first) {
-    if (first) {
-      x0 = last_x = s.x_m;
-      last_y = s.y_m;
-      z0 = s.z_m;
-    }
-    max_speed_kmh = std::max(max_speed_kmh, std::fabs(s.vehicle_speed_kmh));
-    max_pressure_bar = std::max(max_pressure_bar, s.hyd.pressure_high_bar);
-    max_engine_rpm = std::max(max_engine_rpm, s.engine_speed_rpm);
-    min_engine_rpm = std::min(min_engine_rpm, s.engine_speed_rpm);
-    path_m += std::hypot(s.x_m - last_x, s.y_m - last_y);
-    last_x = s.x_m;
-    last_y = s.y_m;
-    max_x = std::max(max_x, s.x_m);
-    max_z = std::max(max_z, s.z_m);
-  }
-};
-
-RunLog::RunLog(const Simulation& sim, const RunOptions& opt) : dir_(opt.out_dir), st_(std::make_unique<Stats>()) {
+RunLog::RunLog(const Simulation& sim, const RunOptions& opt)
+    : dir_(opt.out_dir), metrics_(std::make_unique<RunMetrics>()) {
   const Scenario& sc = sim.scenario();
   makeDirs(dir_);
   if (opt.write_csv) csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv");
@@ -92,15 +73,15 @@ RunLog::~RunLog() = default;
 
 void RunLog::begin(const Simulation& sim) {
   if (csv_) csv_->write(sim.signals());
-  st_->add(sim.signals(), true);
+  metrics_->sample(sim.signals());
 }
 
 void RunLog::onStep(const Simulation& sim) {
   ledger_->add(sim.signals(), dt_);
-  st_->min_x = std::min(st_->min_x, sim.signals().x_m);  // rollback, every step
+  metrics_->step(sim);
   if (sim.steps() % every_ != 0) return;
   if (csv_) csv_->write(sim.signals());
-  st_->add(sim.signals(), false);
+  metrics_->sample(sim.signals());
 }
 
 void RunLog::fail(const Simulation& sim, const SimulationError& e) {
@@ -114,7 +95,6 @@ void RunLog::fail(const Simulation& sim, const SimulationError& e) {
 nlohmann::json RunLog::finish(const Simulation& sim, double duration_s) {
   if (csv_) csv_->close();
   const Scenario& sc = sim.scenario();
-  const Stats& st = *st_;
   nlohmann::json& j = j_;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   const Signals& s = sim.signals();
@@ -123,31 +103,8 @@ nlohmann::json RunLog::finish(const Simulation& sim, double duration_s) {
   j["steps"] = sim.steps();
   j["wall_time_s"] = wall;
   j["real_time_factor"] = wall > 0 ? duration_s / wall : 0.0;
-  j["distance_m"] = st.path_m;
-  j["displacement_x_m"] = s.x_m - st.x0;
-  j["height_gained_m"] = s.z_m - st.z0;
-  j["max_speed_kmh"] = st.max_speed_kmh;
-  j["final_speed_kmh"] = s.vehicle_speed_kmh;
-  j["max_pressure_bar"] = st.max_pressure_bar;
-  j["max_engine_speed_rpm"] = st.max_engine_rpm;
-  j["min_engine_speed_rpm"] = st.min_engine_rpm;
-  j["final_engine_speed_rpm"] = s.engine_speed_rpm;
-  j["final_x_m"] = s.x_m;
-  j["final_z_m"] = s.z_m;
-  const double nF = s.normal_N[FL] + s.normal_N[FR];
-  double nAll = 0;
-  for (double n : s.normal_N) nAll += n;
-  j["final_front_share"] = nAll > 0 ? nF / nAll : 0.0;
-  // Rollback: how far the tandem centre went back (-x, downhill on a slope) from where it started.
-  j["rollback_m"] = std::max(0.0, st.x0 - st.min_x);
-  j.update(ledger_->json(st.path_m, duration_s));
-  if (sc.terrain.type == TerrainType::Ramp) {
-    // Climbed: the tandem centre reached the flat top of the ramp.
-    j["climbed"] = st.max_x >= sc.terrain.flat_m + sc.terrain.slope_m;
-  } else if (sc.terrain.type == TerrainType::Slope) {
-    // Climbed: still moving up the slope at the end (neither stalled nor sliding back).
-    j["climbed"] = (s.x_m - st.x0) > 0 && s.vehicle_speed_kmh > 0.1;
-  }
+  metrics_->summary(sc, s, j);
+  j.update(ledger_->json(j["distance_m"].get<double>(), duration_s));
   writeJson(dir_ + "/summary.json", j);
   return j;
 }
@@ -182,7 +139,9 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   }
   if (tty) clearProgress();
   for (StepObserver* o : opt.observers) o->end(sim, true);
-  return log.finish(sim, sc.duration_s);
+  nlohmann::json j = log.finish(sim, sc.duration_s);
+  if (opt.metrics) j.update(log.metrics().metrics());
+  return j;
 }
 
 }  // namespace gs

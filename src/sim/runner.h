@@ -27,6 +27,7 @@ struct RunOptions {
   std::string out_dir;
   bool progress = false;   // progress bar on stderr
   bool write_csv = true;   // sweeps keep only the summary
+  bool metrics = false;    // the summary returned also carries the per-run metrics (run_metrics.h)
   std::vector<StepObserver*> observers;
 };
 
@@ -36,6 +37,7 @@ class TimeseriesWriter;
 // What `run` writes, for any loop that steps a Simulation (runScenario, `drive`): timeseries.csv
 // at the output rate and summary.json at the end.
 class EnergyLedger;
+class RunMetrics;
 
 class RunLog {
  public:
@@ -46,14 +48,14 @@ class RunLog {
   void onStep(const Simulation& sim);  // after every step: a row every output_dt
   // The run ended after `duration_s` simulated: closes the CSV, writes and returns the summary.
   nlohmann::json finish(const Simulation& sim, double duration_s);
+  const RunMetrics& metrics() const { return *metrics_; }
   // The run failed: closes the CSV, writes the summary with "complete": false.
   void fail(const Simulation& sim, const SimulationError& e);
 
  private:
-  struct Stats;
   std::string dir_;
   std::unique_ptr<TimeseriesWriter> csv_;
-  std::unique_ptr<Stats> st_;
+  std::unique_ptr<RunMetrics> metrics_;
   std::unique_ptr<EnergyLedger> ledger_;
   long every_;
   double dt_ = 0;

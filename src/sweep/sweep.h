@@ -11,7 +11,9 @@
 //
 // The first <vary> is the outermost loop (rows in grid order, the last <vary> changes fastest).
 // Each run's scenario is the base with the substitutions applied and is validated exactly like a
-// scenario (same ranges, same messages, naming the sweep file and the <vary> line).
+// scenario: one field table (scenario/fields.h) gives both the same ranges and messages; these
+// name the sweep file and the <vary> line. sweep_spec.cpp reads the file and builds the runs,
+// sweep_runner.cpp runs them, sweep_merge.cpp joins shards.
 //
 // Threads: every run builds its own Simulation (own mjModel and mjData). The host writes
 // geom_condim and body masses into the mjModel at load, so models are never shared.
@@ -112,19 +114,5 @@ SweepOutcome runSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs, 
 // one its shard.json describes, and a shard written twice with different rows. Returns warnings:
 // shards written more than once with the same rows (a requeued task).
 std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir);
-
-// Per-run metrics beyond summary.json, computed step by step (means over the run).
-// Returned keys are in knownOutputColumns().
-class Simulation;
-struct RunMetrics {
-  double n = 0, t_first = 0, t_last = 0;
-  double sum_speed = 0, sum_trac_f = 0, sum_trac_r = 0, sum_slip_f = 0, sum_slip_r = 0;
-  double sum_sync_err = 0, n_sync = 0;
-  double max_demand = 0, max_draft = 0, max_slip_r = 0, max_slip_f = 0, pull_moving = 0;
-  // Steady state: means over the last loadcar.steady_window_s of the run (a load-car point).
-  double steady_from_s = -1, n_steady = 0, st_draft = 0, st_speed = 0, st_slip_f = 0, st_slip_r = 0;
-  void add(const Simulation& sim);
-  nlohmann::json json() const;
-};
 
 }  // namespace gs

@@ -1,0 +1,238 @@
+// Runs a sweep's share of runs on threads (bisecting each when asked) and writes sweep.csv,
+// timing.csv and shard.json.
+#include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "core/input_error.h"
+#include "core/progress.h"
+#include "sim/runner.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_common.h"
+
+namespace gs {
+
+using namespace sweep_detail;
+
+namespace {
+
+std::string cell(const nlohmann::json& j, const std::string& key) {
+  if (!j.contains(key)) return "";
+  const auto& v = j[key];
+  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return fmtNum(v.get<double>());
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+// Who wrote a shard: the host and, under Slurm, the job, array task and restart count (a requeued
+// task keeps its job id and counts up SLURM_RESTART_COUNT).
+nlohmann::json shardWriter(const std::string& csvHash) {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  nlohmann::json w = {{"host", host}, {"sweep_csv_fnv1a64", csvHash}};
+  for (const char* v : {"SLURM_JOB_ID", "SLURM_ARRAY_JOB_ID", "SLURM_ARRAY_TASK_ID", "SLURM_RESTART_COUNT"})
+    if (const char* e = std::getenv(v)) {
+      std::string key = v;
+      std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
+      w[key] = e;
+    }
+  return w;
+}
+
+bool passes(const SweepBisect& b, const nlohmann::json& j) {
+  for (const SweepBisect::Condition& c : b.pass) {
+    if (!j.contains(c.column)) return false;
+    const auto& v = j[c.column];
+    const double x = v.is_boolean() ? (v.get<bool>() ? 1.0 : 0.0) : v.is_number() ? v.get<double>() : NAN;
+    if (c.op == 0 ? !(x != 0 && !std::isnan(x)) : c.op == '<' ? !(x < c.value) : !(x > c.value)) return false;
+  }
+  return true;
+}
+
+std::string headerLine(const SweepSpec& sp) {
+  std::string h = "run,name";
+  for (const SweepVary& v : sp.vary) h += "," + v.name;
+  if (sp.bisect.active()) h += "," + sp.bisect.name + "," + sp.bisect.name + "_fail,bisect_result,bisect_runs,bisect_failed";
+  h += ",complete";
+  for (const std::string& c : sp.outputs) h += "," + c;
+  return h;
+}
+
+void progressBar(std::size_t done, std::size_t total, double elapsed) {
+  char detail[48];
+  std::snprintf(detail, sizeof detail, "%zu/%zu runs", done, total);
+  drawProgress(total ? double(done) / total : 1.0, done ? elapsed * (total - done) / done : -1.0, detail);
+}
+
+struct RowResult {
+  std::string row;
+  double wall_s = 0, rtf = 0;
+  bool failed = false;
+  std::string error;
+};
+
+}  // namespace
+
+SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, const SweepOptions& opt) {
+  if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
+    throw InputError("--shard", 0, "bad shard (got " + std::to_string(opt.shard) + "/" + std::to_string(opt.shards) + ", expected I/N with 0 <= I < N)");
+  std::vector<const SweepRun*> mine;
+  for (const SweepRun& r : all)
+    if (static_cast<int>(r.index % opt.shards) == opt.shard) mine.push_back(&r);
+  makeDirs(opt.out_dir);
+  makeDirs(opt.out_dir + "/runs");
+  // shard.json is written last and marks the shard complete. An earlier write's mark goes first,
+  // so a task killed from here on leaves a shard that merge reports missing, not the earlier
+  // results. The earlier writes of the same shard of the same inputs are kept: a requeued task
+  // (or a repeated run) shows in the history, and merge reports it.
+  const std::string metaPath = opt.out_dir + "/shard.json";
+  const std::string inputs = fnv1a64(readBytes(sp.file) + '\0' + readBytes(sp.base_path));
+  nlohmann::json writes = nlohmann::json::array();
+  if (std::ifstream pf{metaPath}) {
+    const nlohmann::json prev = nlohmann::json::parse(pf, nullptr, false);
+    if (field(prev, "inputs_fnv1a64") == inputs && prev.contains("shard") && prev["shard"] == opt.shard &&
+        prev.contains("shards") && prev["shards"] == opt.shards && prev.contains("writes") && prev["writes"].is_array())
+      writes = prev["writes"];
+  }
+  std::remove(metaPath.c_str());
+
+  std::vector<RowResult> res(mine.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex errMu;
+  const char* env = std::getenv("GRADER_SIM_MODELS");
+  const std::string modelsDir = !opt.models_dir.empty() ? opt.models_dir : env && *env ? env : GRADER_SIM_MODELS_DIR;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= mine.size()) return;
+      const SweepRun& run = *mine[i];
+      RowResult& rr = res[i];
+      std::string row = std::to_string(run.index) + "," + run.name;
+      for (const std::string& v : run.values) row += "," + v;
+      const auto t0 = std::chrono::steady_clock::now();
+      nlohmann::json j;
+      // One simulation: the run's scenario, with the bisected field at `x` when there is one.
+      auto simulate = [&](const std::string& outDir, const std::string* x) {
+        RunOptions ro;
+        ro.out_dir = outDir;
+        ro.write_csv = sp.timeseries;
+        ro.metrics = true;
+        Scenario sc = sweepScenario(sp, run);
+        if (x) applySubstitution(sc, sp.bisect.name, *x, sp.file, sp.bisect.line);
+        return runScenario(sc, modelsDir, ro);
+      };
+      try {
+        if (!sp.bisect.active()) {
+          j = simulate(opt.out_dir + "/runs/" + run.name, nullptr);
+        } else {
+          const SweepBisect& b = sp.bisect;
+          int nRuns = 0, nFailed = 0;
+          std::map<double, nlohmann::json> tried;
+          auto ok = [&](double x) {
+            const std::string v = fmtNum(x);
+            nlohmann::json r;
+            try {
+              r = simulate(opt.out_dir + "/runs/" + run.name + "/" + b.name + "=" + v, &v);
+            } catch (const SimulationError&) {
+              r = {{"complete", false}};  // a run that diverges does not pass (counted)
+              ++nFailed;
+            }
+            ++nRuns;
+            tried[x] = r;
+            return passes(b, r);
+          };
+          double lo = b.from, hi = b.to;
+          std::string result = "ok";
+          if (!ok(lo)) { result = "none"; hi = lo; }
+          else if (ok(hi)) { result = "lower_bound"; lo = hi; }
+          else {
+            while (hi - lo > b.resolution * (1 + 1e-9)) {
+              const double mid = 0.5 * (lo + hi);
+              (ok(mid) ? lo : hi) = mid;
+            }
+          }
+          j = tried[lo];
+          row += "," + (result == "none" ? std::string() : fmtNum(lo)) + "," +
+                 (result == "lower_bound" ? std::string() : fmtNum(hi)) + "," + result + "," + std::to_string(nRuns) + "," + std::to_string(nFailed);
+        }
+      } catch (const std::exception& e) {
+        if (sp.bisect.active() && std::count(row.begin(), row.end(), ',') == 1 + long(run.values.size())) row += ",,,error,0,0";
+        rr.failed = true;
+        rr.error = e.what();
+        std::lock_guard<std::mutex> lk(errMu);
+        std::fprintf(stderr, "%s%s: %s\n", opt.progress && isatty(STDERR_FILENO) ? "\n" : "", run.name.c_str(), e.what());
+      }
+      rr.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rr.rtf = rr.wall_s > 0 ? run.duration_s / rr.wall_s : 0;
+      row += rr.failed ? ",0" : ",1";
+      for (const std::string& c : sp.outputs) row += "," + (rr.failed ? std::string() : cell(j, c));
+      rr.row = row;
+#ifdef __GLIBC__
+      // Each run compiles and frees a whole model; glibc keeps the freed pages (tools/soak.cpp
+      // measured the RSS creeping ~2 MiB per run with a flat heap). Give them back.
+      malloc_trim(0);
+#endif
+      done.fetch_add(1);
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const int nThreads = std::max(1, std::min<int>(opt.jobs, static_cast<int>(std::max<std::size_t>(1, mine.size()))));
+  std::vector<std::thread> threads;
+  for (int k = 0; k < nThreads; ++k) threads.emplace_back(worker);
+  const bool tty = opt.progress && !opt.quiet && isatty(STDERR_FILENO);
+  if (tty) {
+    while (done.load() < mine.size()) {
+      progressBar(done.load(), mine.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    progressBar(mine.size(), mine.size(), 0);
+    std::fprintf(stderr, "\n");
+  }
+  for (std::thread& t : threads) t.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::string header = headerLine(sp);
+  std::string csv = header + "\n", timing = "run,name,wall_time_s,real_time_factor\n";
+  SweepOutcome out;
+  out.runs_total = all.size();
+  out.runs_done = mine.size();
+  out.wall_s = wall;
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    csv += res[i].row + "\n";
+    char b[128];
+    std::snprintf(b, sizeof b, "%zu,%s,%.4f,%.3f\n", mine[i]->index, mine[i]->name.c_str(), res[i].wall_s, res[i].rtf);
+    timing += b;
+    out.runs_failed += res[i].failed;
+    out.run_wall_sum_s += res[i].wall_s;
+  }
+  writeText(opt.out_dir + "/sweep.csv", csv);
+  writeText(opt.out_dir + "/timing.csv", timing);
+  const std::string csvHash = fnv1a64(csv);
+  writes.push_back(shardWriter(csvHash));
+  nlohmann::json meta = {{"sweep", sp.name}, {"file", sp.file}, {"runs", all.size()},
+                         {"shard", opt.shard}, {"shards", opt.shards}, {"header", header},
+                         {"inputs_fnv1a64", inputs}, {"sweep_csv_fnv1a64", csvHash}, {"writes", writes}};
+  nlohmann::json tj = {{"jobs", nThreads}, {"runs", mine.size()}, {"wall_s", wall},
+                       {"runs_per_min", wall > 0 ? 60.0 * mine.size() / wall : 0.0},
+                       {"failed", out.runs_failed}};
+  writeText(opt.out_dir + "/timing.json", tj.dump(2) + "\n");
+  writeText(metaPath, meta.dump(2) + "\n");
+  return out;
+}
+
+}  // namespace gs
