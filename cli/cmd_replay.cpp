@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/files.h"
 #include "core/input_error.h"
 #include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/ecu/ecu_params.h"
@@ -63,17 +64,7 @@ void write(const std::string& out, const std::string& text) {
     std::cout << text;
     return;
   }
-  // Written under a temporary name and renamed: a failed write leaves nothing behind.
-  const std::string tmp = out + ".tmp";
-  bool ok;
-  {
-    std::ofstream f(tmp);
-    ok = static_cast<bool>(f << text);
-  }
-  if (!ok || std::rename(tmp.c_str(), out.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(out, 0, "cannot write the output");
-  }
+  writeFileAtomic(out, text);  // a failed write leaves nothing behind
 }
 
 std::string ecuReplay(const std::string& path, double fixedDt) {

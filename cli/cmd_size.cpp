@@ -5,7 +5,6 @@
 // traction-speed characteristic (FILE.png via gnuplot, plus FILE.csv and FILE.gp next to it).
 // Everything is computed before anything is written; files appear only when all of them could be
 // written (temporary names, renamed at the end).
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -18,6 +17,7 @@
 
 #include "cli/commands.h"
 #include "core/input_error.h"
+#include "render/gnuplot.h"
 #include "scenario/scenario.h"
 #include "sizing/report.h"
 #include "sizing/sizing.h"
@@ -185,8 +185,6 @@ class Staged {
   bool committed_ = false;
 };
 
-bool haveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
 std::string stem(const std::string& png) {
   const auto slash = png.find_last_of('/');
   const auto dot = png.find_last_of('.');
@@ -221,15 +219,17 @@ int run(const SizeArgs& a) {
     const std::string base = stem(a.plot);
     const std::string csv = base + ".csv", gp = base + ".gp";
     staged.add(csv, sizing::characteristicCsv(r));
-    if (haveGnuplot()) {
+    if (render::haveGnuplot()) {
       // Draw from the staged CSV into a staged PNG; the kept script names the final files.
       const std::string tag = ".tmp" + std::to_string(::getpid());
       const std::string tmpCsv = csv + tag, tmpPng = a.plot + tag, runGp = gp + ".run" + tag;
       staged.adopt(tmpPng, a.plot);
       { std::ofstream(runGp) << sizing::gnuplotScript(s, r, tmpCsv, tmpPng); }
-      const int rc = std::system(("gnuplot '" + runGp + "' 2>/dev/null").c_str());
+      const std::string log = runGp + ".log";
+      const std::string why = render::runGnuplot(runGp, log);
       std::remove(runGp.c_str());
-      if (rc != 0 || !std::ifstream(tmpPng)) throw std::runtime_error("gnuplot failed to draw " + a.plot);
+      std::remove(log.c_str());
+      if (!why.empty() || !std::ifstream(tmpPng)) throw std::runtime_error("gnuplot failed to draw " + a.plot);
       staged.add(gp, sizing::gnuplotScript(s, r, csv, a.plot));
       notes.push_back("wrote " + a.plot + " (data " + csv + ", script " + gp + ")");
     } else {

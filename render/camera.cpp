@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/suggest.h"
+#include "core/units.h"
 #include "render/flag_error.h"
 #include "render/video_settings.h"
 
@@ -11,7 +12,7 @@ namespace gs::render {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 // Time constants of the follow filters [s]: long enough to take out the tandem bounce and the
 // steering jitter, short enough that a turn stays framed.
 constexpr double kHeadingTau = 0.8, kPitchTau = 0.8, kHeightTau = 0.3;
@@ -21,7 +22,7 @@ double follow(double state, double target, double dt, double tau) {
   return target + (state - target) * std::exp(-dt / tau);
 }
 
-double wrapPi(double a) { return std::remainder(a, 2 * M_PI); }
+double wrapPi(double a) { return std::remainder(a, 2 * kPi); }
 
 }  // namespace
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
+
 namespace gs::render {
 
 namespace {
@@ -24,7 +26,7 @@ double slipTint(double slip) {
 void displaySlip(const Signals& s, double tyre_radius_m, double out[kWheels]) {
   const double v = std::fabs(s.vehicle_speed_kmh) / 3.6;
   for (int w = 0; w < kWheels; ++w) {
-    const double surface = std::fabs(s.wheel_speed_rpm[w]) * M_PI / 30.0 * tyre_radius_m;
+    const double surface = std::fabs(s.wheel_speed_rpm[w]) * kRadpsPerRpm * tyre_radius_m;
     out[w] = std::max(v, surface) < kSlipMinSpeedMps ? std::nan("") : s.slip[w];
   }
 }

@@ -4,14 +4,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/model_ids.h"
+#include "sim/signals.h"
+
 namespace gs::render {
 
 namespace {
 
-int need(const mjModel* m, int type, const char* name) {
-  const int id = mj_name2id(m, type, name);
-  if (id < 0) throw std::runtime_error(std::string("render: the model has no '") + name + "'");
-  return id;
+int need(const mjModel* m, mjtObj type, const std::string& name) {
+  return gs::need(m, type, name, "models/grader.xml", "the renderer");
 }
 
 }  // namespace
@@ -21,8 +22,7 @@ MachineIds::MachineIds(const mjModel* m) {
   front_frame = need(m, mjOBJ_BODY, "front_frame");
   moldboard = need(m, mjOBJ_BODY, "moldboard");
   blade_site = need(m, mjOBJ_SITE, "blade_edge");
-  const char* names[6] = {"wheel_fl", "wheel_fr", "wheel_rl_f", "wheel_rl_b", "wheel_rr_f", "wheel_rr_b"};
-  for (int w = 0; w < 6; ++w) wheel[w] = need(m, mjOBJ_BODY, names[w]);
+  for (int w = 0; w < kWheels; ++w) wheel[w] = need(m, mjOBJ_BODY, std::string("wheel_") + kWheelNames[w]);
   tyre_radius_m = m->geom_size[3 * need(m, mjOBJ_GEOM, "tyre_fl")];
 }
 

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "render/gnuplot.h"  // haveGnuplot
+
 namespace gs::render {
 
 struct PlotResult {
@@ -25,7 +27,5 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
 PlotResult writeComparePlots(const std::vector<std::string>& csvPaths, const std::vector<std::string>& labels,
                              const std::vector<std::string>& columns, const std::string& dir);
 
-// Whether a `gnuplot` executable is on PATH (checked before a run that asks for plots).
-bool haveGnuplot();
 
 }  // namespace gs::render

@@ -13,16 +13,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/files.h"
 #include "render/flag_error.h"
 
 namespace gs::render {
 
 namespace {
-
-std::string dirOf(const std::string& p) {
-  const auto s = p.rfind('/');
-  return s == std::string::npos ? "." : (s == 0 ? "/" : p.substr(0, s));
-}
 
 std::string baseOf(const std::string& p) {
   const auto s = p.rfind('/');

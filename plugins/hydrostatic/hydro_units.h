@@ -1,7 +1,7 @@
 #pragma once
 // Unit conversions at the hydraulic parameter interfaces (SI inside: Pa, m^3/s, m^3/rad, rad/s).
 // Thesis formulas use bar, L/min, cc/rev and rpm; the factors below are exact.
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs::hyd {
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/files.h"  // isRegularFile, which lived here (src/sizing still finds it this way)
+
 namespace gs {
 
 // A time [s] with the digits that matter: at most 4 decimals (0.1 ms, finer than any timestep
@@ -45,7 +47,6 @@ class InputError : public std::runtime_error {
 // Throws InputError(path, 0, ...) unless `path` is a readable regular file (not a directory,
 // FIFO or device: reading those can block or never end).
 void requireRegularFile(const std::string& path);
-bool isRegularFile(const std::string& path);
 
 // A simulation that failed (divergence, NaN): exit 3, with the simulated time and the cause.
 class SimulationError : public std::runtime_error {

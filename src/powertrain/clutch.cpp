@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
+
 namespace gs {
 
 ClutchParams ClutchParams::from(const ParamSet& ps) {
@@ -49,7 +51,7 @@ ClampedAffine Clutch::begin(const Transmission& tr, double ratio, double engine_
   const double t_est = e_.stickTorque(engine_speed_radps / ratio - output_speed_radps);
   const double h = tr.inputTorqueFactor(t_est * output_speed_radps);
   const double ramp = p_.engage_time_s > 0 ? std::min(1.0, since_engage_s_ / p_.engage_time_s) : 1.0;
-  const double rpm = engine_speed_radps * 60.0 / (2.0 * M_PI);
+  const double rpm = engine_speed_radps * kRpmPerRadps;
   const double x = std::clamp((rpm - p_.antistall_low_rpm) / (p_.antistall_high_rpm - p_.antistall_low_rpm), 0.0, 1.0);
   const double antistall = x * x * (3.0 - 2.0 * x);
   const double cap_in = std::max(capacity_in_Nm, 0.0) * ramp * antistall;

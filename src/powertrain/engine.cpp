@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "powertrain/param_check.h"
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs {
 

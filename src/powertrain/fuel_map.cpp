@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
 #include "powertrain/engine.h"
 #include "powertrain/param_check.h"
 
@@ -58,7 +59,7 @@ double FuelMap::rateLph(double n, double Ti, double Tf) const {
   const double T = Ti - Tf;
   if (T < 0) return Tf > 0 ? noLoad * Ti / Tf : noLoad;
   auto rate = [&](double t) {  // g/kWh x Nm x rad/s / 1000 = g/h -> l/h
-    return fuelPerRad(n, t) * n * (2 * M_PI / 60) / 1000 / 1000 / p_.density_kg_per_l;
+    return fuelPerRad(n, t) * n * kRadpsPerRpm / 1000 / 1000 / p_.density_kg_per_l;
   };
   const double T1 = p_.torque_Nm.front();
   if (T >= T1) return rate(T);

@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "powertrain/param_check.h"
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/params.h"
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs {
 

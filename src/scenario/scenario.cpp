@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/files.h"
 #include "core/input_error.h"
 #include "core/suggest.h"
 #include "core/xml_util.h"
@@ -69,11 +70,6 @@ SurfaceRef surfaceFromParams(const ParamSet& p, const std::string& name, const s
 namespace {
 
 using tinyxml2::XMLElement;
-
-std::string dirOf(const std::string& path) {
-  const auto pos = path.find_last_of('/');
-  return pos == std::string::npos ? "." : path.substr(0, pos);
-}
 
 }  // namespace
 

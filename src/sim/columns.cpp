@@ -69,10 +69,10 @@ const std::map<std::string, std::string>& meanings() {
         {"draft_power_kW", "draft force x travel speed: the drawbar work rate"},
         {"fuel_rate_lph", "engine fuel flow from the BSFC map at this speed and torque (models/params/engine.xml)"},
     };
-    const char* wheels[][2] = {{"fl", "front left"},      {"fr", "front right"},    {"rl_f", "left tandem, front"},
-                               {"rl_b", "left tandem, back"}, {"rr_f", "right tandem, front"}, {"rr_b", "right tandem, back"}};
-    for (const auto& w : wheels) {
-      const std::string id = w[0], where = w[1];
+    const char* place[kWheels] = {"front left",        "front right",        "left tandem, front",
+                                   "left tandem, back", "right tandem, front", "right tandem, back"};
+    for (int w = 0; w < kWheels; ++w) {
+      const std::string id = kWheelNames[w], where = place[w];
       d["normal_" + id + "_N"] = "contact normal force, " + where;
       d["traction_" + id + "_N"] = "longitudinal ground force, " + where + " (+ forward)";
       d["slip_" + id] = "longitudinal slip, " + where;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/units.h"
+
 namespace gs {
 
 namespace {
@@ -10,7 +12,7 @@ const char* kLossNames[8] = {"leakage", "relief", "charge_relief", "makeup",
 }
 
 void EnergyLedger::add(const Signals& s, double dt) {
-  const double w = s.engine_speed_rpm * (2 * M_PI / 60);
+  const double w = s.engine_speed_rpm * kRadpsPerRpm;
   fuel_l_ += s.fuel_rate_lph * dt / 3600;
   engine_kJ_ += (s.engine_torque_Nm - s.engine_friction_Nm) * w / 1000 * dt;  // brake work
   friction_kJ_ += s.engine_friction_Nm * w / 1000 * dt;

@@ -1,14 +1,12 @@
 #include "sim/runner.h"
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 
+#include "core/files.h"
 #include "core/input_error.h"
 #include "core/progress.h"
 #include "sim/energy_ledger.h"
@@ -18,32 +16,9 @@
 
 namespace gs {
 
-void makeDirs(const std::string& dir) {
-  std::string cur;
-  size_t pos = 0;
-  while (pos != std::string::npos) {
-    pos = dir.find('/', pos + 1);
-    cur = dir.substr(0, pos);
-    if (cur.empty()) continue;
-    if (mkdir(cur.c_str(), 0755) != 0 && errno != EEXIST)
-      throw InputError(dir, 0, std::string("cannot create output directory (") + std::strerror(errno) + ")");
-  }
-  struct stat st;
-  if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || access(dir.c_str(), W_OK) != 0)
-    throw InputError(dir, 0, "output directory is not a writable directory");
-}
-
 namespace {
 
-void writeJson(const std::string& path, const nlohmann::json& j) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw InputError(path, 0, "cannot write the output file");
-    f << j.dump(2) << "\n";
-  }
-  std::rename(tmp.c_str(), path.c_str());
-}
+void writeJson(const std::string& path, const nlohmann::json& j) { writeFileAtomic(path, j.dump(2) + "\n"); }
 
 }  // namespace
 

@@ -68,7 +68,4 @@ class RunLog {
 // summary says "complete": false with the time and cause, then the error is rethrown.
 nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt);
 
-// mkdir -p; throws InputError naming the directory when it cannot.
-void makeDirs(const std::string& dir);
-
 }  // namespace gs

@@ -9,6 +9,8 @@
 namespace gs {
 
 enum Wheel { FL = 0, FR, RL_F, RL_B, RR_F, RR_B, kWheels };
+// Their names, in enum order, as the model's bodies and joints and the CSV's columns end.
+constexpr const char* kWheelNames[kWheels] = {"fl", "fr", "rl_f", "rl_b", "rr_f", "rr_b"};
 inline bool isFront(int w) { return w == FL || w == FR; }
 
 // What the front drive reports each step that the host itself uses (front_drive.h): the drive

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/units.h"
+#include "sim/model_ids.h"
 #include "sim/scene_builder.h"
 #include "sim/wrench.h"
 
@@ -11,13 +13,8 @@ namespace gs {
 
 namespace {
 
-const char* kWheelNames[kWheels] = {"fl", "fr", "rl_f", "rl_b", "rr_f", "rr_b"};
-constexpr double kRadPerSToRpm = 60.0 / (2.0 * M_PI);
-
 int need(const mjModel* m, mjtObj type, const std::string& name, const std::string& file) {
-  const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw InputError(file, 0, "the machine model lacks " + name + " (a name the simulator binds to)");
-  return id;
+  return gs::need(m, type, name, file, "the simulator");
 }
 
 void normalize3(mjtNum v[3]) {
@@ -137,7 +134,7 @@ void Vehicle::reset(const mjModel* m, mjData* d) const {
   mj_resetData(m, d);
   // Turn the level pose to the initial heading about z, then tilt it onto the terrain at x = 0
   // about the world y axis through the origin (a slope rises along +x).
-  const double yaw = initial_.heading_deg * M_PI / 180.0;
+  const double yaw = initial_.heading_deg * kPi / 180.0;
   const double a = terrainPitch(terrain_, 0.0);
   mjtNum qyaw[4] = {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)};
   mjtNum qtilt[4] = {std::cos(-a / 2), 0, std::sin(-a / 2), 0};
@@ -188,7 +185,7 @@ void Vehicle::applyTyres(const mjModel* m, mjData* d, double dt) {
     mj_objectVelocity(m, d, mjOBJ_XBODY, body, vel, 0);
     const mjtNum* axle = d->xaxis + 3 * ids_.wheel_jnt[w];
     const double spin = mju_dot3(vel, axle);
-    sig_.wheel_speed_rpm[w] = spin * kRadPerSToRpm;
+    sig_.wheel_speed_rpm[w] = spin * kRpmPerRadps;
     const Contact& c = contact_[w];
     if (c.n == 0) {
       sig_.traction_N[w] = sig_.lateral_N[w] = sig_.slip[w] = 0;
@@ -300,7 +297,7 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
     d->ctrl[ids_.act_brake[w]] = t;
     sig_.brake_torque_Nm[w] = t;
   }
-  d->ctrl[ids_.act_articulation] = in.steer_deg * M_PI / 180.0;
+  d->ctrl[ids_.act_articulation] = in.steer_deg * kPi / 180.0;
 
   sig_.gear_engaged = po.gear_engaged;
   sig_.shifting = po.shifting;
@@ -334,9 +331,9 @@ void Vehicle::afterStep(const mjModel* m, mjData* d) {
   sig_.x_m = p[0];
   sig_.y_m = p[1];
   sig_.z_m = p[2];
-  sig_.pitch_deg = std::asin(std::max(-1.0, std::min(1.0, R[6]))) * 180.0 / M_PI;
-  sig_.heading_deg = std::atan2(R[3], R[0]) * 180.0 / M_PI;
-  sig_.articulation_deg = d->qpos[m->jnt_qposadr[ids_.articulation_jnt]] * 180.0 / M_PI;
+  sig_.pitch_deg = std::asin(std::max(-1.0, std::min(1.0, R[6]))) * 180.0 / kPi;
+  sig_.heading_deg = std::atan2(R[3], R[0]) * 180.0 / kPi;
+  sig_.articulation_deg = d->qpos[m->jnt_qposadr[ids_.articulation_jnt]] * 180.0 / kPi;
 }
 
 }  // namespace gs

@@ -31,16 +31,6 @@ std::string readBytes(const std::string& path) {
   return ss.str();
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw InputError(path, 0, "cannot write the output file");
-    f << text;
-  }
-  std::rename(tmp.c_str(), path.c_str());
-}
-
 std::string fnv1a64(const std::string& bytes) {
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;

@@ -1,5 +1,5 @@
 #pragma once
-// What the sweep's spec, runner and merge share: number formatting, whole-file reads and writes,
+// What the sweep's spec, runner and merge share: number formatting, whole-file reads,
 // the fingerprints of shard.json.
 #include <nlohmann/json.hpp>
 
@@ -13,8 +13,6 @@ std::string fmtNum(double x);
 std::vector<std::string> splitWords(const std::string& s);
 // The bytes of a file; InputError when it cannot be read.
 std::string readBytes(const std::string& path);
-// Written to PATH.tmp, then renamed over PATH.
-void writeText(const std::string& path, const std::string& text);
 // FNV-1a, 64 bit, as 16 hex digits: a stable fingerprint of a file's bytes (not a security hash).
 std::string fnv1a64(const std::string& bytes);
 // A string field of shard.json, or "" when it is absent or not a string (an older or edited file).

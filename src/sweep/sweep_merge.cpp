@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/files.h"
 #include "core/input_error.h"
-#include "sim/runner.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_common.h"
 
@@ -121,12 +121,12 @@ std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const
   std::string csv = header + "\n", timing = "run,name,wall_time_s,real_time_factor\n";
   for (const auto& kv : rows) csv += kv.second + "\n";
   for (const auto& kv : timingRows) timing += kv.second + "\n";
-  writeText(outDir + "/sweep.csv", csv);
-  writeText(outDir + "/timing.csv", timing);
+  writeFileAtomic(outDir + "/sweep.csv", csv);
+  writeFileAtomic(outDir + "/timing.csv", timing);
   nlohmann::json meta = {{"sweep", name}, {"runs", total}, {"shard", 0}, {"shards", 1}, {"header", header},
                          {"merged_from", dirs}};
   if (!inputs.empty()) meta["inputs_fnv1a64"] = inputs;
-  writeText(outDir + "/shard.json", meta.dump(2) + "\n");
+  writeFileAtomic(outDir + "/shard.json", meta.dump(2) + "\n");
   return warnings;
 }
 

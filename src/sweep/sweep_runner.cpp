@@ -17,6 +17,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/files.h"
 #include "core/input_error.h"
 #include "core/progress.h"
 #include "sim/runner.h"
@@ -220,8 +221,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
     out.runs_failed += res[i].failed;
     out.run_wall_sum_s += res[i].wall_s;
   }
-  writeText(opt.out_dir + "/sweep.csv", csv);
-  writeText(opt.out_dir + "/timing.csv", timing);
+  writeFileAtomic(opt.out_dir + "/sweep.csv", csv);
+  writeFileAtomic(opt.out_dir + "/timing.csv", timing);
   const std::string csvHash = fnv1a64(csv);
   writes.push_back(shardWriter(csvHash));
   nlohmann::json meta = {{"sweep", sp.name}, {"file", sp.file}, {"runs", all.size()},
@@ -230,8 +231,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   nlohmann::json tj = {{"jobs", nThreads}, {"runs", mine.size()}, {"wall_s", wall},
                        {"runs_per_min", wall > 0 ? 60.0 * mine.size() / wall : 0.0},
                        {"failed", out.runs_failed}};
-  writeText(opt.out_dir + "/timing.json", tj.dump(2) + "\n");
-  writeText(metaPath, meta.dump(2) + "\n");
+  writeFileAtomic(opt.out_dir + "/timing.json", tj.dump(2) + "\n");
+  writeFileAtomic(metaPath, meta.dump(2) + "\n");
   return out;
 }
 

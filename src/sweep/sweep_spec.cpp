@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/files.h"
 #include "core/input_error.h"
 #include "core/suggest.h"
 #include "core/xml_util.h"
@@ -20,11 +21,6 @@ using namespace sweep_detail;
 namespace {
 
 using tinyxml2::XMLElement;
-
-std::string dirOf(const std::string& path) {
-  const auto pos = path.find_last_of('/');
-  return pos == std::string::npos ? "." : path.substr(0, pos);
-}
 
 const std::vector<std::string> kSummaryColumns = {
     "grade_percent", "surface", "surface_right", "hydraulics", "terrain", "duration_s", "steps",

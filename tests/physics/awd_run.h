@@ -10,7 +10,7 @@
 
 #include "harness.h"
 #include "hydrostatic/binding/hydraulic_signals.h"
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs::test {
 

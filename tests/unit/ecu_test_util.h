@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/params.h"
+#include "core/units.h"
 #include "hydrostatic/ecu/ecu.h"
 #include "hydrostatic/ecu/ecu_params.h"
 #include "hydrostatic/ecu/j1939.h"
@@ -20,7 +21,7 @@ inline const EcuParams& defaultParams() {
   return p;
 }
 
-constexpr double kPi = 3.14159265358979323846;
+using gs::kPi;  // core/units.h
 
 // The machine as the sensors and the other controllers see it.
 struct Machine {

@@ -19,7 +19,7 @@
 #include "powertrain/powertrain.h"
 #include "powertrain/throttle.h"
 #include "powertrain/transmission.h"
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs {
 namespace {

@@ -16,6 +16,7 @@
 #include "hydrostatic/circuit.h"
 #include "hydrostatic/ecu/ecu_params.h"
 #include "hydrostatic/hydro_units.h"
+#include "sim/model_ids.h"
 
 namespace gs {
 
@@ -26,9 +27,7 @@ using namespace hyd;
 constexpr double kW = 1e-3;      // W -> kW
 
 int need(const mjModel* m, mjtObj type, const char* name) {
-  const int id = mj_name2id(m, type, name);
-  if (id < 0) throw InputError("models/grader.xml", 0, std::string("the hydrostatic front drive needs ") + name + " in the model");
-  return id;
+  return gs::need(m, type, name, "models/grader.xml", "the hydrostatic front drive");
 }
 
 class HydrostaticDrive : public FrontDrive {

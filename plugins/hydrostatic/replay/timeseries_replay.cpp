@@ -8,7 +8,7 @@
 #include "core/input_error.h"
 #include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/ecu/ecu_params.h"
-#include "powertrain/units.h"
+#include "core/units.h"
 
 namespace gs {
 
