@@ -1,6 +1,6 @@
 #pragma once
-// What commands the circuit each step: the seam between the controller (the AWD ECU, a later
-// issue; or the schedule in manual control) and the hydraulics.
+// What commands the circuit each step: the seam between the controller (the AWD ECU, ecu/, or
+// the schedule in manual control; binding/hydrostatic_drive.cpp maps either) and the hydraulics.
 namespace gs::hyd {
 
 struct DriveCommand {

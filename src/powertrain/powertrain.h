@@ -72,7 +72,6 @@ class Powertrain {
   const PowertrainParams& params() const { return p_; }
   const Engine& engine() const { return engine_; }
   const Transmission& transmission() const { return transmission_; }
-  double governorIntegratorNm() const { return governor_.integratorNm(); }
 
  private:
   PowertrainParams p_;

@@ -6,7 +6,7 @@
 // parameters are loaded once, outside the step (ecu_params.h).
 //
 //   EcuParams p = loadEcuParams(paramSet);   // once
-//   EcuState  s{};                           // zero state = power-on (ecuReset)
+//   EcuState  s{};                           // zero state = power-on
 //   every cycle: EcuOutput o = ecuStep(p, s, in, dt);
 //
 // Control law (README.md in this folder; thesis 4.1.3-4.1.4, eq. 4.3-4.26 as the inner loop):
@@ -251,8 +251,6 @@ struct EcuState {
   bool creep_drive = false;     // the engagement under way leads to Creep (else Active)
   bool release_open = false;    // Release, second step: clutches opening, pump at freewheel
 };
-
-inline void ecuReset(EcuState& s) { s = EcuState{}; }
 
 // One control cycle of dt seconds (dt > 0). Pure: output from (params, state, input) only.
 EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt);
