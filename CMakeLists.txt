@@ -112,7 +112,7 @@ if(BENCH_SOURCES)
 endif()
 
 # Stand-alone MJCF checker (mass, static loads, deflection): build/check_model models/scene_flat.xml
-add_executable(check_model tests/tools/check_model.cpp)
+add_executable(check_model tools/check_model.cpp)
 target_link_libraries(check_model PRIVATE mujoco::mujoco)
 
 # Long seeded soak of the whole machine (tools/soak.cpp; not a ctest: an hour of simulated time).

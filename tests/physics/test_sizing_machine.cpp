@@ -186,7 +186,6 @@ std::string whyNotSimulable(const Sized& s) {
 // Platform rig, manual hydraulics at full engine speed; returns the means over the last 2 s.
 struct RigMeans {
   double wheel_rpm = 0, dyno_torque_Nm = 0, dp_bar = 0, engine_rpm = 0;
-  bool front_drive = false;
 };
 
 RigMeans rig(const Sized& s, const std::string& name, double pump_pct, double motor_pct, double load_Nm) {
@@ -200,8 +199,6 @@ RigMeans rig(const Sized& s, const std::string& name, double pump_pct, double mo
   const gs::Scenario sc = gs::test::scenario(name, xml.str());
   gs::Simulation sim(sc, GRADER_SIM_MODELS_DIR);
   RigMeans m;
-  m.front_drive = sim.hasFrontDrive();
-  if (!m.front_drive) return m;
   sim.settle();
   int n = 0;
   while (sim.time() < sc.duration_s) {
@@ -229,7 +226,6 @@ TEST(SizingRoundTrip, MaxSpeedOnPlatformRig) {
   const double wheelTorqueAtVmin = gs::sizing::motorTorqueNm(s.r.V_motor_min_cc, s.spec.max_dp_bar) *
                                    s.spec.eta_motor_hm * s.spec.hub_ratio * s.spec.eta_hub;
   const RigMeans m = rig(s, "speed", 100, 0, 0.9 * wheelTorqueAtVmin);
-  if (!m.front_drive) GTEST_SKIP() << "hydrostatic plugin binding not built yet (makeFrontDrive gives no front drive)";
   const double v_kmh = m.wheel_rpm * 2 * M_PI / 60 * s.spec.wheel_radius_m * 3.6;
   std::printf("round trip speed: sized %.2f km/h, simulated %.2f km/h (%+.2f %%), engine %.0f rpm, dp %.0f bar\n",
               s.r.v_max_kmh, v_kmh, 100 * (v_kmh / s.r.v_max_kmh - 1), m.engine_rpm, m.dp_bar);
@@ -243,7 +239,6 @@ TEST(SizingRoundTrip, MaxTractionOnPlatformRig) {
   // the wheels slow to a crawl, the cross-port relief (set to max_dp) caps the pressure and the
   // dynamometer reads the drive's maximum torque.
   const RigMeans m = rig(s, "traction", 30, 100, 1.3 * s.r.wheel_torque_Nm);
-  if (!m.front_drive) GTEST_SKIP() << "hydrostatic plugin binding not built yet (makeFrontDrive gives no front drive)";
   const double F_N = m.dyno_torque_Nm / s.spec.wheel_radius_m;
   std::printf("round trip traction: sized %.0f N, simulated %.0f N (%+.2f %%), dp %.0f bar, wheel %.1f rpm\n",
               s.r.F_max_N, F_N, 100 * (F_N / s.r.F_max_N - 1), m.dp_bar, m.wheel_rpm);

@@ -8,7 +8,7 @@
 // 30.0 +-0.5 point, normal sum = m g cos(slope) within 0.5 %) on a scene with ground contact.
 //
 // Build (by hand, not part of the CMake build):
-//   g++ -O2 -std=c++17 tests/tools/check_model.cpp -o /tmp/check_model -lmujoco
+//   g++ -O2 -std=c++17 tools/check_model.cpp -o /tmp/check_model -lmujoco
 // Run:
 //   /tmp/check_model models/scene_flat.xml [seconds=3] [--keep-condim]
 
