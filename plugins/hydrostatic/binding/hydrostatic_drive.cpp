@@ -4,13 +4,13 @@
 // <size nuserdata>), bound to the model by the names of the front wheel joints and drive
 // actuators; reset / compute per mjData, the state in d->userdata (so mj_copyData copies it and
 // mj_resetData clears it; all-zero = start afresh). Registered by ../register.cpp.
+#include "hydrostatic/binding/hydrostatic_drive.h"
+
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
 #include "core/input_error.h"
-#include "hydrostatic/binding/hydrostatic_drive.h"
-
 #include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/circuit.h"
