@@ -1,0 +1,116 @@
+// grader-sim run SCENARIO.xml [-o DIR] [--video FILE.mp4 [--camera C] [--size WxH] [--fps N]
+// [--quality draft|high]] [--plots]: simulate; write DIR/timeseries.csv and DIR/summary.json,
+// and optionally an MP4 rendered off-screen and PNG plots of the run.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/input_error.h"
+#include "render/camera.h"
+#include "render/hud.h"
+#include "render/plots.h"
+#include "render/video_recorder.h"
+#include "sim/runner.h"
+#include "sim/scene_builder.h"
+
+namespace gs::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string file, out;
+  bool quiet = false;
+  std::string video, camera = "chase", size = "1280x720", fps = "30", quality = "high";
+  bool plots = false;
+};
+
+// Checks the camera name against the compiled scene before anything is written, so a typo is a
+// clean exit 2 rather than a failure after the first frames.
+void checkCamera(const Scenario& sc, const std::string& camera) {
+  if (render::isBuiltinCamera(camera)) return;
+  mjModel* m = compileScene(sc, modelsDir());
+  try {
+    render::CameraRig rig(m, camera);
+  } catch (...) {
+    mj_deleteModel(m);
+    throw;
+  }
+  mj_deleteModel(m);
+}
+
+int run(const RunArgs& a) {
+  render::RecorderOptions ro;
+  if (!a.video.empty()) {
+    render::parseSize(a.size, ro.video.width, ro.video.height);
+    ro.video.fps = render::parseFps(a.fps);
+    ro.video.quality = render::parseQuality(a.quality);
+    ro.video.camera = a.camera;
+  }
+  const Scenario sc = loadScenario(a.file, modelsDir());
+  // Before the run, so a missing gnuplot costs no simulation time.
+  if (a.plots && !render::haveGnuplot())
+    throw InputError("--plots", 0, "gnuplot not found on PATH (install it with scripts/setup.sh, or leave out --plots)");
+  RunOptions opt;
+  opt.out_dir = a.out.empty() ? "out/" + sc.name : a.out;
+  opt.progress = !a.quiet;
+  std::unique_ptr<render::VideoRecorder> rec;
+  if (!a.video.empty()) {
+    checkCamera(sc, a.camera);
+    ro.title = sc.name + "  |  " + a.camera + " camera";
+    ro.progress = !a.quiet;
+    rec = std::make_unique<render::VideoRecorder>(a.video, ro);  // checks the path, starts ffmpeg
+    opt.observers.push_back(rec.get());
+    opt.progress = false;  // the recorder's bar (frames, fps) replaces the runner's
+  }
+  const nlohmann::json s = runScenario(sc, modelsDir(), opt);
+  // The run is complete and its files are written: a figure that cannot be drawn is a warning,
+  // never a failed run (exit 3 means the simulation failed).
+  render::PlotResult plots;
+  if (a.plots) {
+    try {
+      plots = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, sc.name);
+    } catch (const std::exception& e) {
+      plots.warnings.push_back(std::string(e.what()) + " (no plots written; the run itself is complete)");
+    }
+  }
+  if (!a.quiet) {
+    std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), %ld steps\n",
+                sc.name.c_str(), s["duration_s"].get<double>(), s["wall_time_s"].get<double>(),
+                s["real_time_factor"].get<double>(), s["steps"].get<long>());
+    auto num = [&](const char* key, int decimals) { return render::fixed(s[key].get<double>(), decimals); };
+    std::printf("  distance %s m, max speed %s km/h, final speed %s km/h, engine %s rpm\n",
+                num("distance_m", 1).c_str(), num("max_speed_kmh", 2).c_str(), num("final_speed_kmh", 2).c_str(),
+                num("final_engine_speed_rpm", 0).c_str());
+    std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", opt.out_dir.c_str(),
+                opt.out_dir.c_str());
+    if (rec)
+      std::printf("  wrote %s (%ld frames, %dx%d at %g fps, %s, %s camera; %s)\n", a.video.c_str(),
+                  rec->framesWritten(), ro.video.width, ro.video.height, ro.video.fps,
+                  render::toString(ro.video.quality), a.camera.c_str(), rec->glName().c_str());
+    if (!plots.files.empty()) std::printf("  wrote %zu plots in %s/plots/\n", plots.files.size(), opt.out_dir.c_str());
+  }
+  std::fflush(stdout);
+  for (const std::string& w : plots.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "simulate a scenario; writes DIR/timeseries.csv and DIR/summary.json");
+  sub->add_option("scenario", a->file, "scenario XML file")->required();
+  sub->add_option("-o,--out", a->out, "output directory (default out/<scenario name>)");
+  sub->add_flag("-q,--quiet", a->quiet, "no progress bar or summary");
+  CLI::Option* video = sub->add_option("--video", a->video, "render an H.264 MP4 of the run (off-screen, OSMesa)");
+  sub->add_option("--camera", a->camera,
+                  "chase (default), chase_level (horizon kept level: slopes show), front, side, top, wheel, or a camera of the model (track_side, track_iso, track_front)")
+      ->needs(video);
+  sub->add_option("--size", a->size, "frame size WxH (default 1280x720)")->needs(video);
+  sub->add_option("--fps", a->fps, "video frame rate (default 30)")->needs(video);
+  sub->add_option("--quality", a->quality, "high (default: shadows, anti-aliasing) or draft (fast)")->needs(video);
+  sub->add_flag("--plots", a->plots, "write PNG plots of the run to DIR/plots/ (gnuplot)");
+  return {sub, [a] { return run(*a); }};
+}
+
+}  // namespace gs::cli
