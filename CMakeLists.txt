@@ -85,18 +85,20 @@ add_executable(unit_tests ${UNIT_TESTS})
 target_link_libraries(unit_tests PRIVATE gs_hydrostatic_core GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
-file(GLOB PHYSICS_TESTS CONFIGURE_DEPENDS tests/physics/*.cpp)
-if(PHYSICS_TESTS)
-  add_executable(physics_tests ${PHYSICS_TESTS})
-  target_link_libraries(physics_tests PRIVATE gs_machine GTest::gtest_main)
-  target_compile_definitions(physics_tests PRIVATE GRADER_SIM_BIN="$<TARGET_FILE:grader-sim>"
+# Whole-machine physics checks (tests/machine/) and the command-line contract (tests/cli/: exit
+# codes, one-line errors, outputs), both against the machine as MuJoCo steps it.
+foreach(kind machine cli)
+  file(GLOB ${kind}_TESTS CONFIGURE_DEPENDS tests/${kind}/*.cpp)
+  add_executable(${kind}_tests ${${kind}_TESTS})
+  target_link_libraries(${kind}_tests PRIVATE gs_machine GTest::gtest_main)
+  target_compile_definitions(${kind}_tests PRIVATE GRADER_SIM_BIN="$<TARGET_FILE:grader-sim>"
     GRADER_SIM_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios" GRADER_SIM_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
-  add_dependencies(physics_tests grader-sim)
-  gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endif()
+  add_dependencies(${kind}_tests grader-sim)
+  gtest_discover_tests(${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
 
 # src/ includes neither plugins/, render/ nor cli/; plugins/ neither render/ nor cli/ (one-way seams).
-add_test(NAME SeamIncludes COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/check_seams.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME SeamIncludes COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_seams.sh ${CMAKE_SOURCE_DIR})
 
 # A sweep through a real single-node Slurm cluster the test starts and stops (tests/slurm/, as
 # root; skipped, exit 77, without slurm-wlm and munge). One cluster at a time: RESOURCE_LOCK
@@ -167,17 +169,17 @@ if(RENDER_TESTS)
   gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 # Every shipped scenario runs with --plots, and every sizing spec with --plot, as a new user would
-# (tests/tools/check_outputs.sh; named Plots* so the sanitizer pass, which leaves out gnuplot and
+# (tests/cli/check_outputs.sh; named Plots* so the sanitizer pass, which leaves out gnuplot and
 # rendering, skips them).
 file(GLOB SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.xml)
 foreach(sc ${SHIPPED_SCENARIOS})
   get_filename_component(n ${sc} NAME_WE)
-  add_test(NAME PlotsScenario.${n} COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/check_outputs.sh run $<TARGET_FILE:grader-sim> ${sc})
+  add_test(NAME PlotsScenario.${n} COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/check_outputs.sh run $<TARGET_FILE:grader-sim> ${sc})
 endforeach()
 file(GLOB SHIPPED_SPECS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/sizing/*.xml)
 foreach(spec ${SHIPPED_SPECS})
   get_filename_component(n ${spec} NAME_WE)
-  add_test(NAME PlotsSizing.${n} COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/check_outputs.sh size $<TARGET_FILE:grader-sim> ${spec})
+  add_test(NAME PlotsSizing.${n} COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/check_outputs.sh size $<TARGET_FILE:grader-sim> ${spec})
 endforeach()
 # --- end rendering ---
 

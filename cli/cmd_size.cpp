@@ -61,7 +61,7 @@ nlohmann::json resultJson(const sizing::Spec& s, const sizing::Result& r) {
                  {"pump_volumetric_efficiency", s.eta_pump_vol}, {"pump_hydromechanical_efficiency", s.eta_pump_hm},
                  {"motor_volumetric_efficiency", s.eta_motor_vol}, {"motor_hydromechanical_efficiency", s.eta_motor_hm},
                  {"hub_efficiency", s.eta_hub}, {"gravity_mps2", s.gravity_mps2},
-                 {"grade_deg", std::atan(s.grade_percent / 100) * 180 / sizing::kPi}, {"cg_height_m", s.cg_height_m},
+                 {"grade_deg", std::atan(s.grade_percent / 100) * 180 / kPi}, {"cg_height_m", s.cg_height_m},
                  {"pumps", s.pumps}, {"leakage", s.laminar_leakage ? "laminar" : "constant"}};
   json axles = json::array();
   for (const auto& a : s.axles)
@@ -118,19 +118,19 @@ nlohmann::json resultJson(const sizing::Spec& s, const sizing::Result& r) {
                   {"normal_load_design_N", a.normal_design_N}, {"pressure_limit_N", a.pressure_limit_N},
                   {"adhesion_limit_N", a.adhesion_limit_N}, {"tractive_effort_N", a.traction_N}, {"limit", a.limit},
                   {"gradeability_percent", 100 * std::tan(a.gradeability_rad)},
-                  {"gradeability_deg", a.gradeability_rad * 180 / sizing::kPi}});
+                  {"gradeability_deg", a.gradeability_rad * 180 / kPi}});
   json st = json::array();
   for (const auto& x : r.settings)
     st.push_back({{"motor_cc", x.motor_cc}, {"max_speed_kmh", x.max_speed_kmh}, {"speed_limit", x.speed_limit},
                   {"light_speed_kmh", x.light_speed_kmh}, {"tractive_effort_N", x.traction_N},
                   {"tractive_effort_at_max_speed_N", x.traction_at_max_speed_N},
                   {"gradeability_percent", 100 * std::tan(x.gradeability_rad)},
-                  {"gradeability_deg", x.gradeability_rad * 180 / sizing::kPi}});
+                  {"gradeability_deg", x.gradeability_rad * 180 / kPi}});
   j["drive"] = {{"axles", ax},
                 {"tractive_effort_N", r.traction_N},
                 {"tractive_effort_common_pressure_N", r.common_pressure_traction_N},
                 {"gradeability_percent", 100 * std::tan(r.gradeability_rad)},
-                {"gradeability_deg", r.gradeability_rad * 180 / sizing::kPi},
+                {"gradeability_deg", r.gradeability_rad * 180 / kPi},
                 {"gradeability_textbook_percent", r.gradeability_textbook_percent},
                 {"settings", st},
                 {"power_corner", {{"speed_kmh", r.v_corner_kmh}, {"tractive_effort_N", r.F_max_N},

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/files.h"
 #include "core/input_error.h"
 #include "core/suggest.h"
 

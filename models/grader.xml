@@ -61,7 +61,7 @@
              frequency for the same static deflection; d near 1 makes the machine float).
              solref -K -B: K = 350 1/s^2 on the single contact gives a static deflection of
              ~2.3 cm front (23.5 kN) and ~2.7 cm rear (27.5 kN), i.e. ~1.0e6 N/m per tyre;
-             B = 28 1/s gives zeta ~0.75 (B / 2 sqrt(K)). Measured by tests/tools/check_model.cpp;
+             B = 28 1/s gives zeta ~0.75 (B / 2 sqrt(K)). Measured by tools/check_model.cpp;
              the deflection scales as 1/K. -->
         <geom type="sphere" size="0.66" group="3" contype="1" conaffinity="1"
               condim="3" priority="1" friction="0.6 0.005 0.0001" density="0"

@@ -10,7 +10,7 @@
 //   - no simulation failure (NaN, MuJoCo warning, runaway, leaving the terrain: exit 3 cases);
 //   - every logged signal finite at every step;
 //   - the hydraulic energy ledger: pump shaft energy = motor shaft energy + losses + stored
-//     energy within 1 % (as tests/physics/test_hydro_rig.cpp, over a whole segment here);
+//     energy within 1 % (as tests/machine/test_hydro_rig.cpp, over a whole segment here);
 //   - the volume balance per node: integral of net inflow = C dp within 1e-6 relative;
 //   - memory after each segment: the heap in use (mallinfo2: a leak grows it) and the resident
 //     set after malloc_trim (without the trim glibc keeps freed pages and the RSS creeps up by

@@ -11,6 +11,6 @@
   <param name="sizing.motor_hydromechanical_efficiency" value="0.92" min="0.5" max="1" source="docs/design.md 6: hydromechanical 0.92"/>
   <param name="sizing.hub_efficiency" value="0.97" min="0.5" max="1" source="[est] two-stage planetary hub 0.95-0.98 (1-1.5 % per stage)"/>
   <param name="sizing.pto_ratio" value="1" min="0.1" max="10" source="thesis 2.1: single pump driven straight off the engine by a cardan shaft (no PTO gear)"/>
-  <param name="sizing.gravity_mps2" value="9.81" min="9" max="10" source="MuJoCo default gravity, as in the simulated scene (tests/physics/harness.h kG)"/>
+  <param name="sizing.gravity_mps2" value="9.81" min="9" max="10" source="MuJoCo default gravity, as in the simulated scene (tests/common/harness.h kG)"/>
   <param name="sizing.table_points" value="100" min="4" max="1000" source="points of the traction-speed table/plot between 0 and the maximum speed (presentation; the terminal shows ~14 of them)"/>
 </params>

@@ -13,5 +13,5 @@
   <param name="sim.max_dof_speed" value="1e4" min="10" max="1e9" source="[est] any joint or body speed above this (m/s or rad/s) is a diverged state, stop with exit 3"/>
   <param name="sim.max_engine_speed_rpm" value="1e5" min="3000" max="1e9" source="[est] engine speed far above any governor (2350 rpm cut-off) = diverged, stop with exit 3"/>
   <param name="platform.ground_drop_m" value="0.4" min="0.05" max="5" source="[est] ground below the wheels on the platform rig"/>
-  <param name="rig.front_load_smoothing_radps" value="0.5" min="0.001" max="100" source="[est] smoothing (tanh) of the extra torque a rig test puts on one front wheel (tests/physics/test_hydro_rig.cpp: relief); the dynamometer itself is a stick-slip brake of capacity front_load_Nm"/>
+  <param name="rig.front_load_smoothing_radps" value="0.5" min="0.001" max="100" source="[est] smoothing (tanh) of the extra torque a rig test puts on one front wheel (tests/machine/test_hydro_rig.cpp: relief); the dynamometer itself is a stick-slip brake of capacity front_load_Nm"/>
 </params>

@@ -1,7 +1,7 @@
 #pragma once
 // The hydrostatic front-drive circuit: the components of this folder connected in one of the two
 // configurations, with the line pressures integrated implicitly (thesis eq. 3.20-3.21, 4.11).
-// No MuJoCo here: the binding (binding/factory.cpp) feeds wheel and pump speeds in and takes the
+// No MuJoCo here: the binding (binding/hydrostatic_drive.cpp) feeds wheel and pump speeds in and takes the
 // wheel torques and the pump's shaft torque out, and keeps CircuitState in mjData::userdata.
 //
 // Nodes (each a lumped line volume V with C = V / B):

@@ -1,5 +1,5 @@
 <!-- Gradeability against the closed forms, both methods' bases on custom surfaces mu 0.3 and 0.6,
-     rolling resistance 0.02 (tests/physics/test_gradeability.cpp checks the same):
+     rolling resistance 0.02 (tests/machine/test_gradeability.cpp checks the same):
        RWD tan a = (mu a - c (L - a)) / (L - (mu + c) h)  (L 6.1 m, a 0.7 L, h 1.3 m): 21.9 %, 47.7 %
        AWD tan a ~ mu - c: 28 %, 58 %.
      This file: steady climb; gradeability_mu.xml: hill start. -->

@@ -1,7 +1,7 @@
 <!-- Any vehicle: a 12 t all-wheel hydrostatic machine (wheel-loader class), four wheel motors on two
      driven axles, each axle with its own load share and friction, two pumps on a PTO (one closed
      loop per axle side pair), 40 km/h, a 25 degree ramp given in degrees, weight transfer from a
-     1.2 m CG height over a 3 m wheelbase, laminar leakage. All of eq 2.6 is the hydrostatic drive's. -->
+     1.2 m CG height over a 3 m wheelbase, laminar leakage. All of eq. 2.6 is the hydrostatic drive's. -->
 <sizing name="awd_four_motors">
   <vehicle mass_kg="12000" wheel_radius_m="0.70" cg_height_m="1.2"/>
   <axle name="front" load_share="0.45" motors="2" mu="0.6" x_m="1.65"/>

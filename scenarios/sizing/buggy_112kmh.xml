@@ -1,6 +1,6 @@
 <!-- Any vehicle, the light and fast end: a 450 kg hydraulic buggy to 112 km/h, two rear wheel
      motors on a 0.30 m wheel through a 3:1 reduction, 30 % grade on asphalt (the rear carries
-     60 %, all of eq 2.6 is the hydrostatic drive's), 300 bar, 20 kW. -->
+     60 %, all of eq. 2.6 is the hydrostatic drive's), 300 bar, 20 kW. -->
 <sizing name="buggy_112kmh">
   <vehicle mass_kg="450" wheel_radius_m="0.30"/>
   <axle name="front" load_share="0.4"/>

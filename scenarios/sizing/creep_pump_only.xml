@@ -1,5 +1,5 @@
 <!-- A creep-speed front assist (thesis 1: creep mode) for a light 9 t grader: 12 km/h, modest
-     traction from eq 2.6 (8 % grade, loose gravel), small power budget. R <= 3, so Table 2.1 picks
+     traction from eq. 2.6 (8 % grade, loose gravel), small power budget. R <= 3, so Table 2.1 picks
      a variable pump with a fixed-displacement motor. -->
 <sizing name="creep_pump_only">
   <vehicle mass_kg="9000" front_axle_share="0.32" wheel_radius_m="0.60"/>

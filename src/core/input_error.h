@@ -5,8 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/files.h"  // isRegularFile, which lived here (src/sizing still finds it this way)
-
 namespace gs {
 
 // A time [s] with the digits that matter: at most 4 decimals (0.1 ms, finer than any timestep

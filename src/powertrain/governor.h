@@ -22,7 +22,6 @@ class Governor {
  public:
   explicit Governor(const GovernorParams& p) : p_(p) {}
   void reset(double integrator_Nm) { i_ = integrator_Nm; }
-  double integratorNm() const { return i_; }
 
   // SI gains for a gear (Nm s/rad and Nm/rad).
   double kp(int gear) const;

@@ -22,7 +22,7 @@ const auto fmt = shortNumber;
 CatalogueUnit theoretical(double size_cc, double speed_rpm, double dp_bar) {
   CatalogueUnit u;
   u.series = "theoretical";
-  u.source = "no catalogue unit fits: theoretical size (eq 2.3/2.4), rated for the design's speed and pressure";
+  u.source = "no catalogue unit fits: theoretical size (eq. 2.3/2.4), rated for the design's speed and pressure";
   u.size_cc = size_cc;
   u.max_speed_rpm = u.max_speed_reduced_rpm = speed_rpm;
   u.nominal_pressure_bar = u.max_pressure_bar = dp_bar;

@@ -1,7 +1,7 @@
 // Performance of a hydrostatic drive as built (both directions of `grader-sim size`): flows and
-// speeds (eq 2.8, 2.5), torques and traction (eq 2.27) per driven axle and in total, adhesion with
+// speeds (eq. 2.8, 2.5), torques and traction (eq. 2.27) per driven axle and in total, adhesion with
 // the weight transfer, gradeability, the speed of each motor displacement, the power corner and the
-// conversion range (eq 2.1), leakage (eq 2.11, 2.14) and the Fig 2.3 characteristic.
+// conversion range (eq. 2.1), leakage (eq. 2.11, 2.14) and the Fig 2.3 characteristic.
 #include <algorithm>
 #include <cmath>
 
@@ -39,7 +39,7 @@ double gradeabilityRad(const Spec& s, const std::function<double(double)>& F) {
 
 namespace {
 
-// Wheel traction of n motors of V cc at dp (eq 2.27 x eta_hm, hub ratio x eta_g, over r).
+// Wheel traction of n motors of V cc at dp (eq. 2.27 x eta_hm, hub ratio x eta_g, over r).
 double motorsTractionN(const Spec& s, int n, double V_cc, double dp_bar) {
   return n * motorTorqueNm(V_cc, dp_bar) * s.eta_motor_hm * s.hub_ratio * s.eta_hub / s.wheel_radius_m;
 }
@@ -78,7 +78,7 @@ void performance(const Spec& s, Result& r) {
   // A capped pump stroke acts as a smaller pump (Vp below is the displacement at the cap).
   const double Vp = r.pump.size_cc * r.pump_stroke_limit, Vm = r.motor.size_cc, Vmin = r.V_motor_min_cc;
   const double W = s.mass_kg * s.gravity_mps2;
-  // Flows (eq 2.8): all pumps together, then per motor (cc*rpm after the motor's leakage).
+  // Flows (eq. 2.8): all pumps together, then per motor (cc*rpm after the motor's leakage).
   r.Q_pump_max_lpm = s.pumps * flowLpm(Vp, s.pump_speed_rpm, s.eta_pump_vol);
   r.Q_motor_lpm = r.Q_pump_max_lpm / s.motors;
   const double motorFlowCc = r.Q_motor_lpm * s.eta_motor_vol * kCcRpmToLpm;
@@ -106,7 +106,7 @@ void performance(const Spec& s, Result& r) {
     r.warnings.push_back("the pumps' corner power (" + shortNumber(r.pump_corner_power_kW) +
                          " kW) is below the power regulation: the regulation never acts");
 
-  // eq 2.1 applied to the drive as built: R = v_max F_max / (3600 eta_t eta_g P) = v_max / v_corner;
+  // eq. 2.1 applied to the drive as built: R = v_max F_max / (3600 eta_t eta_g P) = v_max / v_corner;
   // the motors cover Vg max / Vg min of it, the pump stroke the rest.
   r.R_design = conversionRange(r.v_max_kmh, r.F_max_N, r.eta_t, r.eta_g, s.power_regulation_kW);
   r.R_motor_design = Vm / Vmin;
@@ -141,7 +141,7 @@ void performance(const Spec& s, Result& r) {
   // Shop form: % grade = 100 T i / (r W) - RR %, T i / r the traction (here also adhesion-limited).
   r.gradeability_textbook_percent = 100 * r.traction_N / W - 100 * s.rolling_resistance;
 
-  // Leakage (eq 2.11, 2.14): laminar, q_leak = C dp, calibrated so that the eta_vol hold at max_dp
+  // Leakage (eq. 2.11, 2.14): laminar, q_leak = C dp, calibrated so that the eta_vol hold at max_dp
   // with full pump flow; at lower pressure less leaks and the machine runs faster.
   if (s.laminar_leakage) {
     r.pump_leakage_lpm_per_bar = (1 - s.eta_pump_vol) * Vp * s.pump_speed_rpm / kCcRpmToLpm / s.max_dp_bar;

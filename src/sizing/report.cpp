@@ -73,12 +73,12 @@ void inputsCommon(std::ostringstream& os, const Spec& s, const Result& r) {
   row(os, "pump eta_vol / eta_hm", f("%.3f", s.eta_pump_vol) + " / " + f("%.3f", s.eta_pump_hm), "-");
   row(os, "motor eta_vol / eta_hm", f("%.3f", s.eta_motor_vol) + " / " + f("%.3f", s.eta_motor_hm), "-");
   row(os, "hub efficiency eta_g", f("%.3f", s.eta_hub), "-");
-  row(os, "leakage", s.laminar_leakage ? "laminar" : "constant", "", s.laminar_leakage ? "(eq 2.14, eta_vol at max_dp)" : "(eq 2.8)");
+  row(os, "leakage", s.laminar_leakage ? "laminar" : "constant", "", s.laminar_leakage ? "(eq. 2.14, eta_vol at max_dp)" : "(eq. 2.8)");
 }
 
 // The drive as built: tractive effort per axle, gradeability, speed per displacement, corner.
 void performanceSections(std::ostringstream& os, const Spec& s, const Result& r) {
-  os << "\nTRACTIVE EFFORT PER DRIVEN AXLE (eq 2.27 x eta_hm, x i eta_g / r; mu x level-ground load)\n";
+  os << "\nTRACTIVE EFFORT PER DRIVEN AXLE (eq. 2.27 x eta_hm, x i eta_g / r; mu x level-ground load)\n";
   os << "    axle        motors   load N   pressure N   adhesion N  available N  limit      gradeability alone\n";
   for (const AxleResult& a : r.axles) {
     char buf[256];
@@ -93,7 +93,7 @@ void performanceSections(std::ostringstream& os, const Spec& s, const Result& r)
   row(os, "gradeability, all driven axles", f("%.1f", pctOf(r.gradeability_rad)), "%", f("%.2f", degOf(r.gradeability_rad)) + " deg");
   row(os, "shop form 100 F/W - 100 f (small angle)", f("%.1f", r.gradeability_textbook_percent), "%");
 
-  os << "\nSPEED PER MOTOR DISPLACEMENT (full pump flow, eq 2.8 and 2.5)\n";
+  os << "\nSPEED PER MOTOR DISPLACEMENT (full pump flow, eq. 2.8 and 2.5)\n";
   os << "    motor cc   max km/h  limit        light km/h   traction N  at max km/h N   gradeability\n";
   for (const SettingResult& x : r.settings) {
     char buf[256];
@@ -103,21 +103,21 @@ void performanceSections(std::ostringstream& os, const Spec& s, const Result& r)
     os << buf;
   }
 
-  os << "\nPOWER CORNER AND CONVERSION RANGE (eq 2.7, 2.1)\n";
-  row(os, "pump flow, all pumps (eq 2.8)", f("%.1f", r.Q_pump_max_lpm), "l/min", "per motor " + f("%.1f", r.Q_motor_lpm));
-  row(os, "pump corner power dp_max Q/600 (eq 2.7)", f("%.1f", r.pump_corner_power_kW), "kW");
+  os << "\nPOWER CORNER AND CONVERSION RANGE (eq. 2.7, 2.1)\n";
+  row(os, "pump flow, all pumps (eq. 2.8)", f("%.1f", r.Q_pump_max_lpm), "l/min", "per motor " + f("%.1f", r.Q_motor_lpm));
+  row(os, "pump corner power dp_max Q/600 (eq. 2.7)", f("%.1f", r.pump_corner_power_kW), "kW");
   row(os, "pump input torque at dp_max, each", f("%.0f", r.pump_input_torque_Nm), "Nm");
-  row(os, "motor torque at dp_max (eq 2.27)", f("%.0f", r.motor_torque_theoretical_Nm), "Nm", "x eta_hm = " + f("%.0f", r.motor_torque_Nm) + " Nm");
+  row(os, "motor torque at dp_max (eq. 2.27)", f("%.0f", r.motor_torque_theoretical_Nm), "Nm", "x eta_hm = " + f("%.0f", r.motor_torque_Nm) + " Nm");
   row(os, "wheel torque, each", f("%.0f", r.wheel_torque_Nm), "Nm");
   row(os, "power at the wheels eta_t eta_g P", f("%.1f", r.output_power_kW), "kW");
   row(os, "corner point of the characteristic", f("%.2f", r.v_corner_kmh), "km/h", "at " + f("%.0f", r.F_max_N) + " N");
   row(os, "speed at full pump stroke, motors Vg max", f("%.2f", r.v_full_stroke_kmh), "km/h");
   row(os, "maximum speed (Vg min, full flow, max_dp)", f("%.2f", r.v_max_kmh), "km/h");
-  row(os, "conversion range v_max / v_corner (eq 2.1)", f("%.3f", r.R_design), "-",
+  row(os, "conversion range v_max / v_corner (eq. 2.1)", f("%.3f", r.R_design), "-",
       "motor Vg max/Vg min " + f("%.3f", r.R_motor_design) + " x pump " + f("%.3f", r.R_pump_design));
   if (s.laminar_leakage) {
     row(os, "leakage coefficient, each pump / motor", f("%.4f", r.pump_leakage_lpm_per_bar) + " / " + f("%.4f", r.motor_leakage_lpm_per_bar),
-        "l/min/bar", "(eq 2.11, 2.14)");
+        "l/min/bar", "(eq. 2.11, 2.14)");
     row(os, "running light: pressure at Vg min", f("%.0f", r.dp_light_bar), "bar",
         "eta_vol pump " + f("%.4f", r.eta_pump_vol_light) + ", motor " + f("%.4f", r.eta_motor_vol_light));
     row(os, "running light: maximum speed", f("%.2f", r.v_light_kmh), "km/h");
@@ -157,7 +157,7 @@ std::string checkReport(const Spec& s, const Result& r) {
       (s.pump_stroke_limit < 1 ? "stroke capped at " + f("%.1f", 100 * s.pump_stroke_limit) + " %; " : std::string()) +
           (s.pump_max_speed_rpm > 0 ? "max " + f("%.0f", s.pump_max_speed_rpm) + " rpm" : ""));
   row(os, "motor displacement Vg max, each", s.motor_from_torque ? f("%.2f", s.motor_cc) : num(s.motor_cc), "cc",
-      s.motor_from_torque ? "from " + num(s.motor_torque_Nm) + " Nm at max_dp (eq 2.27 / eta_hm)" : "");
+      s.motor_from_torque ? "from " + num(s.motor_torque_Nm) + " Nm at max_dp (eq. 2.27 / eta_hm)" : "");
   row(os, "motor displacement Vg min", num(std::round(s.motor_min_cc * 100) / 100), "cc", r.configuration);
   performanceSections(os, s, r);
   if (s.max_speed_given || s.grade_given || s.traction_given) {
@@ -190,7 +190,7 @@ std::string textReport(const Spec& s, const Result& r) {
   row(os, "grade", f("%.1f", s.grade_percent), "%", f("%.2f", degOf(r.grade_rad)) + " deg");
   row(os, "acceleration", f("%.2f", s.acceleration_mps2), "m/s2");
 
-  os << "\nREQUIRED TRACTION (eq 2.6)\n";
+  os << "\nREQUIRED TRACTION (eq. 2.6)\n";
   row(os, "rolling  m g f cos(a)", f("%.0f", r.F_rolling_N), "N");
   row(os, "climbing m g sin(a)", f("%.0f", r.F_climbing_N), "N");
   row(os, "acceleration m a", f("%.0f", r.F_acceleration_N), "N");
@@ -202,22 +202,22 @@ std::string textReport(const Spec& s, const Result& r) {
   row(os, "design traction F_max", f("%.0f", r.F_design_N), "N",
       r.adhesion_binding ? "<- adhesion is BINDING" : "(requirement; adhesion not binding)");
 
-  os << "\nCONFIGURATION (eq 2.1, Table 2.1, eq 2.2)\n";
+  os << "\nCONFIGURATION (eq. 2.1, Table 2.1, eq. 2.2)\n";
   row(os, "overall efficiency eta_t", f("%.4f", r.eta_t), "-", "pump vol*hm * motor vol*hm");
   row(os, "output corner power F_max v_max/3600", f("%.1f", r.corner_power_kW), "kW");
-  row(os, "conversion range R", f("%.3f", r.R), "-", "eq 2.1");
+  row(os, "conversion range R", f("%.3f", r.R), "-", "eq. 2.1");
   row(os, "configuration", "", "", r.configuration);
-  row(os, "R_pump / R_motor", f("%.3f", r.R_pump) + " / " + f("%.3f", r.R_motor), "-", "eq 2.2");
+  row(os, "R_pump / R_motor", f("%.3f", r.R_pump) + " / " + f("%.3f", r.R_motor), "-", "eq. 2.2");
 
   os << "\nTHEORETICAL SIZES (exact constants; thesis-rounded value in brackets; always shown)\n";
-  row(os, "motor speed at v_max (eq 2.5)", f("%.0f", r.n_motor_max_rpm), "rpm", "[" + f("%.0f", r.n_motor_max_rpm_thesis) + " with 2.65]");
-  row(os, std::string("pump displacement (eq 2.3)") + (s.pumps > 1 ? ", each pump" : ""), f("%.1f", r.V_pump_req_cc), "cc",
+  row(os, "motor speed at v_max (eq. 2.5)", f("%.0f", r.n_motor_max_rpm), "rpm", "[" + f("%.0f", r.n_motor_max_rpm_thesis) + " with 2.65]");
+  row(os, std::string("pump displacement (eq. 2.3)") + (s.pumps > 1 ? ", each pump" : ""), f("%.1f", r.V_pump_req_cc), "cc",
       "[" + f("%.1f", r.V_pump_req_cc_thesis) + " with 170]");
-  row(os, "motor displacement, all motors (eq 2.4)", f("%.1f", r.V_motor_total_req_cc), "cc",
+  row(os, "motor displacement, all motors (eq. 2.4)", f("%.1f", r.V_motor_total_req_cc), "cc",
       "[" + f("%.1f", r.V_motor_total_req_cc_thesis) + " with 170 and 2.65]");
   row(os, "motor displacement, each", f("%.1f", r.V_motor_req_cc), "cc");
   if (!r.variable_motor)
-    row(os, "pump for the chosen fixed motor's flow", f("%.1f", r.V_pump_flow_cc), "cc", "(eq 2.8 at v_max)");
+    row(os, "pump for the chosen fixed motor's flow", f("%.1f", r.V_pump_flow_cc), "cc", "(eq. 2.8 at v_max)");
 
   os << "\nCHOSEN UNITS (smallest catalogue size that meets displacement, speed and pressure)\n";
   row(os, "pump " + r.pump.series, cc(r.pump), "cc",
@@ -264,12 +264,12 @@ std::vector<DesignParam> designParams(const Spec& s, const Result& r) {
       {"tyre.rolling_radius_m", s.wheel_radius_m, by + "spec wheel radius"},
       {"pump.max_displacement_cc", r.pump.size_cc * r.pump_stroke_limit,
        by + pumpName + (r.pump_stroke_limit < 1 ? " with its stroke limited to " + f("%.1f", 100 * r.pump_stroke_limit) + " %" : "") +
-           " (eq 2.3 needs " + num(std::round(r.V_pump_req_cc * 10) / 10) + " cc" + (s.pumps > 1 ? " each pump" : "") + ")"},
+           " (eq. 2.3 needs " + num(std::round(r.V_pump_req_cc * 10) / 10) + " cc" + (s.pumps > 1 ? " each pump" : "") + ")"},
       {"pump.max_speed_rpm", r.pump.max_speed_rpm, by + pumpName + ": " + r.pump.source},
       {"pump.pto_ratio", s.pto_ratio, by + "spec PTO ratio (pump speed / engine speed)"},
       {"pump.volumetric_efficiency", s.eta_pump_vol, by + "spec/default pump volumetric efficiency"},
       {"pump.hydromechanical_efficiency", s.eta_pump_hm, by + "spec/default pump hydromechanical efficiency"},
-      {"motor.max_displacement_cc", r.motor.size_cc, by + motorName + " (eq 2.4 needs " + num(std::round(r.V_motor_req_cc * 10) / 10) + " cc each)"},
+      {"motor.max_displacement_cc", r.motor.size_cc, by + motorName + " (eq. 2.4 needs " + num(std::round(r.V_motor_req_cc * 10) / 10) + " cc each)"},
       {"motor.min_displacement_cc", std::round(r.V_motor_min_cc * 100) / 100,
        by + (r.variable_motor ? "full pump flow reaches max_speed_kmh" : "fixed motor (Table 2.1, R <= 3)")},
       {"motor.max_speed_rpm", r.variable_motor ? r.motor.max_speed_reduced_rpm : r.motor.max_speed_rpm,

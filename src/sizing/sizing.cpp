@@ -22,11 +22,11 @@ std::string pct(double x) {
   return os.str();
 }
 
-// The traction to size for: the resistances (eq 2.6) or the given traction, capped by adhesion.
+// The traction to size for: the resistances (eq. 2.6) or the given traction, capped by adhesion.
 void requiredTraction(const Spec& s, Result& r) {
   const std::string& file = s.file;
   const double g = s.gravity_mps2;
-  // eq 2.6: rolling + climbing + acceleration (whole machine); the hydrostatic drive's share.
+  // eq. 2.6: rolling + climbing + acceleration (whole machine); the hydrostatic drive's share.
   r.grade_rad = std::atan(s.grade_percent / 100.0);
   r.F_rolling_N = s.rolling_resistance * s.mass_kg * g * std::cos(r.grade_rad);
   r.F_climbing_N = s.mass_kg * g * std::sin(r.grade_rad);
@@ -56,7 +56,7 @@ void requiredTraction(const Spec& s, Result& r) {
 
 // Efficiencies, corner power, conversion range and the configuration it asks for.
 void configuration(const Spec& s, Result& r) {
-  // eq 2.1, Table 2.1, eq 2.2
+  // eq. 2.1, Table 2.1, eq. 2.2
   r.eta_t = s.eta_pump_vol * s.eta_pump_hm * s.eta_motor_vol * s.eta_motor_hm;
   r.eta_g = s.eta_hub;
   const double v = s.max_speed_kmh, F = r.F_design_N;
@@ -79,8 +79,8 @@ void configuration(const Spec& s, Result& r) {
 // Theoretical displacements and the motor speed at v_max.
 void theoreticalSizes(const Spec& s, Result& r) {
   const double v = s.max_speed_kmh, F = r.F_design_N;
-  // eq 2.5, 2.3, 2.4 (eq 2.3's R_pump is, strictly, the range the motors cover below full pump
-  // flow; the thesis' even split makes it equal to R_motor). Eq 2.3 is the total over the pumps.
+  // eq. 2.5, 2.3, 2.4 (eq. 2.3's R_pump is, strictly, the range the motors cover below full pump
+  // flow; the thesis' even split makes it equal to R_motor). Eq. 2.3 is the total over the pumps.
   r.engine_speed_rpm = s.pump_speed_rpm / s.pto_ratio;
   r.n_motor_max_rpm = motorSpeedRpm(v, s.hub_ratio, s.wheel_radius_m);
   r.n_motor_max_rpm_thesis = 2.65 * v * s.hub_ratio / s.wheel_radius_m;
@@ -96,8 +96,8 @@ void theoreticalSizes(const Spec& s, Result& r) {
 void chooseUnits(const Spec& s, Result& r, const std::vector<CatalogueUnit>& pumps,
                  const std::vector<CatalogueUnit>& motors) {
   r.motor = chooseUnit(s, r, motors, r.V_motor_req_cc, r.n_motor_max_rpm, r.variable_motor, "motor", r.motor_from_catalogue);
-  // A fixed motor larger than eq 2.4 asks for takes more flow at v_max than eq 2.3 provides: the
-  // pump must deliver it (eq 2.8 backwards, both volumetric efficiencies).
+  // A fixed motor larger than eq. 2.4 asks for takes more flow at v_max than eq. 2.3 provides: the
+  // pump must deliver it (eq. 2.8 backwards, both volumetric efficiencies).
   r.V_pump_flow_cc = s.motors * r.motor.size_cc * r.n_motor_max_rpm /
                      (s.eta_motor_vol * s.eta_pump_vol * s.pump_speed_rpm * s.pumps);
   const double pumpNeed = r.variable_motor ? r.V_pump_req_cc : std::max(r.V_pump_req_cc, r.V_pump_flow_cc);
@@ -107,7 +107,7 @@ void chooseUnits(const Spec& s, Result& r, const std::vector<CatalogueUnit>& pum
 // Vg min of a variable motor, and the pump stroke cap where full flow overshoots v_max.
 void minimumDisplacementAndStroke(const Spec& s, Result& r) {
   const double v = s.max_speed_kmh;
-  // Full pump flow (eq 2.8, both volumetric efficiencies) reaches v_max.
+  // Full pump flow (eq. 2.8, both volumetric efficiencies) reaches v_max.
   const double motorFlowCc = s.pumps * flowLpm(r.pump.size_cc, s.pump_speed_rpm, s.eta_pump_vol) *
                              s.eta_motor_vol * kCcRpmToLpm / s.motors;  // cc*rpm per motor
   const double Vm = r.motor.size_cc;

@@ -6,39 +6,40 @@
 #include <string>
 #include <vector>
 
+#include "core/units.h"
+
 namespace gs::sizing {
 
 // ---- exact unit constants (the thesis rounds some of them; see README "Where the thesis rounds")
-constexpr double kPi = 3.14159265358979323846;
-// eq 2.3/2.4: V [cc] * n [rpm] * dp [bar] / 600000 = P [kW] = v [km/h] * F [N] / 3600, so
+// eq. 2.3/2.4: V [cc] * n [rpm] * dp [bar] / 600000 = P [kW] = v [km/h] * F [N] / 3600, so
 // V = K * v * F / (dp * n) with K = 600000 / 3600 = 1000/6 = 166.67. The thesis writes 170 (+2.0 %).
 constexpr double kDisplacementConst = 1000.0 / 6.0;
-// eq 2.5: [rpm] = K * [km/h] * i / [m]; K = 60 / (2 pi 3.6) = 2.6526. The thesis writes 2.65.
+// eq. 2.5: [rpm] = K * [km/h] * i / [m]; K = 60 / (2 pi 3.6) = 2.6526. The thesis writes 2.65.
 constexpr double kMotorSpeedConst = 60.0 / (2.0 * kPi * 3.6);
-// eq 2.1: [km/h]*[N]/3600 = [kW] (exact: 3.6 km/h per m/s times 1000 W per kW).
+// eq. 2.1: [km/h]*[N]/3600 = [kW] (exact: 3.6 km/h per m/s times 1000 W per kW).
 constexpr double kKmhNToKw = 3600.0;
-// eq 2.8: Q [l/min] = V [cc] * n [rpm] / 1000.
+// eq. 2.8: Q [l/min] = V [cc] * n [rpm] / 1000.
 constexpr double kCcRpmToLpm = 1000.0;
-// eq 2.7: P [kW] = dp [bar] * Q [l/min] / 600 (exact: 1e5 Pa * 1e-3/60 m3/s / 1e3 W).
+// eq. 2.7: P [kW] = dp [bar] * Q [l/min] / 600 (exact: 1e5 Pa * 1e-3/60 m3/s / 1e3 W).
 constexpr double kBarLpmToKw = 600.0;
-// eq 2.27: T [Nm] = V [cc] * dp [bar] / (20 pi) (exact: 1e-6 m3 * 1e5 Pa / 2 pi).
+// eq. 2.27: T [Nm] = V [cc] * dp [bar] / (20 pi) (exact: 1e-6 m3 * 1e5 Pa / 2 pi).
 constexpr double kTorqueDenom = 20.0 * kPi;
 // Table 2.1: R <= 3 -> variable pump only; R > 3 -> variable pump and variable motor.
 constexpr double kConversionRangePumpOnly = 3.0;
 
 // ---- the formulas, each in the thesis' units (the name says the unit)
 double conversionRange(double v_max_kmh, double F_max_N, double eta_t, double eta_g,
-                       double P_kW);                                              // eq 2.1
+                       double P_kW);                                              // eq. 2.1
 double pumpDisplacementCc(double v_max_kmh, double F_max_N, double dp_bar, double n_pump_rpm,
-                          double eta_t, double eta_g, double R_pump);             // eq 2.3
+                          double eta_t, double eta_g, double R_pump);             // eq. 2.3
 double motorDisplacementCc(double v_max_kmh, double F_max_N, double dp_bar, double n_motor_rpm,
-                           double eta_hm, double eta_g);                          // eq 2.4 (all motors)
-double motorSpeedRpm(double v_kmh, double hub_ratio, double r_w_m);               // eq 2.5
+                           double eta_hm, double eta_g);                          // eq. 2.4 (all motors)
+double motorSpeedRpm(double v_kmh, double hub_ratio, double r_w_m);               // eq. 2.5
 double vehicleSpeedKmh(double n_motor_rpm, double hub_ratio, double r_w_m);       // inverse of 2.5
-double flowLpm(double V_cc, double n_rpm, double eta_vol);                        // eq 2.8
-double hydraulicPowerKw(double dp_bar, double Q_lpm);                             // eq 2.7
-double motorTorqueNm(double V_cc, double dp_bar);                                 // eq 2.27
-double dpForTorqueBar(double T_Nm, double V_cc);                                  // eq 2.27 inverted
+double flowLpm(double V_cc, double n_rpm, double eta_vol);                        // eq. 2.8
+double hydraulicPowerKw(double dp_bar, double Q_lpm);                             // eq. 2.7
+double motorTorqueNm(double V_cc, double dp_bar);                                 // eq. 2.27
+double dpForTorqueBar(double T_Nm, double V_cc);                                  // eq. 2.27 inverted
 std::string shortNumber(double v);    // 6 significant digits, for messages
 
 // ---- catalogue (models/catalogue/pumps.xml, motors.xml)
@@ -80,7 +81,7 @@ struct Spec {
   bool max_speed_given = false;       // required in sizing, optional in --check
   double max_speed_kmh = 0;
   bool traction_given = false;
-  double traction_N = 0;              // hydrostatic drive traction (overrides eq 2.6)
+  double traction_N = 0;              // hydrostatic drive traction (overrides eq. 2.6)
   double grade_percent = 0, rolling_resistance = 0, acceleration_mps2 = 0;
   bool grade_given = false;
   double mu = 0;                      // tyre-ground friction (default of every axle)
@@ -93,11 +94,11 @@ struct Spec {
   double hub_ratio = 0;
   int motors = 2;                     // all hydrostatic motors (sum over the axles)
   int pumps = 1;                      // pumps sharing the motors (2: dual pump on a PTO)
-  double traction_share = 0;          // share of eq 2.6's traction the hydrostatic drive delivers
+  double traction_share = 0;          // share of eq. 2.6's traction the hydrostatic drive delivers
   bool traction_share_given = false;
   // efficiencies
   double eta_pump_vol = 0, eta_pump_hm = 0, eta_motor_vol = 0, eta_motor_hm = 0, eta_hub = 0;
-  bool laminar_leakage = false;       // eq 2.11/2.14: leakage ~ dp, the eta_vol hold at max_dp
+  bool laminar_leakage = false;       // eq. 2.11/2.14: leakage ~ dp, the eta_vol hold at max_dp
   // components (size --check): the given drive
   bool components_given = false;
   double pump_cc = 0;                 // each pump
@@ -141,7 +142,7 @@ struct AxleResult {
   int motors = 0;
   double normal_N = 0;                // level ground, static
   double normal_design_N = 0;         // on the design grade while accelerating (sizing mode)
-  double pressure_limit_N = 0;        // its motors at Vg max and max_dp (eq 2.27, hub, wheel)
+  double pressure_limit_N = 0;        // its motors at Vg max and max_dp (eq. 2.27, hub, wheel)
   double adhesion_limit_N = 0;        // mu x normal load, level ground
   double traction_N = 0;              // the smaller of the two
   const char* limit = "pressure";     // "pressure" or "adhesion"
@@ -159,7 +160,7 @@ struct SettingResult {
   double gradeability_rad = 0;        // with traction_N
 };
 struct Result {
-  // required traction (eq 2.6)
+  // required traction (eq. 2.6)
   double grade_rad = 0;
   double F_rolling_N = 0, F_climbing_N = 0, F_acceleration_N = 0, F_required_N = 0;
   double F_front_required_N = 0;      // the hydrostatic drive's share (or traction_N when given)
@@ -168,16 +169,16 @@ struct Result {
   double F_design_N = 0;              // min(front required, adhesion)
   // efficiencies
   double eta_t = 0, eta_g = 0;
-  // eq 2.1, Table 2.1, eq 2.2
+  // eq. 2.1, Table 2.1, eq. 2.2
   double corner_power_kW = 0;         // F_design * v_max / 3600 (output corner power)
   double R = 0;
   bool variable_motor = false;
   std::string configuration;
   double R_pump = 0, R_motor = 0;
-  // eq 2.5, 2.3, 2.4 (theoretical, exact constants); *_thesis: with the thesis' 170 and 2.65
+  // eq. 2.5, 2.3, 2.4 (theoretical, exact constants); *_thesis: with the thesis' 170 and 2.65
   double n_motor_max_rpm = 0, n_motor_max_rpm_thesis = 0;
   double V_pump_req_cc = 0, V_pump_req_cc_thesis = 0;
-  double V_pump_flow_cc = 0;          // pump the chosen motors need at v_max (eq 2.8 backwards)
+  double V_pump_flow_cc = 0;          // pump the chosen motors need at v_max (eq. 2.8 backwards)
   double V_motor_total_req_cc = 0, V_motor_total_req_cc_thesis = 0, V_motor_req_cc = 0;
   double engine_speed_rpm = 0;
   // chosen catalogue units
@@ -185,10 +186,10 @@ struct Result {
   double V_motor_min_cc = 0;          // set so that the full pump flow gives v_max
   double pump_stroke_limit = 1;       // < 1 where a larger pump than needed must be capped to v_max
   // performance of the chosen design
-  double Q_pump_max_lpm = 0;          // eq 2.8 at full stroke and pump speed
+  double Q_pump_max_lpm = 0;          // eq. 2.8 at full stroke and pump speed
   double Q_motor_lpm = 0;             // per motor at v_max
-  double pump_corner_power_kW = 0;    // eq 2.7: max_dp * Q_max / 600
-  double motor_torque_theoretical_Nm = 0;  // eq 2.27 at Vg max, max_dp
+  double pump_corner_power_kW = 0;    // eq. 2.7: max_dp * Q_max / 600
+  double motor_torque_theoretical_Nm = 0;  // eq. 2.27 at Vg max, max_dp
   double motor_torque_Nm = 0;              // times eta_hm
   double wheel_torque_Nm = 0;              // per wheel: motor torque * i * eta_g
   double F_max_N = 0;                 // all motors at Vg max and max_dp
@@ -210,8 +211,8 @@ struct Result {
   double gradeability_rad = 0;        // all driven axles, rolling resistance, weight transfer
   double gradeability_textbook_percent = 0;  // 100 F / W - 100 f (small-angle shop form)
   std::vector<SettingResult> settings;
-  double R_design = 0, R_motor_design = 0, R_pump_design = 0;  // eq 2.1 of the built drive
-  // leakage (eq 2.11/2.14): coefficients per unit, and running light at Vg min
+  double R_design = 0, R_motor_design = 0, R_pump_design = 0;  // eq. 2.1 of the built drive
+  // leakage (eq. 2.11/2.14): coefficients per unit, and running light at Vg min
   double pump_leakage_lpm_per_bar = 0, motor_leakage_lpm_per_bar = 0;
   double dp_light_bar = 0, v_light_kmh = 0, eta_pump_vol_light = 0, eta_motor_vol_light = 0;
   // catalogue: a part not found is sized theoretically and named here

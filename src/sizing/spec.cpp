@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/files.h"
 #include "core/input_error.h"
 #include "core/params.h"
 #include "core/xml_util.h"
@@ -20,12 +21,6 @@ namespace {
 using tinyxml2::XMLElement;
 
 const auto fmt = shortNumber;
-
-std::string dirOf(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
 
 // "55 35.5 17.4": displacements, each in (0, hi].
 std::vector<double> numberList(const XMLElement* e, const char* attr, const std::string& file, double hi) {
@@ -116,7 +111,7 @@ void readComponents(Spec& s, const XMLElement* c) {
   if (cc) {
     s.motor_cc = xml::number(c, "motor_cc", path, 0.1, 100000, 0);
   } else {
-    // Data-sheet output torque at max_dp_bar: V = 20 pi T / (dp eta_hm) (eq 2.27 inverted).
+    // Data-sheet output torque at max_dp_bar: V = 20 pi T / (dp eta_hm) (eq. 2.27 inverted).
     s.motor_from_torque = true;
     s.motor_torque_Nm = xml::number(c, "motor_torque_Nm", path, 0.1, 1e6, 0);
     s.motor_cc = dpForTorqueBar(s.motor_torque_Nm / s.eta_motor_hm, 1) / s.max_dp_bar;
@@ -128,10 +123,10 @@ void readComponents(Spec& s, const XMLElement* c) {
   s.motor_max_speed_reduced_rpm = xml::number(c, "motor_max_speed_reduced_rpm", path, 10, 30000, s.motor_max_speed_rpm);
   s.pump_leakage_lpm_per_bar = xml::number(c, "pump_leakage_lpm_per_bar", path, 0, 100, -1);
   s.motor_leakage_lpm_per_bar = xml::number(c, "motor_leakage_lpm_per_bar", path, 0, 100, -1);
-  // Given leakage coefficients (eq 2.14, q_leak = C dp) set the volumetric efficiencies at max_dp
+  // Given leakage coefficients (eq. 2.14, q_leak = C dp) set the volumetric efficiencies at max_dp
   // (full pump flow), and the laminar leakage model then reproduces exactly these coefficients.
   if (s.pump_leakage_lpm_per_bar >= 0 || s.motor_leakage_lpm_per_bar >= 0) {
-    const double ideal = s.pump_cc * s.pump_stroke_limit * s.pump_speed_rpm / 1000.0;  // l/min per pump (eq 2.8, eta 1)
+    const double ideal = s.pump_cc * s.pump_stroke_limit * s.pump_speed_rpm / 1000.0;  // l/min per pump (eq. 2.8, eta 1)
     if (s.pump_leakage_lpm_per_bar >= 0) s.eta_pump_vol = 1 - s.pump_leakage_lpm_per_bar * s.max_dp_bar / ideal;
     const double Qin = s.pumps * ideal * s.eta_pump_vol / s.motors;
     if (s.motor_leakage_lpm_per_bar >= 0) s.eta_motor_vol = 1 - s.motor_leakage_lpm_per_bar * s.max_dp_bar / Qin;
@@ -217,7 +212,7 @@ Spec loadSpec(const std::string& path, const std::string& modelsDir) {
     if (!s.traction_given || comp)
       throw InputError(path, s.line_requirements,
                        std::string("missing attribute rolling_resistance of <requirements> (needed for ") +
-                           (comp ? "the gradeability" : "eq 2.6 unless traction_N is given") + ")");
+                           (comp ? "the gradeability" : "eq. 2.6 unless traction_N is given") + ")");
     s.rolling_resistance = 0;
   }
 
@@ -249,7 +244,7 @@ Spec loadSpec(const std::string& path, const std::string& modelsDir) {
   s.traction_share = xml::number(drv, "traction_share", path, 0.01, 1, driven);
   if (s.traction_share_given && s.traction_given)
     throw InputError(path, s.line_drive,
-                     "traction_share applies to the eq 2.6 traction only (got traction_share with traction_N, expected one of them)");
+                     "traction_share applies to the eq. 2.6 traction only (got traction_share with traction_N, expected one of them)");
 
   // efficiencies
   // Efficiency defaults: the simulator's parameters where declared, else sizing_defaults.xml.

@@ -158,7 +158,7 @@ def test_bad_input_raises_input_error_with_the_cli_message(write):
 
 
 # Runs away in top gear: sim.max_dof_speed set low so that the wheels pass it (as
-# tests/physics/test_divergence.cpp does through the CLI).
+# tests/cli/test_divergence.cpp does through the CLI).
 RUNAWAY = """<scenario name="runaway" duration="60">
   <param name="sim.max_dof_speed" value="10"/>
   <schedule><at t="0" gear="6" throttle="100"/></schedule>

@@ -88,7 +88,7 @@ TEST(SizingFormula, SpeedEq25AgainstShopRule) {
   const double hand = 0.377 * 0.66 * 3255 / 30;
   EXPECT_NEAR(vehicleSpeedKmh(3255, 30, 0.66), hand, kHandRel * hand);
   EXPECT_NEAR(motorSpeedRpm(vehicleSpeedKmh(3255, 30, 0.66), 30, 0.66), 3255, 1e-9);
-  // eq 2.5 with the thesis' 2.65 is 0.098 % low; the exact constant is 60 / (2 pi 3.6).
+  // eq. 2.5 with the thesis' 2.65 is 0.098 % low; the exact constant is 60 / (2 pi 3.6).
   EXPECT_NEAR(kMotorSpeedConst, 2.65258238, 1e-8);
   EXPECT_NEAR(motorSpeedRpm(27, 30, 0.66), 2.65258238 * 27 * 30 / 0.66, 1e-4);
   EXPECT_NEAR(2.65 / kMotorSpeedConst - 1, -0.000973, 1e-5);
@@ -106,7 +106,7 @@ TEST(SizingFormula, DisplacementsEq23Eq24ExactConstant) {
   EXPECT_NEAR(170 / kDisplacementConst - 1, 0.02, 1e-12);
   const double Vp = pumpDisplacementCc(27, 25000, 400, 2200, 0.78, 0.97, 3.0);
   EXPECT_NEAR(Vp, 1000.0 / 6 * 27 * 25000 / (400 * 2200 * 0.78 * 0.97 * 3.0), kRel);
-  // The motor displacement of eq 2.4 gives back the traction through eq 2.27 and the hub:
+  // The motor displacement of eq. 2.4 gives back the traction through eq. 2.27 and the hub:
   // F = V dp eta_hm / (20 pi) * i eta_g / r.
   const double i = 30, r = 0.66, n = motorSpeedRpm(27, i, r);
   const double Vm = motorDisplacementCc(27, 25000, 400, n, 0.92, 0.97);
@@ -114,7 +114,7 @@ TEST(SizingFormula, DisplacementsEq23Eq24ExactConstant) {
 }
 
 TEST(SizingFormula, Thesis263PressureCase) {
-  // Thesis 2.6.3: 150 Nm in total on two 75 cc motors at full displacement -> 62.83 bar (eq 2.27).
+  // Thesis 2.6.3: 150 Nm in total on two 75 cc motors at full displacement -> 62.83 bar (eq. 2.27).
   const double dp = dpForTorqueBar(150.0 / 2, 75);
   EXPECT_NEAR(dp, 62.83, 0.005);
   EXPECT_NEAR(2 * motorTorqueNm(75, 62.83), 150.0, 0.01);
@@ -125,21 +125,21 @@ TEST(SizingFormula, Thesis263PressureCase) {
 TEST(SizingSpec, ThesisDesignNumbers) {
   const Sized d = sizeFile(kSpecs + "hmk600.xml");
   const Result& r = d.result;
-  // eq 2.6 on a 20 % grade: rolling 0.03 x m g cos + m g sin + m a.
+  // eq. 2.6 on a 20 % grade: rolling 0.03 x m g cos + m g sin + m a.
   const double g = 9.81, m = 16000, a = std::atan(0.2);
   EXPECT_NEAR(r.F_required_N, 0.03 * m * g * std::cos(a) + m * g * std::sin(a) + m * 0.3, 1e-6);
   // mu x front axle load binds: 0.55 x 0.30 x m g cos(a) = 25 395 N.
   EXPECT_TRUE(r.adhesion_binding);
   EXPECT_NEAR(r.F_design_N, 0.55 * 0.30 * m * g * std::cos(a), 1e-6);
   EXPECT_NEAR(r.F_design_N, 25395.5, 0.5);
-  // eq 2.5: 3255 rpm at 27 km/h (thesis constant 2.65: 3252 rpm).
+  // eq. 2.5: 3255 rpm at 27 km/h (thesis constant 2.65: 3252 rpm).
   EXPECT_NEAR(r.n_motor_max_rpm, 3255.4, 0.1);
   EXPECT_NEAR(r.n_motor_max_rpm_thesis, 3252.3, 0.1);
-  // eq 2.1 / Table 2.1: R = 10.07 > 3, variable pump and motor, sqrt(R) = 3.17 each.
+  // eq. 2.1 / Table 2.1: R = 10.07 > 3, variable pump and motor, sqrt(R) = 3.17 each.
   EXPECT_NEAR(r.R, 10.069, 1e-3);
   EXPECT_TRUE(r.variable_motor);
   EXPECT_NEAR(r.R_pump, std::sqrt(r.R), 1e-12);
-  // eq 2.3: 54.1 cc -> A4VG 56 (the thesis' pump); eq 2.4: 49.2 cc each -> A6VM 55.
+  // eq. 2.3: 54.1 cc -> A4VG 56 (the thesis' pump); eq. 2.4: 49.2 cc each -> A6VM 55.
   EXPECT_NEAR(r.V_pump_req_cc, 54.09, 0.01);
   EXPECT_NEAR(r.V_pump_req_cc_thesis, r.V_pump_req_cc * 1.02, 1e-9);
   EXPECT_NEAR(r.V_motor_req_cc, 49.17, 0.01);
@@ -251,7 +251,7 @@ TEST(SizingSpecErrors, ImpossibleCombinations) {
   // traction_share makes no sense with a given traction.
   e = errorOf(replaced(replaced(kGood, R"(motors="2")", R"(motors="2" traction_share="0.5")"),
                        R"(mu="0.55")", R"(mu="0.55" traction_N="20000")"));
-  EXPECT_NE(e.find(":4: traction_share applies to the eq 2.6 traction only"), std::string::npos) << e;
+  EXPECT_NE(e.find(":4: traction_share applies to the eq. 2.6 traction only"), std::string::npos) << e;
 }
 
 // ---- the catalogue falls short: theoretical sizes, the shortfall named (issue 19, item 3)
@@ -269,7 +269,7 @@ bool mentions(const std::vector<std::string>& v, const std::string& what) {
 }  // namespace
 
 TEST(SizingShortfall, TheoreticalUnitUsedAndNamed) {
-  // 40 km/h through hub ratio 100 on a 0.66 m wheel: 16 076 rpm (eq 2.5), above every motor's limit.
+  // 40 km/h through hub ratio 100 on a 0.66 m wheel: 16 076 rpm (eq. 2.5), above every motor's limit.
   Sized d = sizeText(replaced(replaced(kGood, R"(hub_ratio="30")", R"(hub_ratio="100")"), R"(max_speed_kmh="27")",
                               R"(max_speed_kmh="40")"));
   EXPECT_FALSE(d.result.motor_from_catalogue);
@@ -285,7 +285,7 @@ TEST(SizingShortfall, TheoreticalUnitUsedAndNamed) {
   d = sizeText(replaced(kGood, R"(max_dp_bar="400")", R"(max_dp_bar="500")"));
   EXPECT_TRUE(mentions(d.result.shortfalls, "max_dp_bar 500 bar is above the peak pressure of every motor"));
   // A 200 t machine, 100 kW regulation, hub ratio 5: no unit large enough. The theoretical sizes
-  // are eq 2.4 by hand: V = (1000/6) v F / (dp n eta_hm eta_g), F = front share x eq 2.6.
+  // are eq. 2.4 by hand: V = (1000/6) v F / (dp n eta_hm eta_g), F = front share x eq. 2.6.
   d = sizeText(replaced(replaced(replaced(kGood, R"(mass_kg="16000")", R"(mass_kg="200000")"), R"(hub_ratio="30")",
                                  R"(hub_ratio="5")"), R"(power_regulation_kW="25")", R"(power_regulation_kW="100")"));
   const Result& r = d.result;
@@ -366,8 +366,8 @@ TEST(SizingAnyVehicle, AdhesionOverEveryDrivenAxle) {
 }
 
 TEST(SizingAnyVehicle, DualPumpSizesEachPump) {
-  // pumps="2": eq 2.3 is the total displacement; each pump is half of it; the flow (eq 2.8) and the
-  // corner power (eq 2.7) are the sum over both.
+  // pumps="2": eq. 2.3 is the total displacement; each pump is half of it; the flow (eq. 2.8) and the
+  // corner power (eq. 2.7) are the sum over both.
   const Sized two = sizeText(kAxles);
   const Sized one = sizeText(replaced(kAxles, R"( pumps="2")", ""));
   EXPECT_NEAR(two.result.V_pump_req_cc, one.result.V_pump_req_cc / 2, 1e-9);
@@ -443,7 +443,7 @@ TEST(SizingCheck, ThesisDriveHandCalculation) {
   Spec s;
   const Result r = checkFile(kSpecs + "hmk600_check.xml", &s);
   const double W = 16000 * 9.81;
-  // Tractive effort: pressure limit (eq 2.27 x eta_hm x i eta_g / r) vs adhesion mu x 0.3 W.
+  // Tractive effort: pressure limit (eq. 2.27 x eta_hm x i eta_g / r) vs adhesion mu x 0.3 W.
   const double Fp = 2 * 55 * 400 / (20 * M_PI) * 0.92 * 30 * 0.97 / 0.66;
   ASSERT_EQ(r.axles.size(), 1u);
   EXPECT_NEAR(r.axles[0].pressure_limit_N, Fp, 1e-6);
@@ -452,7 +452,7 @@ TEST(SizingCheck, ThesisDriveHandCalculation) {
   EXPECT_STREQ(r.axles[0].limit, "adhesion");
   // Gradeability on the front drive alone, adhesion-limited, static loads: tan a = mu s - f.
   EXPECT_NEAR(std::tan(r.gradeability_rad), 0.55 * 0.3 - 0.03, 1e-9);
-  // Speed per displacement: Q = 56 x 2200 x 0.96 / 1000 (eq 2.8), n = Q 0.96 1000 / (2 V),
+  // Speed per displacement: Q = 56 x 2200 x 0.96 / 1000 (eq. 2.8), n = Q 0.96 1000 / (2 V),
   // v = 0.377 r n / i (shop constant 0.377: 0.01 %).
   const double Q = 56 * 2200 * 0.96 / 1000;
   for (const SettingResult& x : r.settings) {
@@ -462,7 +462,7 @@ TEST(SizingCheck, ThesisDriveHandCalculation) {
   }
   ASSERT_EQ(r.settings.size(), 4u);  // 55, 40, 30, 18
   EXPECT_NEAR(r.v_max_kmh, 26.16, 0.01);  // docs/design.md 6: "~27 km/h" with 18 cc
-  // Power corner: v_c = 3600 eta_t eta_g P / F_max; conversion range = v_max / v_c (eq 2.1).
+  // Power corner: v_c = 3600 eta_t eta_g P / F_max; conversion range = v_max / v_c (eq. 2.1).
   const double etaT = 0.96 * 0.92 * 0.96 * 0.92;
   EXPECT_NEAR(r.v_corner_kmh, 3600 * etaT * 0.97 * 25 / Fp, 1e-9);
   EXPECT_NEAR(r.R_design, r.v_max_kmh / r.v_corner_kmh, 1e-9);
@@ -472,7 +472,7 @@ TEST(SizingCheck, ThesisDriveHandCalculation) {
 }
 
 TEST(SizingCheck, LaminarLeakageHandCalculation) {
-  // Eq 2.11 / 2.14: q_leak = C dp with C = (1 - eta_v) x (ideal flow) / dp_nom at max_dp.
+  // Eq. 2.11 / 2.14: q_leak = C dp with C = (1 - eta_v) x (ideal flow) / dp_nom at max_dp.
   Spec s;
   const Result r = checkFile(kSpecs + "hmk600_check.xml", &s);
   const double ideal = 56 * 2200 / 1000.0, Cp = 0.04 * ideal / 400;
@@ -526,7 +526,7 @@ TEST(SizingCheck, GradeabilityWithWeightTransferClosedForm) {
 }
 
 TEST(SizingCheck, MotorFromTorqueAndErrors) {
-  // motor_torque_Nm is the output torque at max_dp: V = 20 pi T / (dp eta_hm) (eq 2.27).
+  // motor_torque_Nm is the output torque at max_dp: V = 20 pi T / (dp eta_hm) (eq. 2.27).
   Spec s;
   checkFile(kSpecs + "webtec_gradeability.xml", &s);
   EXPECT_NEAR(s.motor_cc, 20 * M_PI * 117 / 250, 1e-9);
@@ -548,7 +548,7 @@ TEST(SizingCheck, MotorFromTorqueAndErrors) {
 TEST(SizingRoundTrip, CheckOfEveryShippedDesignReturnsItsRequirements) {
   // Issue 19: within 2 %. With the catalogue units the drive is at least as strong as required and
   // reaches the required speed (Vg min, or the pump stroke cap, is set for it); with the exact
-  // theoretical sizes the traction comes back too (eq 2.4 <-> eq 2.27), and where the hydrostatic
+  // theoretical sizes the traction comes back too (eq. 2.4 <-> eq. 2.27), and where the hydrostatic
   // drive is the whole drive at steady speed, so does the grade.
   constexpr double kTol = 0.02;
   for (const char* f : {"hmk600.xml", "heavy_pto.xml", "creep_pump_only.xml", "awd_four_motors.xml", "buggy_112kmh.xml"}) {

@@ -46,7 +46,7 @@ struct HydroLog {
   std::vector<double> engine_speed_rpm;    // as logged
   Schedule schedule;                       // times from the first row (t_s - t_s[0])
 };
-// `p` gives the throttle map (eq 3.1 inverse: throttle = (n - idle) / speed_per_pct). A grader-sim
+// `p` gives the throttle map (eq. 3.1 inverse: throttle = (n - idle) / speed_per_pct). A grader-sim
 // timeseries.csv is read too (pump and motor commands from the logged displacements).
 HydroLog loadHydroLog(const std::string& path, const ParamSet& p);
 

@@ -5,10 +5,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/files.h"
 #include "core/input_error.h"
+#include "core/units.h"
 #include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/ecu/ecu_params.h"
-#include "core/units.h"
 
 namespace gs {
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "harness.h"
+#include "../common/harness.h"
 
 namespace {
 
@@ -26,7 +26,7 @@ std::string write(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-// Bad input of every class and format: tests/physics/test_bad_input.cpp (table in tests/README.md).
+// Bad input of every class and format: tests/cli/test_bad_input.cpp (table in tests/README.md).
 
 TEST(Cli, UnwritableOutputIsBadInput) {
   const std::string sc = write("ok.xml", "<scenario name=\"ok\" duration=\"0.1\"/>");

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "harness.h"
+#include "../common/harness.h"
 
 using namespace gs;
 using namespace gs::test;

@@ -38,7 +38,7 @@
 #include <thread>
 #include <vector>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "sim/runner.h"
 #include "sweep/sweep.h"
 

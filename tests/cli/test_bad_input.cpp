@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "harness.h"
+#include "../common/harness.h"
 
 namespace {
 

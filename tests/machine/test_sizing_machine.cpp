@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "sizing/report.h"
 #include "sizing/sizing.h"
 

@@ -1,7 +1,7 @@
 // applyWrench equals MuJoCo's own mj_applyFT on the grader model, for every wheel body.
 #include <mujoco/mujoco.h>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "sim/wrench.h"
 
 using namespace gs;

@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "sim/scene_builder.h"
 
 namespace {

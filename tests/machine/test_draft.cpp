@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "sim/runner.h"
 
 using namespace gs;

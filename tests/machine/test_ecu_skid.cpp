@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "harness.h"
+#include "../common/harness.h"
 
 using namespace gs;
 using namespace gs::test;

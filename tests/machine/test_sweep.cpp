@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "core/input_error.h"
-#include "harness.h"
+#include "../common/harness.h"
 #include "sweep/sweep.h"
 
 using namespace gs;

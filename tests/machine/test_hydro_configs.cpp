@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "hydrostatic/binding/hydraulic_signals.h"
 #include "hydrostatic/binding/ecu_link.h"
 #include "hydrostatic/circuit.h"

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "core/input_error.h"
-#include "harness.h"
+#include "../common/harness.h"
 
 using namespace gs;
 using gs::test::readAll;

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "harness.h"
+#include "../common/harness.h"
 
 using namespace gs;
 using namespace gs::test;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "hydrostatic/binding/hydraulic_signals.h"
 #include "core/units.h"
 

@@ -1,5 +1,5 @@
 // Static loads from the contact normal forces: the measured machine, not the parameters.
-#include "harness.h"
+#include "../common/harness.h"
 
 using namespace gs;
 using namespace gs::test;

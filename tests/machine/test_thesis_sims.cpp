@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "hydrostatic/binding/ecu_link.h"
 
 using namespace gs;

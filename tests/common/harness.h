@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "../common/temp_files.h"
+#include "temp_files.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 

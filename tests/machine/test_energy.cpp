@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "sim/runner.h"
 
 using namespace gs;

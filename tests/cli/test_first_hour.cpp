@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "harness.h"
+#include "../common/harness.h"
 #include "sim/columns.h"
 #include "sim/timeseries.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <map>
 
-#include "harness.h"
+#include "../common/harness.h"
 
 using namespace gs;
 using namespace gs::test;
