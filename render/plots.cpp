@@ -169,6 +169,45 @@ struct Drawn {
   std::vector<int> dataCol;         // column of each in the figure's data file (1 = time)
 };
 
+// The figures a script draws, staged: gnuplot writes each to its temporary name and they are moved
+// to their final names only when all were drawn. `what` names the command in messages and the
+// script's file (.what.gp). On any failure, and when there is nothing to draw, every temporary
+// (data files, script, log, figures) is removed, and `dir` too if it is left empty.
+void drawStaged(const std::string& what, const std::string& dir, const std::string& script_text,
+                const std::vector<std::string>& tmps, const std::vector<std::string>& finals,
+                const std::vector<std::string>& dataFiles, PlotResult& res) {
+  auto cleanUp = [&](bool all) {
+    for (const std::string& d : dataFiles) std::remove(d.c_str());
+    if (!all) return;
+    for (const std::string& t : tmps) std::remove(t.c_str());
+    for (const std::string& o : res.files) std::remove(o.c_str());
+    rmdir(dir.c_str());  // only if empty: never removes someone's files
+  };
+  if (finals.empty()) {
+    cleanUp(true);
+    return;
+  }
+  const std::string script = dir + "/." + what + ".gp", log = dir + "/." + what + ".log";
+  {
+    std::ofstream f(script);
+    f << script_text;
+    if (!f) {
+      cleanUp(true);
+      throw std::runtime_error(what + ": cannot write " + script);
+    }
+  }
+  const std::string err = runGnuplot(script, log);
+  std::remove(script.c_str());
+  std::remove(log.c_str());
+  for (std::size_t i = 0; i < finals.size(); ++i)
+    if (err.empty() && std::rename(tmps[i].c_str(), finals[i].c_str()) == 0) res.files.push_back(finals[i]);
+  if (!err.empty() || res.files.size() != finals.size()) {
+    cleanUp(true);
+    throw std::runtime_error(what + ": " + (err.empty() ? std::string("cannot move the figures into place") : err));
+  }
+  cleanUp(false);
+}
+
 }  // namespace
 
 PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title) {
@@ -269,36 +308,7 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
     }
     s << "unset multiplot\nset output\n";
   }
-  auto cleanUp = [&](bool all) {
-    for (const std::string& d : dataFiles) std::remove(d.c_str());
-    if (!all) return;
-    for (const std::string& t : tmps) std::remove(t.c_str());
-    for (const std::string& o : res.files) std::remove(o.c_str());
-    rmdir(dir.c_str());  // only if empty: never removes someone's files
-  };
-  if (finals.empty()) {
-    cleanUp(true);
-    return res;
-  }
-  const std::string script = dir + "/.plots.gp", log = dir + "/.plots.log";
-  {
-    std::ofstream f(script);
-    f << s.str();
-    if (!f) {
-      cleanUp(true);
-      throw std::runtime_error("plots: cannot write " + script);
-    }
-  }
-  const std::string err = runGnuplot(script, log);
-  std::remove(script.c_str());
-  std::remove(log.c_str());
-  for (std::size_t i = 0; i < finals.size(); ++i)
-    if (err.empty() && std::rename(tmps[i].c_str(), finals[i].c_str()) == 0) res.files.push_back(finals[i]);
-  if (!err.empty() || res.files.size() != finals.size()) {
-    cleanUp(true);
-    throw std::runtime_error("plots: " + (err.empty() ? std::string("cannot move the figures into place") : err));
-  }
-  cleanUp(false);
+  drawStaged("plots", dir, s.str(), tmps, finals, dataFiles, res);
   return res;
 }
 
@@ -360,35 +370,11 @@ PlotResult writeComparePlots(const std::vector<std::string>& csvPaths, const std
         << (i >= 4 ? " lw 1" : "") << " title '" << quoted(labels[i]) << "'";
     s << "\nset output\n";
   }
-  auto cleanUp = [&](bool all) {
-    for (const std::string& d : dataFiles) std::remove(d.c_str());
-    if (!all) return;
-    for (const std::string& t : tmps) std::remove(t.c_str());
-    for (const std::string& o : res.files) std::remove(o.c_str());
-    rmdir(dir.c_str());
-  };
-  if (finals.empty()) {
-    cleanUp(true);
-    return res;
-  }
-  const std::string script = dir + "/.compare.gp", log = dir + "/.compare.log";
-  {
-    std::ofstream f(script);
-    f << "set datafile separator ','\nset datafile missing 'NaN'\nset grid\nset xlabel 'time [s]'\n"
-      << "set lmargin at screen 0.08\nset rmargin at screen 0.72\n"
-      << "set key at screen 0.75, graph 1 left top Left reverse samplen 3 box opaque\n"
-      << s.str();
-  }
-  const std::string err = runGnuplot(script, log);
-  std::remove(script.c_str());
-  std::remove(log.c_str());
-  for (std::size_t i = 0; i < finals.size(); ++i)
-    if (err.empty() && std::rename(tmps[i].c_str(), finals[i].c_str()) == 0) res.files.push_back(finals[i]);
-  if (!err.empty() || res.files.size() != finals.size()) {
-    cleanUp(true);
-    throw std::runtime_error("compare: " + (err.empty() ? std::string("cannot move the figures into place") : err));
-  }
-  cleanUp(false);
+  drawStaged("compare", dir,
+             "set datafile separator ','\nset datafile missing 'NaN'\nset grid\nset xlabel 'time [s]'\n"
+             "set lmargin at screen 0.08\nset rmargin at screen 0.72\n"
+             "set key at screen 0.75, graph 1 left top Left reverse samplen 3 box opaque\n" + s.str(),
+             tmps, finals, dataFiles, res);
   return res;
 }
 

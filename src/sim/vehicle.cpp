@@ -105,11 +105,11 @@ Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain
   };
   surfLeft_ = surf(terrain.left);
   surfRight_ = surf(terrain.right);
+  const BrakeParams bp = BrakeParams::from(p);
   for (int w = 0; w < kWheels; ++w) {
     tyres_.emplace_back(tyreParams_, surfLeft_);
-    brakes_.emplace_back(BrakeParams::from(p));
-    const BrakeParams bp = BrakeParams::from(p);  // the wheel is the same 65 kg m^2 (stability)
-    dyno_.emplace_back(bp.stiffness_Nm_per_rad, bp.damping_Nms_per_rad);
+    brakes_.emplace_back(bp);
+    dyno_.emplace_back(bp.stiffness_Nm_per_rad, bp.damping_Nms_per_rad);  // same 65 kg m^2 wheel: same stability
   }
   powertrain_ = std::make_unique<Powertrain>(PowertrainParams::from(p));
   airDensity_ = p.get("air.density_kgm3");

@@ -208,9 +208,10 @@ TEST(HydroRig, ReliefHoldsSettingAndTakesPumpFlow) {
   // depended on round-off). The relief and pump flows balance at every step; on the mean, the
   // motors take only their leakage.
   double dp = 0, relief = 0, pump = 0, toMotors = 0;
-  const int n = 500;
+  const double dt = r.sim.model()->opt.timestep;
+  const int n = static_cast<int>(std::lround(1.0 / dt));
   for (int i = 0; i < n; ++i) {
-    r.run(0.002);
+    r.run(dt);
     dp += (r.h().pressure_a_bar - r.h().pressure_b_bar) / n;
     relief += r.h().relief_flow_lpm / n;
     pump += r.h().pump_flow_lpm / n;

@@ -17,6 +17,7 @@
 #include "ecu_test_util.h"
 #include "hydrostatic/circuit.h"
 #include "core/params.h"
+#include "core/units.h"
 
 namespace {
 std::atomic<bool> g_counting{false};
@@ -153,7 +154,7 @@ TEST(CircuitAlloc, TenThousandStepsAllocateNothing) {
     DriveCommand cmd;
     CircuitInput in;
     in.dt_s = 0.002;
-    in.pump_speed_radps = 2000 * 2 * 3.14159265358979 / 60;
+    in.pump_speed_radps = 2000 * kRadpsPerRpm;
     bool slipped = false, locked = false, relief = false, cavitated = false;
     double sum = 0;
     g_allocations = 0;

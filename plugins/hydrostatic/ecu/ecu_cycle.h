@@ -5,17 +5,16 @@
 #include <cstdint>
 
 #include "hydrostatic/ecu/ecu.h"
+#include "hydrostatic/hydro_units.h"
 #include "hydrostatic/ecu/j1939.h"
 #include "hydrostatic/ecu/turn_geometry.h"
 
 namespace gs::ecu::cycle {
 
-// Exact unit factors and constants of nature (not parameters).
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadpsPerRpm = 2.0 * kPi / 60.0;
-constexpr double kRpmPerRadps = 60.0 / (2.0 * kPi);
-constexpr double kPaPerBar = 1e5;
-constexpr double kLpmPerM3ps = 60000.0;  // m^3/s -> L/min
+// Exact unit factors and constants of nature (not parameters): pi and rpm from core/units.h, bar
+// and L/min from hydro_units.h, the rest here.
+using hyd::kLpmPerM3ps;
+using hyd::kPaPerBar;
 constexpr double kM3PerRadPerCc = 1e-6 / (2.0 * kPi);  // cc/rev -> m^3/rad
 constexpr double kMpsPerKmh = 1.0 / 3.6;
 constexpr double kWPerKw = 1e3;

@@ -43,7 +43,7 @@ double torqueLaw(const EcuParams& p, const Loop& l, int motors, double c, double
     const double lim = p.torque_integral_limit * Vp_max;
     *integ = clamp(*integ + dt * p.torque_integral_gain_per_s * u_err, -lim, lim);
   }
-  *ff = u_ff / Vp_max;
+  *ff = u_ff;
   *fb = u_fb / Vp_max;
   return clamp(u_ff + u_fb + *integ, 0, Vp_max);
 }
@@ -61,7 +61,7 @@ double syncLaw(const EcuParams& p, const Loop& l, int motors, double we, double 
   if (std::fabs(std::fabs(l.swash) * Vp_max - u_prev) < p.swash_zero_band * Vp_max &&
       std::fabs(l.w_sync - l.w_ref) < 2.5 * p.sync_band_ratio * l.w_ref)
     *integ = clamp(*integ + dt * p.sync_gain_per_s * (l.w_ref - l.w_sync) * l.VM / we, -lim, lim);
-  *ff = u_ff / Vp_max;
+  *ff = u_ff;
   return clamp(u_ff + *integ, 0, Vp_max);
 }
 
@@ -160,7 +160,7 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
   double* u = cy.u;
   double& T_des = cy.T_des;
   for (int k = 0; k < nloops; ++k) {
-    double ff = 0, fb = 0;
+    double ff = 0, fb = 0;  // ff: the law's flow feedforward [m^3/rad]; fb: fraction of full stroke
     if (st == AwdState::Sync) {
       // Aim a little above synchronism: whatever slip is left when the clutches bite then drives
       // the wheels instead of braking them.
@@ -186,13 +186,13 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
       if (st != AwdState::Creep) {
         const double tk = p.pump_time_constant_s * p.torque_error_gain_per_s;
         const double h = tk > 0 ? std::fmax(0.0, (2.0 * p.torque_loop_damping * std::sqrt(tk) - 1.0) / tk) : 0.0;
-        const double surplus = std::fabs(L[k].swash) * Vp_max - loopFlow(p, L[k], L[k].w_meas, 2 / nloops) / we;
+        const double surplus = std::fabs(L[k].swash) * Vp_max - ff;  // ff: the torque law's u_ff
         damp = -h * p.torque_error_gain_per_s * surplus;
       }
       u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we + damp), 0, Vp_max);
     }
     if (k == 0) {
-      o.pump_ff = ff;
+      o.pump_ff = ff / Vp_max;
       o.pump_fb = fb;
       o.pump_int = s.pump_int[0] / Vp_max;
     }
