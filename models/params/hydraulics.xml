@@ -19,6 +19,7 @@
   <param name="pump.volumetric_efficiency" value="0.96" min="0.5" max="1" source="docs/design.md 6: MathWorks 0.97, Rexroth; at the nominal point below"/>
   <param name="pump.hydromechanical_efficiency" value="0.92" min="0.5" max="1" source="docs/design.md 6: MathWorks 0.88, Rexroth; at the nominal point below"/>
   <param name="pump.nominal_pressure_bar" value="400" min="10" max="1000" source="docs/design.md 6: A4VG nominal pressure 400 bar (RE 92003)"/>
+  <param name="pump.max_pressure_bar" value="450" min="10" max="1000" source="docs/design.md 6: A4VG 56 maximum pressure 450 bar (RE 92003); the run monitor's validity limit of the pump and motor models (out_of_range)"/>
   <param name="pump.nominal_speed_rpm" value="2200" min="100" max="10000" source="thesis 2.6: rated engine speed, where the efficiencies are calibrated (eq. 2.11 w_nom)"/>
   <param name="pump.leakage_external_fraction" value="0.3" min="0" max="1" source="[est] share of pump leakage to the case (rest is A-B cross-port)"/>
   <param name="pump.friction_noload_Nm" value="3" min="0" max="1000" source="[est] eq. 2.15 T0, ~1 % of nominal torque"/>

@@ -1,5 +1,6 @@
 #include "sim/drive_registry.h"
 
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -39,6 +40,18 @@ std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjMode
 const std::vector<DriveColumn>& frontDriveColumns() {
   static const std::vector<DriveColumn> none;
   return registered() ? registered()->columns : none;
+}
+
+std::string frontDriveStateName(int state) {
+  if (registered() && registered()->state_name) return registered()->state_name(state);
+  return "state " + std::to_string(state);
+}
+
+std::string frontDriveReasonText(unsigned reasons) {
+  if (registered() && registered()->reason_text) return registered()->reason_text(reasons);
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "reasons 0x%x", reasons);
+  return buf;
 }
 
 }  // namespace gs

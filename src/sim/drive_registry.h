@@ -4,6 +4,7 @@
 // and the host asks the registry, never the plugin, for the drive, its state size and its columns.
 // A program gets the plugin by linking it (CMake target gs_machine).
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/params.h"
@@ -29,6 +30,10 @@ struct FrontDrivePlugin {
   std::unique_ptr<FrontDrive> (*create)(HydraulicsConfig config, const mjModel* m, const ParamSet& p,
                                         HydraulicsControl control);
   std::vector<DriveColumn> columns;  // at most kMaxDriveColumns (signals.h)
+  // Names of FrontDriveSignals::controller_state and controller_reasons for the run monitor's
+  // awd_state events (null: numbers only).
+  const char* (*state_name)(int state) = nullptr;
+  std::string (*reason_text)(unsigned reasons) = nullptr;
 };
 
 // Called once by the plugin's register file; throws std::logic_error on a second plugin or too
@@ -43,5 +48,8 @@ std::unique_ptr<FrontDrive> makeFrontDrive(HydraulicsConfig config, const mjMode
                                            HydraulicsControl control = HydraulicsControl::Ecu);
 // The registered plugin's columns (empty without one).
 const std::vector<DriveColumn>& frontDriveColumns();
+// Its controller's state and reason names ("state 3" and "reasons 0x4" without a plugin or names).
+std::string frontDriveStateName(int state);
+std::string frontDriveReasonText(unsigned reasons);
 
 }  // namespace gs

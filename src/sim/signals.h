@@ -30,6 +30,26 @@ struct FrontDriveSignals {
   double pump_shaft_power_kW = 0, motor_shaft_power_kW = 0, stored_power_kW = 0;
   double loss_leakage_kW = 0, loss_relief_kW = 0, loss_charge_relief_kW = 0, loss_makeup_kW = 0;
   double loss_flushing_kW = 0, loss_divider_kW = 0, loss_friction_kW = 0, loss_hub_kW = 0;
+  // Ground truth for the run monitor (sim/event_monitor.h): what the drive's physics did, not
+  // what its controller believes. Left, right.
+  double wheel_torque_Nm[2] = {};     // at the front wheels, after the hub gears
+  double wheel_joint_speed_radps[2] = {};  // each front wheel on its axle, the speed that torque acted at
+  double motor_speed_rpm[2] = {};     // drive side of each hub clutch (motor shaft), signed
+  double hub_ratio = 0;               // motor speed / wheel speed with the clutch locked
+  double clutch_capacity_Nm[2] = {};  // hub clutch torque capacity, wheel side; 0 = open
+  bool clutch_locked[2] = {};
+  double cavitation_flow_lpm = 0;     // what the low side lacks
+  double pressure_limit_bar = 0;      // the drive's own pressure limit (controller cut-off); 0 = none
+  int controller_state = 0;           // the drive's controller state (its plugin names them)
+  unsigned controller_reasons = 0;    //   and why it is not driving (bits, named by the plugin)
+  // Stated validity of the drive's component models, checked by the monitor (out_of_range).
+  struct RangeCheck {
+    const char* what = nullptr;  // component and quantity, with its unit
+    double value = 0, max = 0;
+  };
+  static constexpr int kMaxRangeChecks = 6;
+  RangeCheck range[kMaxRangeChecks];
+  int range_checks = 0;
 };
 
 // Room for a drive plugin's own columns (its DriveColumn table, drive_registry.h).
@@ -43,6 +63,7 @@ struct Signals {
   double engine_speed_rpm = 0, engine_desired_rpm = 0, engine_torque_Nm = 0, engine_friction_Nm = 0;
   double clutch_torque_Nm = 0, pump_load_torque_Nm = 0;
   double sprocket_torque_left_Nm = 0, sprocket_torque_right_Nm = 0;
+  double sprocket_speed_left_radps = 0, sprocket_speed_right_radps = 0;  // the chains' speed the torque acted at
   double vehicle_speed_kmh = 0;
   double fuel_rate_lph = 0;               // from the BSFC map (powertrain/fuel_map.h)
   double draft_demand_N = 0;              // blade_force_N, or the load car's demand

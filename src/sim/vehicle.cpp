@@ -315,6 +315,8 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
   sig_.pump_load_torque_Nm = pump_load_torque_Nm;
   sig_.sprocket_torque_left_Nm = po.sprocket_torque_left_Nm;
   sig_.sprocket_torque_right_Nm = po.sprocket_torque_right_Nm;
+  sig_.sprocket_speed_left_radps = pin.sprocket_speed_left_radps;
+  sig_.sprocket_speed_right_radps = pin.sprocket_speed_right_radps;
 }
 
 void Vehicle::afterStep(const mjModel* m, mjData* d) {

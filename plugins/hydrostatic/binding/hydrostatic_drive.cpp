@@ -6,6 +6,7 @@
 // mj_resetData clears it; all-zero = start afresh). Registered by ../register.cpp.
 #include "hydrostatic/binding/hydrostatic_drive.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -51,6 +52,9 @@ class HydrostaticDrive : public FrontDrive {
       throw InputError("models/grader.xml", 0,
                        "the model reserves too little userdata for the hydrostatic drive (got " +
                            std::to_string(m->nuserdata) + ", expected " + std::to_string(kFrontDriveDoubles) + ")");
+    motorMaxRpm_ = p.get("motor.max_speed_rpm");
+    pumpMaxRpm_ = p.get("pump.max_speed_rpm");
+    maxPressureBar_ = p.get("pump.max_pressure_bar");
     const double pos = p.get("divider.position_manual");
     if (pos != 1 && pos != 2) {
       const Param& d = p.all().at("divider.position_manual");
@@ -94,7 +98,11 @@ class HydrostaticDrive : public FrontDrive {
       out.ecu_load_share = ls.output.front_load_share;
       out.ecu_rear_torque_Nm = ls.output.rear_torque_Nm;
       out.ecu_slip_relative = ls.output.slip_relative;
+      out.controller_state = static_cast<int>(ls.output.state);
+      out.controller_reasons = ls.output.reasons;
+      out.pressure_limit_bar = ecuParams_.max_pressure_bar;
     }
+    fillTruth(r, in, out);
     publish(out, host, detail);
     return out.pump_torque_Nm;
   }
@@ -206,7 +214,29 @@ class HydrostaticDrive : public FrontDrive {
     o.stored_power_kW = r.power_W[E_STORED] * kW;
   }
 
+  // The run monitor's ground truth (signals.h FrontDriveSignals): the plant's own state.
+  void fillTruth(const CircuitReport& r, const CircuitInput& in, HydraulicSignals& o) const {
+    const HubGearbox& hub = circuit_.hub();
+    o.hub_ratio = hub.ratio();
+    for (int m = 0; m < 2; ++m) {
+      o.wheel_torque_Nm[m] = r.wheel_torque_Nm[m];
+      o.wheel_joint_speed_radps[m] = in.wheel_speed_radps[m];
+      o.motor_speed_rpm[m] = r.motor_speed_radps[m] * kRpmPerRadps;
+      o.clutch_capacity_Nm[m] = hub.clutchCapacityNm(r.clutch_Pa);
+      o.clutch_locked[m] = r.locked[m];
+    }
+    o.cavitation_flow_lpm = r.cavitation_flow * kLpmPerM3ps;
+    auto check = [&](const char* what, double value, double max) {
+      if (o.range_checks < FrontDriveSignals::kMaxRangeChecks) o.range[o.range_checks++] = {what, value, max};
+    };
+    check("left wheel motor speed [rpm]", std::fabs(o.motor_speed_rpm[0]), motorMaxRpm_);
+    check("right wheel motor speed [rpm]", std::fabs(o.motor_speed_rpm[1]), motorMaxRpm_);
+    check("pump speed [rpm]", in.pump_speed_radps * kRpmPerRadps, pumpMaxRpm_);
+    check("pump pressure [bar]", std::max(r.p_high_Pa, r.p_low_Pa) / kPaPerBar, maxPressureBar_);
+  }
+
   Circuit circuit_;
+  double motorMaxRpm_ = 0, pumpMaxRpm_ = 0, maxPressureBar_ = 0;
   HydraulicsControl control_;
   ecu::EcuParams ecuParams_{};
   EcuLinkParams link_{};

@@ -26,6 +26,24 @@ const char* toString(AwdState s) {
   return "?";
 }
 
+const char* reasonName(std::uint32_t bit) {
+  switch (bit) {
+    case kReasonMode: return "mode";
+    case kReasonButton: return "button off";
+    case kReasonNeutral: return "neutral";
+    case kReasonPark: return "park";
+    case kReasonBrake: return "brake";
+    case kReasonDecel: return "decelerating";
+    case kReasonOverspeed: return "overspeed";
+    case kReasonDirectionChange: return "direction change";
+    case kReasonEngineStopped: return "engine stopped";
+    case kReasonGearInCreep: return "gear in creep";
+    case kReasonNoDirection: return "no direction";
+    case kReasonSignalFault: return "signal fault";
+    default: return "?";
+  }
+}
+
 EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt) {
   using namespace cycle;
   EcuOutput o;

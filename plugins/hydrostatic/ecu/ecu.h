@@ -64,6 +64,9 @@ enum Reason : std::uint32_t {
   kReasonNoDirection = 1u << 10,     // creep selected with the direction lever in neutral
   kReasonSignalFault = 1u << 11,     // CAN signal not available / error, or a sensor not finite
 };
+constexpr int kReasonBits = 12;
+// The name of one reason bit ("mode", "button", ...); "?" for a bit that is not a reason.
+const char* reasonName(std::uint32_t bit);
 
 // Calibration: the controller's own copy of the plant data, in the units of models/params/ecu.xml
 // (one field per ecu.* parameter, same name; values and sources live in that file only).
