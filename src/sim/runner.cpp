@@ -10,6 +10,7 @@
 #include "core/input_error.h"
 #include "core/progress.h"
 #include "sim/energy_ledger.h"
+#include "sim/event_log.h"
 #include "sim/run_metrics.h"
 #include "sim/simulation.h"
 #include "sim/timeseries.h"
@@ -19,6 +20,14 @@ namespace gs {
 namespace {
 
 void writeJson(const std::string& path, const nlohmann::json& j) { writeFileAtomic(path, j.dump(2) + "\n"); }
+
+// events.csv and the summary's counts, from the monitor (what is still open ends now).
+std::vector<Event> writeEvents(const Simulation& sim, const std::string& dir, nlohmann::json& j) {
+  std::vector<Event> ev = sim.events();
+  writeFileAtomic(dir + "/events.csv", eventsCsv(ev));
+  j["events"] = eventsJson(ev);
+  return ev;
+}
 
 }  // namespace
 
@@ -64,6 +73,7 @@ void RunLog::fail(const Simulation& sim, const SimulationError& e) {
   j_["complete"] = false;
   j_["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
   j_["steps"] = sim.steps();
+  events_ = writeEvents(sim, dir_, j_);
   writeJson(dir_ + "/summary.json", j_);
 }
 
@@ -80,6 +90,7 @@ nlohmann::json RunLog::finish(const Simulation& sim, double duration_s) {
   j["real_time_factor"] = wall > 0 ? duration_s / wall : 0.0;
   metrics_->summary(sc, s, j);
   j.update(ledger_->json(j["distance_m"].get<double>(), duration_s));
+  events_ = writeEvents(sim, dir_, j);
   writeJson(dir_ + "/summary.json", j);
   return j;
 }
@@ -109,12 +120,14 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   } catch (const SimulationError& e) {
     for (StepObserver* o : opt.observers) o->end(sim, false);
     log.fail(sim, e);
+    if (opt.events) *opt.events = log.events();
     if (tty) std::fprintf(stderr, "\n");
     throw;
   }
   if (tty) clearProgress();
   for (StepObserver* o : opt.observers) o->end(sim, true);
   nlohmann::json j = log.finish(sim, sc.duration_s);
+  if (opt.events) *opt.events = log.events();
   if (opt.metrics) j.update(log.metrics().metrics());
   return j;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scenario/scenario.h"
+#include "sim/event_monitor.h"
 
 namespace gs {
 
@@ -29,6 +30,7 @@ struct RunOptions {
   bool write_csv = true;   // sweeps keep only the summary
   bool metrics = false;    // the summary returned also carries the per-run metrics (run_metrics.h)
   std::vector<StepObserver*> observers;
+  std::vector<Event>* events = nullptr;  // if set: the run's events (also in DIR/events.csv)
 };
 
 class SimulationError;
@@ -49,6 +51,7 @@ class RunLog {
   // The run ended after `duration_s` simulated: closes the CSV, writes and returns the summary.
   nlohmann::json finish(const Simulation& sim, double duration_s);
   const RunMetrics& metrics() const { return *metrics_; }
+  const std::vector<Event>& events() const { return events_; }  // after finish() or fail()
   // The run failed: closes the CSV, writes the summary with "complete": false.
   void fail(const Simulation& sim, const SimulationError& e);
 
@@ -60,6 +63,7 @@ class RunLog {
   long every_;
   double dt_ = 0;
   nlohmann::json j_;
+  std::vector<Event> events_;
   std::chrono::steady_clock::time_point t0_;
 };
 

@@ -16,7 +16,8 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
       maxEngineRpm_(sc.params.get("sim.max_engine_speed_rpm")),
       hillStart_(HillStartParams{sc.params.get("hill_start.inching_rate_pct_per_s"),
                                  sc.params.get("hill_start.brake_release_time_s"),
-                                 sc.params.get("hill_start.spin_slip")}) {
+                                 sc.params.get("hill_start.spin_slip")}),
+      monitor_(sc.params) {
   model_ = compileScene(sc, modelsDir);
   try {
     vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial, modelsDir + "/grader.xml");
@@ -62,6 +63,9 @@ void Simulation::settle() {
   signals_ = vehicle_->signals();
   signals_.hyd = hyd_;
   signals_.drive_detail = driveDetail_;
+  monitor_ = EventMonitor(sc_.params);
+  monitor_.begin(signals_);
+  settled_ = true;
 }
 
 OperatorInputs Simulation::inputsAt(std::size_t* hint) const {
@@ -113,6 +117,7 @@ void Simulation::step(const OperatorInputs& scheduled) {
   signals_.drive_detail = driveDetail_;
   ++steps_;
   checkHealth();
+  if (settled_) monitor_.step(signals_);
 }
 
 void Simulation::checkHealth() {

@@ -10,6 +10,7 @@
 #include "scenario/scenario.h"
 #include "operator/hill_start.h"
 #include "sim/drive_registry.h"
+#include "sim/event_monitor.h"
 #include "sim/input_override.h"
 #include "sim/vehicle.h"
 
@@ -54,6 +55,10 @@ class Simulation {
   Vehicle& vehicle() { return *vehicle_; }
   const Scenario& scenario() const { return sc_; }
   long steps() const { return steps_; }
+  // The run monitor (event_monitor.h), fed every step after settle(): its open episodes (for a
+  // HUD), and every event so far with what is still open closed at the present time.
+  const EventMonitor& monitor() const { return monitor_; }
+  std::vector<Event> events() const { return monitor_.eventsAt(data_->time); }
 
  private:
   void checkHealth();
@@ -75,6 +80,8 @@ class Simulation {
   std::size_t scheduleHint_ = 0;
   InputOverride override_;
   long steps_ = 0;
+  EventMonitor monitor_;
+  bool settled_ = false;  // the monitor watches from t = 0 on
   double stepEndTime_ = 0;  // simulated time at the end of the step in progress
 };
 
