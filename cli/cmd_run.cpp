@@ -10,6 +10,7 @@
 #include "render/hud.h"
 #include "render/plots.h"
 #include "render/video_recorder.h"
+#include "sim/event_log.h"
 #include "sim/runner.h"
 #include "sim/scene_builder.h"
 
@@ -62,6 +63,8 @@ int run(const RunArgs& a) {
     opt.observers.push_back(rec.get());
     opt.progress = false;  // the recorder's bar (frames, fps) replaces the runner's
   }
+  std::vector<Event> events;
+  opt.events = &events;
   const nlohmann::json s = runScenario(sc, modelsDir(), opt);
   // The run is complete and its files are written: a figure that cannot be drawn is a warning,
   // never a failed run (exit 3 means the simulation failed).
@@ -81,8 +84,8 @@ int run(const RunArgs& a) {
     std::printf("  distance %s m, max speed %s km/h, final speed %s km/h, engine %s rpm\n",
                 num("distance_m", 1).c_str(), num("max_speed_kmh", 2).c_str(), num("final_speed_kmh", 2).c_str(),
                 num("final_engine_speed_rpm", 0).c_str());
-    std::printf("  wrote %s/timeseries.csv and %s/summary.json\n", opt.out_dir.c_str(),
-                opt.out_dir.c_str());
+    std::printf("  %s\n", eventsLine(events).c_str());
+    std::printf("  wrote %s/timeseries.csv, events.csv and summary.json\n", opt.out_dir.c_str());
     if (rec)
       std::printf("  wrote %s (%ld frames, %dx%d at %g fps, %s, %s camera; %s)\n", a.video.c_str(),
                   rec->framesWritten(), ro.video.width, ro.video.height, ro.video.fps,

@@ -27,5 +27,6 @@ Command addMergeCommand(CLI::App& app);
 Command addDriveCommand(CLI::App& app);       // cmd_drive.cpp
 Command addColumnsCommand(CLI::App& app);     // cmd_columns.cpp
 Command addCompareCommand(CLI::App& app);     // cmd_compare.cpp
+Command addEventsCommand(CLI::App& app);      // cmd_events.cpp
 
 }  // namespace gs::cli

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
                                          addSceneCommand(app), addSizeCommand(app),
                                          addEcuReplayCommand(app), addHydroReplayCommand(app),
                                          addSweepCommand(app), addMergeCommand(app),
-                                         addDriveCommand(app), addCompareCommand(app), addColumnsCommand(app)};
+                                         addDriveCommand(app), addCompareCommand(app), addColumnsCommand(app),
+                                         addEventsCommand(app)};
   // The first word that is not an option must be a subcommand: CLI11 alone would only say "A
   // subcommand is required" for a misspelt one.
   std::vector<std::string> names;

@@ -73,6 +73,30 @@ class PySimulation {
     while (sim_->time() < t - eps) stepLocked();
   }
 
+  // The run monitor's events so far (docs/events.md), what is still open closed at the present time.
+  py::list events() const {
+    std::vector<Event> ev;
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      ev = sim_->events();
+    }
+    py::list out;
+    for (const Event& e : ev) {
+      py::dict d;
+      d["start_s"] = e.start_s;
+      d["end_s"] = e.end_s;
+      d["kind"] = toString(e.kind);
+      d["where"] = e.where;
+      d["tag"] = e.tag;
+      d["peak"] = e.peak;
+      d["peak_unit"] = e.unit;
+      d["defect"] = e.defect;
+      d["explanation"] = e.text;
+      out.append(d);
+    }
+    return out;
+  }
+
   py::dict signals() const {
     std::lock_guard<std::mutex> lk(mu_);
     py::dict d;
@@ -227,6 +251,8 @@ PYBIND11_MODULE(grader_sim, m) {
       .def_property_readonly("name", [](const PySimulation& s) { return s.sim().scenario().name; })
       .def_property_readonly("steps", [](const PySimulation& s) { return s.sim().steps(); })
       .def("signals", &PySimulation::signals, "every timeseries.csv column now, as a dict")
+      .def("events", &PySimulation::events,
+           "the run monitor's events so far (events.csv's columns, one dict each; docs/events.md)")
       .def("record", &PySimulation::record,
            "every timeseries.csv column at output_dt since t = 0, as numpy arrays")
       .def("set_inputs",

@@ -54,7 +54,7 @@ const char* modeName(int m) {
 
 // Colours: light text on a dark, mostly opaque panel reads on sky, soil and machine alike.
 constexpr float kPanel[4] = {0.04f, 0.05f, 0.07f, 0.72f};
-constexpr Rgb kLabel{0.72f, 0.82f, 0.95f}, kValue{1.0f, 1.0f, 1.0f};
+constexpr Rgb kLabel{0.72f, 0.82f, 0.95f}, kValue{1.0f, 1.0f, 1.0f}, kWarn{1.0f, 0.55f, 0.2f};
 
 int textWidth(const mjrContext* con, const std::string& t) {
   int w = 0;
@@ -164,6 +164,13 @@ void drawHud(const mjrContext* con, mjrRect vp, const HudData& h) {
   const int tw = textWidth(con, h.title) + ch, th = ch + ch / 2;
   panel({vp.left + vp.width - gap - tw, top - th, tw, th});
   text(con, vp.left + vp.width - gap - tw + ch / 2, top - th, th, h.title, kValue);
+  // The run monitor's current event, under the title, in the warning colour.
+  if (!h.event.empty()) {
+    const std::string ev = "event: " + h.event;
+    const int ew = textWidth(con, ev) + ch;
+    panel({vp.left + vp.width - gap - ew, top - 2 * th - gap, ew, th});
+    text(con, vp.left + vp.width - gap - ew + ch / 2, top - 2 * th - gap, th, ev, kWarn);
+  }
   drawSlipMap(con, vp, h);
   const int barW = 10 * ch, barH = ch + ch / 2;
   const int bx = vp.left + vp.width - barW - gap;

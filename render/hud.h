@@ -24,6 +24,7 @@ struct HudData {
   bool shifting = false, awd_button = false, awd_active = false, diff_lock = false;
   double slip[kWheels] = {};  // displaySlip(): NaN near standstill
   std::string title;  // scenario name and camera
+  std::string event;  // the run monitor's current events (EventMonitor::current); empty: none
 };
 
 HudData hudData(const Signals& s, const double slip[kWheels], const std::string& title);

@@ -15,6 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/event_log.h"
+
 namespace gs::render {
 
 namespace {
@@ -208,6 +210,30 @@ void drawStaged(const std::string& what, const std::string& dir, const std::stri
   cleanUp(false);
 }
 
+// The run's events (events.csv beside the CSV, docs/events.md) behind every panel: defects
+// shaded red, the rest grey, an instant as a dashed line; the controller's state changes left
+// out (the operator figure shows the AWD state). Nothing when the run has no events.csv.
+std::string eventMarkers(const std::string& csvPath) {
+  const std::string dir = csvPath.substr(0, csvPath.find_last_of('/') == std::string::npos ? 0 : csvPath.find_last_of('/'));
+  const std::string path = (dir.empty() ? "." : dir) + "/events.csv";
+  if (!std::ifstream(path)) return "";
+  std::ostringstream s;
+  int n = 0;
+  for (const Event& e : readEventsCsv(path)) {
+    if (e.kind == EventKind::AwdState || n >= 400) continue;
+    const char* colour = e.defect ? "'#e41a1c'" : "'#999999'";
+    ++n;
+    if (e.end_s - e.start_s < 0.02)
+      s << "set arrow " << n << " from " << e.start_s << ", graph 0 to " << e.start_s << ", graph 1 nohead lc rgb "
+        << colour << " dt 2 lw 1 back\n";
+    else
+      s << "set object " << n << " rect from " << e.start_s << ", graph 0 to " << e.end_s << ", graph 1 fc rgb "
+        << colour << " fs transparent solid " << (e.defect ? 0.25 : 0.12) << " noborder behind\n";
+  }
+  if (n > 0) s << "set label 999 'shaded: run events (red: defects; grader-sim events DIR)' at screen 0.01, screen 0.99 font 'sans,9'\n";
+  return s.str();
+}
+
 }  // namespace
 
 PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title) {
@@ -234,6 +260,7 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
     // the data.
     << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n"
     << "set key at screen 0.775, graph 1 left top Left reverse samplen 3 box opaque\n";
+  s << eventMarkers(csvPath);
   for (const Figure& f : figs) {
     std::vector<Drawn> drawn;
     std::vector<std::vector<double>> series;  // the figure's data file columns after time

@@ -106,6 +106,7 @@ void VideoRecorder::capture(const Simulation& sim) {
   capture_->capture(sim.posedQpos(), slip, sig.in.blade_force_N, nextFrame_ == 0 ? 0.0 : 1.0 / opt_.video.fps, &s->scn);
   s->hud = hudData(sig, slip, opt_.title);
   s->hud.grade_pct = 100 * std::tan(terrainPitch(sim.scenario().terrain, sig.x_m));
+  s->hud.event = sim.monitor().current(sim.time());
   s->index = nextFrame_++;
   if (opt_.threaded) {
     {

@@ -18,6 +18,7 @@
 #include "render/render_model.h"
 #include "render/scene_capture.h"
 #include "sim/runner.h"
+#include "sim/scene_builder.h"
 #include "sim/simulation.h"
 
 namespace gs::drive {
@@ -224,7 +225,10 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
       else if (rtf > 0) std::snprintf(rate, sizeof rate, "%.2fx real time", rtf);
       char title[160];
       std::snprintf(title, sizeof title, "%s  |  %s camera  |  %s  |  H: keys", sc.name.c_str(), kCameras[cam], rate);
-      render::drawHud(&con, vp, render::hudData(sig, slip, title));
+      render::HudData hud = render::hudData(sig, slip, title);
+      hud.grade_pct = 100 * std::tan(terrainPitch(sc.terrain, sig.x_m));  // as the video's HUD
+      hud.event = sim.monitor().current(sim.time());
+      render::drawHud(&con, vp, hud);
       // MuJoCo 2.2 places overlays in the corners of a rectangle only: these go in the middle
       // third, clear of the HUD's corners.
       const mjrRect middle = {fw / 3, fh / 4, fw / 3, fh * 3 / 4};

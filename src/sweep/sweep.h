@@ -19,6 +19,7 @@
 // geom_condim and body masses into the mjModel at load, so models are never shared.
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct SweepSpec {
   std::vector<std::string> outputs; // summary/metric columns, in order
   SweepBisect bisect;               // optional
   Scenario base;
+  // <vary name="scenario" values="a.xml b.xml ...">: whole scenario files (relative to the sweep
+  // file) as the runs' bases, by value; the sweep's base then is optional (the first of them).
+  int scenario_vary = -1;           // index in vary, -1 = none
+  std::map<std::string, Scenario> scenarios;
 };
 
 struct SweepRun {

@@ -22,6 +22,7 @@
 #include "core/progress.h"
 #include "sim/runner.h"
 #include "sweep/sweep.h"
+#include "sim/event_log.h"
 #include "sweep/sweep_common.h"
 
 namespace gs {
@@ -71,6 +72,7 @@ std::string headerLine(const SweepSpec& sp) {
   if (sp.bisect.active()) h += "," + sp.bisect.name + "," + sp.bisect.name + "_fail,bisect_result,bisect_runs,bisect_failed";
   h += ",complete";
   for (const std::string& c : sp.outputs) h += "," + c;
+  for (const std::string& c : eventColumns()) h += "," + c;  // every run's event counts (docs/events.md)
   return h;
 }
 
@@ -182,6 +184,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
       rr.rtf = rr.wall_s > 0 ? run.duration_s / rr.wall_s : 0;
       row += rr.failed ? ",0" : ",1";
       for (const std::string& c : sp.outputs) row += "," + (rr.failed ? std::string() : cell(j, c));
+      row += rr.failed ? std::string(eventColumns().size(), ',') : eventCells(j);
       rr.row = row;
 #ifdef __GLIBC__
       // Each run compiles and frees a whole model; glibc keeps the freed pages (tools/soak.cpp

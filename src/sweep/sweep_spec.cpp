@@ -96,7 +96,7 @@ void applySubstitution(Scenario& sc, const std::string& name, const std::string&
     std::vector<std::string> fields;
     for (const ScenarioField& sf : scenarioFields()) fields.push_back(sf.name);
     throw InputError(file, line, "unknown sweep field (got \"" + name +
-                                     "\", expected param:NAME, schedule.CHANNEL, terrain.{type, grade_percent, "
+                                     "\", expected scenario (files), param:NAME, schedule.CHANNEL, terrain.{type, grade_percent, "
                                      "flat_m, slope_m, top_m, surface, surface_right, friction, rolling_resistance, "
                                      "friction_right, rolling_resistance_right}, initial.heading_deg, duration, "
                                      "timestep, output_dt, hydraulics.config or hydraulics.control" +
@@ -159,12 +159,25 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
   sp.name = xml::required(root, "name", path);
   if (sp.name.empty() || sp.name.find_first_of("/\\ \t\",") != std::string::npos)
     throw InputError(path, root->GetLineNum(), "name must be a non-empty word without spaces, quotes, commas or slashes (got \"" + sp.name + "\")");
-  const std::string base = xml::required(root, "base", path);
-  sp.base_path = !base.empty() && base[0] == '/' ? base : dirOf(path) + "/" + base;
+  auto resolve = [&](const std::string& f) { return !f.empty() && f[0] == '/' ? f : dirOf(path) + "/" + f; };
+  // A <vary name="scenario"> gives each run its own scenario file, and the base is optional.
+  const XMLElement* scenarioVary = nullptr;
+  for (const XMLElement* e = root->FirstChildElement("vary"); e; e = e->NextSiblingElement("vary"))
+    if (e->Attribute("name") && std::string(e->Attribute("name")) == "scenario") scenarioVary = e;
+  std::string base;
+  if (scenarioVary && !xml::hasAttr(root, "base")) {
+    const std::vector<std::string> files = splitWords(scenarioVary->Attribute("values") ? scenarioVary->Attribute("values") : "");
+    if (files.empty()) throw InputError(path, scenarioVary->GetLineNum(), "empty values (expected scenario files)");
+    base = files[0];
+  } else {
+    base = xml::required(root, "base", path);
+  }
+  sp.base_path = resolve(base);
   if (xml::hasAttr(root, "timeseries"))
     sp.timeseries = parseRangedInt("timeseries", root->Attribute("timeseries"), path, root->GetLineNum(), 0, 1) == 1;
   if (!isRegularFile(sp.base_path))
-    throw InputError(path, root->GetLineNum(), "cannot read the base scenario (got \"" + base + "\")");
+    throw InputError(path, scenarioVary && !xml::hasAttr(root, "base") ? scenarioVary->GetLineNum() : root->GetLineNum(),
+                     "cannot read the base scenario (got \"" + base + "\")");
   sp.base = loadScenario(sp.base_path, modelsDir);
 
   std::set<std::string> seenVary, seenOut;
@@ -193,9 +206,18 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
         for (long i = 0; i < cnt; ++i) v.values.push_back(fmtNum(a + i * s));
       }
       std::set<std::string> uniq;
+      if (v.name == "scenario") {
+        if (!list) throw InputError(path, line, "a scenario vary takes values (scenario files), not from/to/step");
+        sp.scenario_vary = static_cast<int>(sp.vary.size());
+      }
       for (const std::string& x : v.values) {
         if (x.find_first_of(",\"") != std::string::npos) throw InputError(path, line, "values may not contain commas or quotes (got \"" + x + "\")");
         if (!uniq.insert(x).second) throw InputError(path, line, "duplicate value (got \"" + x + "\" twice)");
+        if (v.name == "scenario") {
+          if (!isRegularFile(resolve(x))) throw InputError(path, line, "cannot read the scenario (got \"" + x + "\")");
+          sp.scenarios.emplace(x, loadScenario(resolve(x), modelsDir));
+          continue;
+        }
         // Every value is checked on its own here; combinations are checked by expandSweep.
         Scenario probe = sp.base;
         applySubstitution(probe, v.name, x, path, line);
@@ -223,7 +245,7 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
 }
 
 Scenario sweepScenario(const SweepSpec& sp, const SweepRun& run) {
-  Scenario sc = sp.base;
+  Scenario sc = sp.scenario_vary >= 0 ? sp.scenarios.at(run.values[sp.scenario_vary]) : sp.base;
   sc.name = run.name;
   // Parameters first (a surface preset or the mass may depend on them), then re-resolve the
   // base's preset surfaces against the new parameters, then the other fields in listed order.
@@ -242,6 +264,7 @@ Scenario sweepScenario(const SweepSpec& sp, const SweepRun& run) {
   int lastLine = 1;
   for (std::size_t k = 0; k < sp.vary.size(); ++k) {
     lastLine = sp.vary[k].line;
+    if (static_cast<int>(k) == sp.scenario_vary) continue;
     if (sp.vary[k].name.rfind("param:", 0) != 0)
       applySubstitution(sc, sp.vary[k].name, run.values[k], sp.file, sp.vary[k].line);
   }
