@@ -99,6 +99,10 @@ endforeach()
 
 # src/ includes neither plugins/, render/ nor cli/; plugins/ neither render/ nor cli/ (one-way seams).
 add_test(NAME SeamIncludes COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_seams.sh ${CMAKE_SOURCE_DIR})
+# The envelope corpus subset (docs/events.md): 66 generated scenarios, zero defect events.
+add_test(NAME Envelope COMMAND bash ${CMAKE_SOURCE_DIR}/tests/envelope/check_envelope.sh $<TARGET_FILE:grader-sim>
+         ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/envelope)
+set_tests_properties(Envelope PROPERTIES LABELS envelope TIMEOUT 600)
 
 # A sweep through a real single-node Slurm cluster the test starts and stops (tests/slurm/, as
 # root; skipped, exit 77, without slurm-wlm and munge). One cluster at a time: RESOURCE_LOCK

@@ -11,6 +11,7 @@
 #include "../common/harness.h"
 #include "hydrostatic/binding/hydraulic_signals.h"
 #include "core/units.h"
+#include "sim/event_monitor.h"
 
 namespace gs::test {
 
@@ -95,9 +96,25 @@ struct Window {
   double share() const { return front_T / (front_T + rear_T); }
 };
 
+// The run monitor's defect events of a whole run (docs/events.md) must be none: each one found is
+// a failure that names it, its time and its explanation. `expected`: kinds the test expects and
+// says why (e.g. "relief_flow" at a stall it provokes), not failures.
+inline void expectNoDefects(const std::vector<Event>& events, const std::string& run,
+                            const std::vector<std::string>& expected = {}) {
+  for (const Event& e : events) {
+    if (!e.defect) continue;
+    if (std::find(expected.begin(), expected.end(), toString(e.kind)) != expected.end()) continue;
+    ADD_FAILURE() << run << ": defect event " << toString(e.kind) << " (" << e.where << ", " << e.tag << ") at "
+                  << e.start_s << "-" << e.end_s << " s, peak " << e.peak << " " << e.unit << ": " << e.text;
+  }
+}
+
 // Runs `xml` to its end; fills `w` over its window; calls `each` (if given) after every step.
-inline void runWindow(const std::string& name, const std::string& xml, Window* w,
-                      const std::function<void(const Signals&)>& each = nullptr) {
+// The whole run is checked for defect events (expectNoDefects, `expected` kinds excepted); the
+// events are returned for the test's own checks.
+inline std::vector<Event> runWindow(const std::string& name, const std::string& xml, Window* w,
+                                    const std::function<void(const Signals&)>& each = nullptr,
+                                    const std::vector<std::string>& expected = {}) {
   Simulation sim(scenario(name, xml), GRADER_SIM_MODELS_DIR);
   sim.settle();
   const double end = sim.scenario().duration_s;
@@ -107,6 +124,17 @@ inline void runWindow(const std::string& name, const std::string& xml, Window* w
     if (w && s.t_s >= w->t0 && s.t_s <= w->t1) w->add(s);
     if (each) each(s);
   }
+  std::vector<Event> events = sim.events();
+  expectNoDefects(events, name, expected);
+  return events;
+}
+
+// The time in [0, end] that a condition held, from a run's events of one kind (merged episodes).
+inline double eventSeconds(const std::vector<Event>& events, EventKind kind) {
+  double t = 0;
+  for (const Event& e : events)
+    if (e.kind == kind) t += e.end_s - e.start_s;
+  return t;
 }
 
 // A scenario on the given terrain, configuration and schedule rows.

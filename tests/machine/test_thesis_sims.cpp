@@ -3,7 +3,8 @@
 // before the AWD button (5 s) and active after; in constant-gear phases, after 1 s of settling,
 // the front torque tracks the desired within 10 % RMS; the upshift of simulation 2 ramps to the
 // new motor displacement and a new pump displacement; during the deceleration of simulation 3
-// the pump stays near zero; the front/rear wheel-speed lead is an outcome within -0.5..+3 %.
+// the pump stays near zero; the front/rear wheel-speed lead is an outcome within -0.5..+3 %; and
+// over each whole run the run monitor finds no defect event (docs/events.md).
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -12,6 +13,7 @@
 
 #include "../common/harness.h"
 #include "hydrostatic/binding/ecu_link.h"
+#include "sim/event_monitor.h"
 
 using namespace gs;
 using namespace gs::test;
@@ -37,6 +39,9 @@ std::vector<Sample> runSim(const std::string& name) {
     EXPECT_TRUE(readEcuLinkState(sim.model(), sim.data(), &x.ecu));
     out.push_back(x);
   }
+  // The whole run, not only the tracking windows: no defect event (docs/events.md).
+  for (const Event& e : sim.events())
+    EXPECT_FALSE(e.defect) << name << ": " << toString(e.kind) << " at " << e.start_s << "-" << e.end_s << " s: " << e.text;
   return out;
 }
 
