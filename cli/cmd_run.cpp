@@ -94,6 +94,13 @@ int run(const RunArgs& a) {
   }
   std::fflush(stdout);
   for (const std::string& w : plots.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  // Complete, but a model was used outside its stated validity: its figures are extrapolated.
+  const int outside = s["events"]["counts"]["out_of_range"].get<int>();
+  if (outside > 0) {
+    std::fprintf(stderr, "warning: %d out_of_range event%s: a model was used outside its stated validity (%s; grader-sim events %s --kind out_of_range)\n",
+                 outside, outside == 1 ? "" : "s", s["out_of_range"][0].get<std::string>().c_str(), opt.out_dir.c_str());
+    return 6;
+  }
   return 0;
 }
 

@@ -26,6 +26,12 @@ std::vector<Event> writeEvents(const Simulation& sim, const std::string& dir, nl
   std::vector<Event> ev = sim.events();
   writeFileAtomic(dir + "/events.csv", eventsCsv(ev));
   j["events"] = eventsJson(ev);
+  // A model used outside its stated validity is said here too (and by run's exit code 6).
+  nlohmann::json outside = nlohmann::json::array();
+  for (const Event& e : ev)
+    if (e.kind == EventKind::OutOfRange) outside.push_back(e.text + " (" + formatTime(e.start_s) + "-" + formatTime(e.end_s) + " s)");
+  j["models_in_range"] = outside.empty();
+  if (!outside.empty()) j["out_of_range"] = outside;
   return ev;
 }
 

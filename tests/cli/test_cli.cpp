@@ -59,3 +59,35 @@ TEST(Cli, EveryShippedScenarioParses) {
     EXPECT_EQ(r.rc, 0) << s << ": " << r.err;
   }
 }
+
+// Every run writes events.csv and counts it in summary.json; `run` prints the one-line count;
+// `grader-sim events DIR` prints the table; a run with a model used outside its stated validity
+// (here a tyre rating lowered below the machine's static wheel loads, ~23-28 kN) is complete but
+// exits 6 with a warning and says so in summary.json (docs/events.md).
+TEST(Cli, EventsFileLineTableAndOutOfRangeExit) {
+  const std::string body = R"(<terrain type="flat" surface="dry_clay_loam"/><hydraulics config="single_pump_divider"/>
+    <schedule><at t="0" gear="1" throttle="40" awd="1"/></schedule></scenario>)";
+  const std::string ok = write("ev.xml", "<scenario name=\"ev\" duration=\"2\">" + body);
+  const std::string dir = ::testing::TempDir() + testTag() + "_ev";
+  auto r = runCli("run " + ok + " -o " + dir);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("  events: "), std::string::npos) << r.out;
+  const std::string csv = readAll(dir + "/events.csv");
+  EXPECT_EQ(csv.rfind("start_s,end_s,duration_s,kind,where,tag,peak,peak_unit,defect,explanation\n", 0), 0u);
+  EXPECT_NE(readAll(dir + "/summary.json").find("\"events\""), std::string::npos);
+  r = runCli("events " + dir);
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("awd_state"), std::string::npos) << r.out;  // the controller engaging
+  EXPECT_EQ(runCli("events " + dir + " --kind axel_fight").rc, 2);
+  EXPECT_EQ(runCli("events " + dir + "_missing").rc, 2);
+
+  const std::string low = write("evlow.xml", "<scenario name=\"evlow\" duration=\"1\">"
+                                             "<param name=\"events.tyre_rated_load_N\" value=\"10000\"/>" + body);
+  r = runCli("run " + low + " -q -o " + dir + "_low");
+  EXPECT_EQ(r.rc, 6) << r.err;
+  EXPECT_NE(r.err.find("warning: "), std::string::npos);
+  EXPECT_NE(r.err.find("out_of_range"), std::string::npos);
+  const std::string sum = readAll(dir + "_low/summary.json");
+  EXPECT_NE(sum.find("\"models_in_range\": false"), std::string::npos) << sum;
+  EXPECT_NE(sum.find("\"complete\": true"), std::string::npos);
+}

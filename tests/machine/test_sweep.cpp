@@ -280,7 +280,10 @@ TEST(Sweep, BisectionBracketsAnAnalyticBoundary) {
     std::string header, row;
     std::getline(is, header);
     std::getline(is, row);
-    EXPECT_EQ(header, "run,name,schedule.gear,schedule.throttle,schedule.throttle_fail,bisect_result,bisect_runs,bisect_failed,complete,final_engine_speed_rpm");
+    // The outputs, then every run's event counts (docs/events.md).
+    EXPECT_EQ(header.substr(0, header.find(",events_")),
+              "run,name,schedule.gear,schedule.throttle,schedule.throttle_fail,bisect_result,bisect_runs,bisect_failed,complete,final_engine_speed_rpm");
+    EXPECT_NE(header.find(",events_defects,events_axle_fight,"), std::string::npos);
     std::vector<std::string> c;
     std::stringstream rs(row);
     for (std::string x; std::getline(rs, x, ',');) c.push_back(x);
