@@ -2,6 +2,7 @@
 # timeseries.csv, set_inputs acts as the same schedule row would, bad input raises InputError with
 # the CLI's message, a divergence raises SimulationError with the CLI's time and cause, run() and
 # sweep() write the CLI's bytes, and stepping releases the GIL. About 15 s in Release.
+import csv
 import filecmp
 import json
 import os
@@ -247,3 +248,20 @@ def test_stepping_releases_the_gil():
     th.join()
     lo, hi = t0 + 0.25 * (t1 - t0), t1 - 0.25 * (t1 - t0)
     assert any(lo < t < hi for t in stamps), (t1 - t0, len(stamps))
+
+
+def test_events_are_the_cli_events_csv(write, tmp_path):
+    """sim.events() after the whole run lists what the CLI's events.csv lists (docs/events.md)."""
+    path = write("short.xml", SHORT)
+    rc, _, err = cli("run", path, "-q", "-o", str(tmp_path / "cli"))
+    assert rc == 0, err
+    sim = grader_sim.Simulation(path)
+    sim.run_until(sim.duration)
+    ev = sim.events()
+    with open(tmp_path / "cli" / "events.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(ev) == len(rows) > 0  # at least the controller engaging
+    for e, r in zip(ev, rows):
+        assert e["kind"] == r["kind"] and e["where"] == r["where"] and e["tag"] == r["tag"]
+        assert "%.4f" % e["start_s"] == r["start_s"] and "%.4f" % e["end_s"] == r["end_s"]
+        assert e["defect"] == (r["defect"] == "1") and e["explanation"] == r["explanation"]
