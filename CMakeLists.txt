@@ -134,6 +134,11 @@ if(MUJOCO_TESTSPEED)
     set_tests_properties(mujoco_testspeed_scene_${scene} PROPERTIES
       PASS_REGULAR_EXPRESSION "Steps per second" FAIL_REGULAR_EXPRESSION "Error|WARNING")
   endforeach()
+  # A `grader-sim scene` output (self-contained) steps in mujoco-testspeed from another folder.
+  add_test(NAME mujoco_testspeed_scene_output
+           COMMAND bash -c "d=$(mktemp -d) && $<TARGET_FILE:grader-sim> scene ${CMAKE_SOURCE_DIR}/scenarios/ramp_climb.xml > $d/ramp.xml && cd / && ${MUJOCO_TESTSPEED} $d/ramp.xml 200 1 0; rc=$?; rm -rf $d; exit $rc")
+  set_tests_properties(mujoco_testspeed_scene_output PROPERTIES
+    PASS_REGULAR_EXPRESSION "Steps per second" FAIL_REGULAR_EXPRESSION "Error|WARNING")
 endif()
 
 # --- rendering (render/) ---

@@ -177,7 +177,21 @@ mjModel* loadFromMemory(const std::string& scene, const std::string& machine, st
 }  // namespace
 
 std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
-  return sceneXml(sc, modelsDir + "/grader.xml", MachineModel::Visual);
+  // Self-contained: the machine's elements in place of the include. MuJoCo 2.2.2 puts the including
+  // file's folder in front of even an absolute include path, so an include opens only from the
+  // folder it names; the inlined scene opens anywhere, on any machine.
+  const std::string machinePath = modelsDir + "/grader.xml";
+  const std::string machine = machineXml(machinePath, MachineModel::Visual);
+  std::size_t root = machine.find("\n<mujoco");
+  root = root == std::string::npos ? machine.find("<mujoco") : root + 1;
+  const std::size_t open = machine.find('>', root), close = machine.rfind("</mujoco>");
+  if (root == std::string::npos || open == std::string::npos || close == std::string::npos || close < open)
+    throw InputError(machinePath, 0, "not an MJCF file (expected a <mujoco> root)");
+  std::string scene = sceneXml(sc, machinePath, MachineModel::Visual);
+  const std::string include = "  <include file=\"" + machinePath + "\"/>\n";
+  scene.replace(scene.find(include), include.size(),
+                "  <!-- the machine, " + machinePath + ", inlined -->" + machine.substr(open + 1, close - open - 1));
+  return scene;
 }
 
 mjModel* compileScene(const Scenario& sc, const std::string& modelsDir, MachineModel which) {

@@ -6,9 +6,13 @@
 //  - the shipped scene files set the options every scenario runs with.
 // Exact comparisons throughout: the same inputs through the same MuJoCo code give the same bits.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <tinyxml2.h>
 
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -177,6 +181,29 @@ TEST(SceneModels, SceneFilesSetTheOptionsTheRunsUse) {
     mj_deleteModel(file);
     mj_deleteModel(run);
   }
+}
+
+// `grader-sim scene` prints a self-contained scene: MuJoCo's own loader opens it from any folder
+// (2.2.2 resolves an include against the including file's folder, even an absolute one) and it
+// compiles to the model the renderer draws: the same bodies, geoms and masses.
+TEST(SceneModels, SceneOutputOpensFromAnotherFolder) {
+  const Scenario sc = onTerrain(kTerrains[2]);
+  const std::string dir = ::testing::TempDir() + "scene_output_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  const std::string path = dir + "/scene.xml";
+  std::ofstream(path) << buildSceneXml(sc, GRADER_SIM_MODELS_DIR);
+  char err[512] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
+  ASSERT_NE(m, nullptr) << err;
+  mjModel* v = compileScene(sc, GRADER_SIM_MODELS_DIR, MachineModel::Visual);
+  EXPECT_EQ(m->nbody, v->nbody);
+  EXPECT_EQ(m->ngeom, v->ngeom);
+  EXPECT_EQ(m->njnt, v->njnt);
+  for (int b = 0; b < m->nbody; ++b) EXPECT_EQ(m->body_mass[b], v->body_mass[b]) << b;
+  mj_deleteModel(m);
+  mj_deleteModel(v);
+  std::remove(path.c_str());
+  ::rmdir(dir.c_str());
 }
 
 }  // namespace
