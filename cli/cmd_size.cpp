@@ -252,6 +252,11 @@ int run(const SizeArgs& a) {
     if (!notes.empty()) std::cout << "\n";
     for (const auto& n : notes) std::cout << n << "\n";
   }
+  if (!r.missed.empty()) {
+    std::cerr << a.spec << ": requirement missed by the given drive (exit " << kExitCatalogueShortfall << "): "
+              << r.missed.front() << "\n";
+    return kExitCatalogueShortfall;
+  }
   if (!r.shortfalls.empty()) {
     std::cerr << a.spec << ": catalogue shortfall, theoretical sizes used (exit " << kExitCatalogueShortfall << "): "
               << r.shortfalls.front() << "\n";

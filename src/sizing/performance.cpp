@@ -233,6 +233,16 @@ Result check(const Spec& s) {
   r.speed_vs_required = s.max_speed_given ? r.v_max_kmh / s.max_speed_kmh - 1 : nan;
   r.grade_vs_required = s.grade_given && s.grade_percent > 0 ? std::tan(r.gradeability_rad) * 100 / s.grade_percent - 1 : nan;
   r.traction_vs_required = s.traction_given ? r.traction_N / s.traction_N - 1 : nan;
+  // A requirement missed is a finding of the check, said as such (and `size --check` exits 4).
+  auto miss = [&](double vs, const std::string& what, double got, double need, const char* unit) {
+    if (!(vs < 0)) return;
+    r.missed.push_back(what + " " + shortNumber(std::round(got * 10) / 10) + " " + unit + " against the " +
+                       shortNumber(need) + " " + unit + " required (" + shortNumber(std::round(vs * 1000) / 10) + " %)");
+    r.warnings.push_back("requirement missed: " + r.missed.back());
+  };
+  miss(r.speed_vs_required, "maximum speed", r.v_max_kmh, s.max_speed_kmh, "km/h");
+  miss(r.grade_vs_required, "gradeability", std::tan(r.gradeability_rad) * 100, s.grade_percent, "%");
+  miss(r.traction_vs_required, "traction", r.traction_N, s.traction_N, "N");
   r.pump_speed_margin = s.pump_max_speed_rpm > 0 ? 1 - s.pump_speed_rpm / s.pump_max_speed_rpm : nan;
   r.motor_speed_margin = s.motor_max_speed_reduced_rpm > 0 ? 1 - r.n_motor_at_vmax_rpm / r.motor.max_speed_reduced_rpm : nan;
   r.motor_speed_vgmax_margin = s.motor_max_speed_rpm > 0

@@ -221,6 +221,7 @@ struct Result {
   // --check against the requirements the SPEC gives (NaN where not given)
   bool check_mode = false;
   double speed_vs_required = 0, grade_vs_required = 0, traction_vs_required = 0;
+  std::vector<std::string> missed;  // requirements the given drive does not meet (also in warnings)
   std::vector<std::string> warnings;
   std::vector<TractionPoint> characteristic;
 };

@@ -34,7 +34,10 @@ else
     "$bin" size "$file" -o "$out/design.xml" --plot "$out/fig.png" > /dev/null 2> "$out/err"
   fi
   rc=$?
-  [ $rc -eq 0 ] || fail "exit $rc"
+  # 4: the sheet and figure are complete, but the catalogue has no fitting unit or the given drive
+  # misses a requirement; said on stderr in one line.
+  if [ $rc -eq 4 ]; then grep -qE "catalogue shortfall|requirement missed" "$out/err" || fail "exit 4 without its reason"
+  else [ $rc -eq 0 ] || fail "exit $rc"; fi
   isPng "$out/fig.png" || fail "no PNG figure"
   echo "ok"
 fi

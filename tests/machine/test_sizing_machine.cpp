@@ -125,13 +125,18 @@ TEST(SizingCli, CatalogueShortfallPrintsTheoreticalSizesExit4) {
 
 TEST(SizingCli, CheckModeSheetAndJson) {
   const std::string check = std::string(GRADER_SIM_SCENARIOS_DIR) + "/sizing/hmk600_check.xml";
+  // The thesis drive reaches 26.2 km/h against the SPEC's 27: a missed requirement is exit 4 (as a
+  // catalogue shortfall is for `size`), listed under WARNINGS and named on stderr.
   auto c = runCli("size --check " + check);
-  ASSERT_EQ(c.rc, 0) << c.err;
+  ASSERT_EQ(c.rc, 4) << c.err;
+  EXPECT_NE(c.err.find("requirement missed by the given drive (exit 4): maximum speed 26.2 km/h against the 27 km/h required"),
+            std::string::npos) << c.err;
   for (const char* s : {"TRACTIVE EFFORT PER DRIVEN AXLE", "GRADEABILITY", "SPEED PER MOTOR DISPLACEMENT",
-                        "POWER CORNER AND CONVERSION RANGE", "AGAINST THE REQUIREMENTS", "<- corner point"})
+                        "POWER CORNER AND CONVERSION RANGE", "AGAINST THE REQUIREMENTS", "<- corner point",
+                        "WARNINGS", "requirement missed: maximum speed"})
     EXPECT_NE(c.out.find(s), std::string::npos) << s;
   c = runCli("size --check " + check + " --json");
-  ASSERT_EQ(c.rc, 0) << c.err;
+  ASSERT_EQ(c.rc, 4) << c.err;
   const nlohmann::json j = nlohmann::json::parse(c.out);
   EXPECT_EQ(j["mode"], "check");
   const auto& d = j["drive"];
