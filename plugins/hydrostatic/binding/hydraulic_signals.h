@@ -19,7 +19,7 @@ struct HydraulicSignals : FrontDriveSignals {
   double motor_torque_left_Nm = 0, motor_torque_right_Nm = 0;  // motor shaft output
   double wheel_torque_left_Nm = 0, wheel_torque_right_Nm = 0;  // after the hub gear
   double pump_flow_ideal_lpm = 0, leakage_flow_lpm = 0, charge_flow_lpm = 0, charge_relief_flow_lpm = 0;
-  double makeup_flow_lpm = 0, divider_flow_left_lpm = 0, divider_flow_right_lpm = 0, cavitation_flow_lpm = 0;
+  double makeup_flow_lpm = 0, divider_flow_left_lpm = 0, divider_flow_right_lpm = 0;  // cavitation: the host's part
   int divider_position = 0;
   // The AWD controller's view (ECU control only): state code (ecu::AwdState: 0 off, 1 standby,
   // 2 active, 3 creep, 4 fault, 5 sync, 6 engage, 7 ramp, 8 release), its load share estimate,

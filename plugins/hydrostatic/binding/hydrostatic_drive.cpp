@@ -200,7 +200,6 @@ class HydrostaticDrive : public FrontDrive {
     o.makeup_flow_lpm = r.makeup_flow * kLpmPerM3ps;
     o.divider_flow_left_lpm = r.divider_flow[0] * kLpmPerM3ps;
     o.divider_flow_right_lpm = r.divider_flow[1] * kLpmPerM3ps;
-    o.cavitation_flow_lpm = r.cavitation_flow * kLpmPerM3ps;
     o.pump_shaft_power_kW = r.power_W[E_PUMP_SHAFT] * kW;
     o.motor_shaft_power_kW = r.power_W[E_MOTOR_SHAFT] * kW;
     o.loss_leakage_kW = r.power_W[E_LEAKAGE] * kW;
