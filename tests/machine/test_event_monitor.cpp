@@ -10,6 +10,8 @@
 #include "powertrain/engine.h"
 #include "sim/event_log.h"
 #include "sim/event_monitor.h"
+#include "../common/harness.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
 
 using namespace gs;
 
@@ -265,4 +267,30 @@ TEST(EventLog, CsvRoundTripAndCounts) {
   EXPECT_EQ(j["counts"]["axle_fight"], 0);
   EXPECT_EQ(eventsLine(ev).rfind("events: 1 defect: 1 cavitation (peak 3.25 L/min)", 0), 0u) << eventsLine(ev);
   std::remove(path.c_str());
+}
+
+// The monitor's ground truth (FrontDriveSignals' truth block) is the plant's own report: on a whole
+// run of the machine it equals the hydrostatic plugin's detail columns, step by step (a field of the
+// same name in the plugin's report once shadowed the truth and the monitor read 0 L/min).
+TEST(EventMonitor, TruthBlockIsThePlantsReport) {
+  Simulation sim(test::scenario("truth", R"(<scenario name="truth" duration="3">
+    <terrain type="flat" surface="dry_clay_loam"/><hydraulics config="single_pump_divider"/>
+    <schedule><at t="0" gear="1" throttle="60" awd="1" steer_deg="0"/><at t="3" steer_deg="20"/></schedule>
+  </scenario>)"), GRADER_SIM_MODELS_DIR);
+  sim.settle();
+  int closed = 0;
+  while (sim.time() < 3 - 1e-9) {
+    sim.step();
+    const Signals& s = sim.signals();
+    const HydraulicSignals h = hydraulicSignals(s);
+    ASSERT_EQ(s.hyd.cavitation_flow_lpm, h.cavitation_flow_lpm);
+    ASSERT_EQ(s.hyd.wheel_torque_Nm[0], h.wheel_torque_left_Nm);
+    ASSERT_EQ(s.hyd.wheel_torque_Nm[1], h.wheel_torque_right_Nm);
+    ASSERT_EQ(s.hyd.motor_speed_rpm[0], h.motor_speed_left_rpm);
+    ASSERT_EQ(s.hyd.motor_speed_rpm[1], h.motor_speed_right_rpm);
+    ASSERT_EQ(s.hyd.controller_state, h.awd_state);
+    ASSERT_EQ(s.hyd.clutch_capacity_Nm[0] > 0, h.clutch_pressure_bar > sim.scenario().params.get("hub.clutch_release_pressure_bar"));
+    closed += s.hyd.clutch_locked[0] && s.hyd.clutch_locked[1];
+  }
+  EXPECT_GT(closed, 0) << "the clutches closed during the run";
 }
