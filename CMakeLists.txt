@@ -99,6 +99,10 @@ endforeach()
 
 # src/ includes neither plugins/, render/ nor cli/; plugins/ neither render/ nor cli/ (one-way seams).
 add_test(NAME SeamIncludes COMMAND bash ${CMAKE_SOURCE_DIR}/tests/check_seams.sh ${CMAKE_SOURCE_DIR})
+# scripts/run_experiments.sh writes its report where it is told; docs/ only with -d (gnuplot).
+add_test(NAME ExperimentsLeaveDocsAlone COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/check_experiments_out.sh
+         ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(ExperimentsLeaveDocsAlone PROPERTIES TIMEOUT 300)
 # The envelope corpus subset (docs/events.md): 66 generated scenarios, zero defect events.
 add_test(NAME Envelope COMMAND bash ${CMAKE_SOURCE_DIR}/tests/envelope/check_envelope.sh $<TARGET_FILE:grader-sim>
          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/envelope)

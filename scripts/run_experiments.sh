@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# Reruns the experiment sweeps (scenarios/experiments/) and writes their report: docs/experiments.md
-# with its plots in docs/experiments/ (report.py; Python 3 + gnuplot).
-#   scripts/run_experiments.sh [-j N] [-o OUT] [SWEEP ...]    (default: every sweep, -j 2, OUT out/experiments)
+# Reruns the experiment sweeps (scenarios/experiments/) and writes their report (report.py; Python 3
+# + gnuplot): OUT/report.md with its plots in OUT/report/, or, with -d only, the project's own
+# docs/experiments.md and docs/experiments/ (regenerating the tracked docs is an explicit step).
+#   scripts/run_experiments.sh [-j N] [-o OUT] [-d] [SWEEP ...]    (default: every sweep, -j 2, OUT out/experiments)
 # The report always covers every sweep (those not named keep their earlier results in OUT).
 # Needs build/grader-sim (cmake --build build --target grader-sim). Sweep results go to OUT/<sweep>/.
 # A sweep with failed runs is reported as it is (its failed rows are marked); the script goes on.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-J=2; OUT=out/experiments
-while getopts "j:o:" opt; do
-  case $opt in j) J=$OPTARG ;; o) OUT=$OPTARG ;; *) sed -n 2,6p "$0"; exit 2 ;; esac
+J=2; OUT=out/experiments; DOCS=0
+while getopts "j:o:d" opt; do
+  case $opt in j) J=$OPTARG ;; o) OUT=$OPTARG ;; d) DOCS=1 ;; *) sed -n 2,7p "$0"; exit 2 ;; esac
 done
 shift $((OPTIND - 1))
 ALL=(gradeability gradeability_climb gradeability_creep gradeability_climb_creep gradeability_mu
@@ -28,5 +29,10 @@ done
 # The report covers every sweep: those not rerun now show the results already in OUT (or "No results").
 files=()
 for s in "${ALL[@]}"; do files+=("scenarios/experiments/$s.xml"); done
-python3 scenarios/experiments/report.py --md docs/experiments.md --img docs/experiments "$OUT" "${files[@]}"
+if [ $DOCS -eq 1 ]; then
+  python3 scenarios/experiments/report.py --md docs/experiments.md --img docs/experiments "$OUT" "${files[@]}"
+else
+  python3 scenarios/experiments/report.py --md "$OUT/report.md" --img "$OUT/report" "$OUT" "${files[@]}"
+  echo "report: $OUT/report.md (docs/experiments.md is regenerated with -d)" >&2
+fi
 
