@@ -1,5 +1,7 @@
 #include "cli/drive/drive_controls.h"
 
+#include <cctype>
+
 #include <algorithm>
 
 namespace gs::drive {
@@ -12,13 +14,17 @@ const std::vector<KeyName>& keyNames() {
       {"right", Key::SteerRight}, {"x", Key::SteerCentre},   {"f", Key::Awd},          {"l", Key::DiffLock},
       {"m", Key::Mode},         {"b", Key::BladeMore},       {"v", Key::BladeLess},    {"c", Key::Camera},
       {"p", Key::Pause},        {"h", Key::Help},            {"f1", Key::Help},        {"escape", Key::Quit},
+      {"esc", Key::Quit},  // as the help names it
   };
   return k;
 }
 
 bool keyFromName(const std::string& name, Key& out) {
+  // Case-insensitive, so a key script may name a key as the help shows it ("W", "Space", "Esc").
+  std::string lower = name;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (const KeyName& k : keyNames())
-    if (name == k.name) {
+    if (lower == k.name) {
       out = k.key;
       return true;
     }

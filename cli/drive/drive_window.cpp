@@ -27,7 +27,9 @@ namespace {
 
 constexpr double kFrameS = 1.0 / 30;  // one frame; at speed 0 also the simulated time per frame
 constexpr int kMaxGeom = 2000;
-const char* const kCameras[] = {"chase", "front", "side", "top", "wheel"};
+// The C key cycles these: the video's built-in cameras and the model's own (render/camera.h).
+const char* const kCameras[] = {"chase", "chase_level", "front", "side", "top", "wheel", "track_side", "track_iso", "track_front"};
+constexpr int kNumCameras = sizeof kCameras / sizeof kCameras[0];
 
 // Ctrl-C in the terminal ends the drive as Esc does, so the files are still written.
 volatile std::sig_atomic_t interrupted = 0;
@@ -131,7 +133,7 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
     }
   } cleanup{rm, &scn, &con};
   int cam = 0;
-  while (cam < 4 && opt.camera != kCameras[cam]) ++cam;
+  while (cam < kNumCameras - 1 && opt.camera != kCameras[cam]) ++cam;
   auto capture = std::make_unique<render::SceneCapture>(rm, opt.camera);
 
   RunOptions ro;
@@ -157,7 +159,7 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
       case Key::Pause: paused = !paused; break;
       case Key::Help: help = !help; break;
       case Key::Camera:
-        cam = (cam + 1) % 5;
+        cam = (cam + 1) % kNumCameras;
         capture = std::make_unique<render::SceneCapture>(rm, kCameras[cam]);
         firstFrame = true;
         break;

@@ -135,3 +135,12 @@ def test_drive_without_a_display_fails_in_one_line(write, tmp_path):
     assert rc == 2, err
     assert err.startswith("drive: cannot open a window") and err.count("\n") == 1, err
     assert not (tmp_path / "out").exists()
+
+
+def test_key_names_as_the_help_writes_them(write, tmp_path):
+    """Key names are case-insensitive and take the help's spellings (W, Space, Esc): lines 1-3
+    parse, so the first error is line 4's."""
+    sc = write("drive.xml", SCENARIO)
+    keys = write("keys.txt", "0.5 W down\n0.6 Space tap\n0.7 Esc tap\n0.8 warp down\n")
+    rc, _, err = cli("drive", sc, "--keys", keys, "-o", str(tmp_path / "out"))
+    assert rc == 2 and err.startswith(keys + ":4: unknown key (got \"warp\""), err
