@@ -13,6 +13,7 @@
 #include "sim/event_log.h"
 #include "sim/runner.h"
 #include "sim/scene_builder.h"
+#include "sweep/sweep.h"
 
 namespace gs::cli {
 
@@ -23,6 +24,8 @@ struct RunArgs {
   bool quiet = false;
   std::string video, camera = "chase", size = "1280x720", fps = "30", quality = "high";
   bool plots = false;
+  std::vector<std::string> sets;  // --set NAME=VALUE
+  std::string duration;           // --duration S
 };
 
 // Checks the camera name against the compiled scene before anything is written, so a typo is a
@@ -47,7 +50,10 @@ int run(const RunArgs& a) {
     ro.video.quality = render::parseQuality(a.quality);
     ro.video.camera = a.camera;
   }
-  const Scenario sc = loadScenario(a.file, modelsDir());
+  Scenario sc = loadScenario(a.file, modelsDir());
+  std::vector<std::string> sets = a.sets;
+  if (!a.duration.empty()) sets.push_back("duration=" + a.duration);
+  if (!sets.empty()) applySettings(sc, sets);
   // Before the run, so a missing gnuplot costs no simulation time.
   if (a.plots && !render::haveGnuplot())
     throw InputError("--plots", 0, "gnuplot not found on PATH (install it with scripts/setup.sh, or leave out --plots)");
@@ -120,6 +126,11 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("--fps", a->fps, "video frame rate (default 30)")->needs(video);
   sub->add_option("--quality", a->quality, "high (default: shadows, anti-aliasing) or draft (fast)")->needs(video);
   sub->add_flag("--plots", a->plots, "write PNG plots of the run to DIR/plots/ (gnuplot)");
+  sub->add_option("--set", a->sets,
+                  "what-if without editing the file: NAME=VALUE, NAME a parameter (grader-sim params), a scenario "
+                  "field (terrain.grade_percent, hydraulics.config, ...) or schedule.CHANNEL (every row); repeatable")
+      ->take_first();
+  sub->add_option("--duration", a->duration, "simulated time [s] instead of the file's (the same as --set duration=S)");
   return {sub, [a] { return run(*a); }};
 }
 

@@ -45,6 +45,7 @@ Command addSweepCommand(CLI::App& app) {
     std::string file, out, shard;
     int jobs = 0;
     bool quiet = false, dry = false;
+    std::vector<std::string> sets;  // --set NAME=VALUE on every run
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -57,8 +58,11 @@ Command addSweepCommand(CLI::App& app) {
   sub->add_option("-o,--out", a->out, "output directory (default out/sweep_<name>)");
   sub->add_flag("-q,--quiet", a->quiet, "no progress bar or summary line");
   sub->add_flag("--dry-run", a->dry, "validate every run and list them (index, name, values); run nothing");
+  sub->add_option("--set", a->sets, "NAME=VALUE on every run, before its <vary> values (as run --set); repeatable")
+      ->take_first();
   return {sub, [a] {
-            const SweepSpec spec = loadSweep(a->file, modelsDir());
+            SweepSpec spec = loadSweep(a->file, modelsDir());
+            applySweepSettings(spec, a->sets);
             const std::vector<SweepRun> runs = expandSweep(spec);
             if (a->dry) {
               for (const SweepRun& r : runs) {

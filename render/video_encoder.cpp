@@ -40,6 +40,11 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   // Same directory as the target, so the final rename is atomic; hidden, so a crash leaves no
   // file that looks like a finished video.
   tmp_ = dirOf(path) + "/." + baseOf(path) + "." + std::to_string(getpid()) + ".part";
+  // A folder that does not exist yet is made, as -o makes its own (a path that cannot be is refused below).
+  try {
+    makeDirs(dirOf(path));
+  } catch (const std::exception&) {
+  }
   const int probe = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (probe < 0)
     throw FlagError("--video", std::string("cannot write the video (got ") + path + ": " +

@@ -42,10 +42,14 @@ const tinyxml2::XMLElement* parseRoot(tinyxml2::XMLDocument& doc, const std::str
 }
 
 void expectName(const tinyxml2::XMLElement* e, const char* name, const std::string& file) {
-  if (std::string(e->Name()) != name)
-    throw InputError(file, e->GetLineNum(),
-                     "unknown element (got <" + std::string(e->Name()) + ">, expected <" + name +
-                         ">)");
+  const std::string got = e->Name();
+  if (got == name) return;
+  // A file of another kind given to the wrong command: name the command that reads it.
+  const char* command = got == "sweep" ? "grader-sim sweep" : got == "sizing" ? "grader-sim size"
+                        : got == "scenario" ? "grader-sim run" : got == "mujoco" ? "mujoco-simulate (an MJCF model)" : nullptr;
+  throw InputError(file, e->GetLineNum(),
+                   "unknown element (got <" + got + ">, expected <" + name + ">" +
+                       (command ? std::string("; a <") + got + "> file is for " + command : std::string()) + ")");
 }
 
 void allowOnly(const tinyxml2::XMLElement* e, std::initializer_list<const char*> names,

@@ -170,13 +170,13 @@ void checkGrade(const TerrainSpec& t, const std::string& file, int line) {
                                      toString(t.type) + ")");
 }
 
-void checkConsistency(const Scenario& sc, const std::string& file, int line) {
+void checkConsistency(const Scenario& sc, const std::string& file, int line, bool rowsWithinDuration) {
   checkGrade(sc.terrain, file, line);
   if (sc.output_dt_s < sc.timestep_s)
     throw InputError(file, line, "output_dt shorter than the timestep (got " + fmtNum(sc.output_dt_s) +
                                      ", expected >= " + fmtNum(sc.timestep_s) + ")");
   for (const ScheduleRow& r : sc.schedule.rows()) {
-    if (r.t_s > sc.duration_s)
+    if (rowsWithinDuration && r.t_s > sc.duration_s)
       throw InputError(file, line, "a schedule row lies past the duration (got t=" + fmtNum(r.t_s) +
                                        ", expected <= " + fmtNum(sc.duration_s) + ")");
     checkDraftChannels(r.in, file, line);

@@ -51,7 +51,8 @@ constexpr Range kFrictionRange{0.01, 2.0}, kRollingResistanceRange{0, 0.5};
 void checkGrade(const TerrainSpec& t, const std::string& file, int line);
 // The checks across fields, after all of them are set (a sweep's combination; the parser checks
 // them as it goes): grade_percent needs a slope or ramp, output_dt >= timestep, every schedule
-// row within the duration and with one draft channel at most.
-void checkConsistency(const Scenario& sc, const std::string& file, int line);
+// row within the duration (unless `rowsWithinDuration` is false: a command-line --duration
+// shorter than the schedule ends the run early) and with one draft channel at most.
+void checkConsistency(const Scenario& sc, const std::string& file, int line, bool rowsWithinDuration = true);
 
 }  // namespace gs

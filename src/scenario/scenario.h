@@ -58,6 +58,7 @@ struct Scenario {
   HydraulicsControl hydraulics_control = HydraulicsControl::Ecu;
   ParamSet params;               // defaults from models/params plus the scenario's overrides
   Schedule schedule;
+  std::vector<std::string> settings;  // command-line what-ifs applied after the file (NAME=VALUE)
 };
 
 // Reads and validates a scenario. `modelsDir` holds params/*.xml (defaults) and grader.xml.

@@ -56,6 +56,7 @@ RunLog::RunLog(const Simulation& sim, const RunOptions& opt)
   j_["surface"] = sc.terrain.left.name;
   if (sc.terrain.split) j_["surface_right"] = sc.terrain.right.name;
   j_["hydraulics"] = toString(sc.hydraulics);
+  if (!sc.settings.empty()) j_["settings"] = sc.settings;  // run --set: what differs from the file
   t0_ = std::chrono::steady_clock::now();
 }
 

@@ -69,6 +69,7 @@ struct SweepSpec {
   // file) as the runs' bases, by value; the sweep's base then is optional (the first of them).
   int scenario_vary = -1;           // index in vary, -1 = none
   std::map<std::string, Scenario> scenarios;
+  std::vector<std::string> settings;  // sweep --set NAME=VALUE, on every run
 };
 
 struct SweepRun {
@@ -91,6 +92,22 @@ Scenario sweepScenario(const SweepSpec& spec, const SweepRun& run);
 // Applies one substitution to a scenario; `file`/`line` name where it was asked for.
 void applySubstitution(Scenario& sc, const std::string& name, const std::string& value,
                        const std::string& file, int line);
+// Several, as a run of a sweep takes them: parameters first (the preset surfaces re-resolved
+// against them), the other fields in order, then the checks across fields.
+struct Substitution {
+  std::string name, value;
+  int line = 0;
+};
+void applySubstitutions(Scenario& sc, const std::vector<Substitution>& subs, const std::string& file,
+                        bool rowsWithinDuration = true);
+// Command-line what-ifs (`run --set NAME=VALUE`, `sweep --set`): NAME a declared parameter (by its
+// own name or param:NAME), a scenario field (duration, terrain.grade_percent, ...) or
+// schedule.CHANNEL (on every row); the same checks and messages as in a file, naming `--set`.
+// Kept in sc.settings (summary.json "settings").
+void applySettings(Scenario& sc, const std::vector<std::string>& sets);
+// `sweep --set`: the same on the sweep's base and scenario files, kept in spec.settings (which
+// the shards' fingerprint covers, so shards of other settings do not merge).
+void applySweepSettings(SweepSpec& spec, const std::vector<std::string>& sets);
 // The columns <output> may name (summary.json keys and the sweep's per-run metrics).
 const std::vector<std::string>& knownOutputColumns();
 const std::vector<std::string>& defaultOutputColumns();

@@ -104,7 +104,9 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   // results. The earlier writes of the same shard of the same inputs are kept: a requeued task
   // (or a repeated run) shows in the history, and merge reports it.
   const std::string metaPath = opt.out_dir + "/shard.json";
-  const std::string inputs = fnv1a64(readBytes(sp.file) + '\0' + readBytes(sp.base_path));
+  std::string settings;
+  for (const std::string& x : sp.settings) settings += '\0' + x;
+  const std::string inputs = fnv1a64(readBytes(sp.file) + '\0' + readBytes(sp.base_path) + settings);
   nlohmann::json writes = nlohmann::json::array();
   if (std::ifstream pf{metaPath}) {
     const nlohmann::json prev = nlohmann::json::parse(pf, nullptr, false);

@@ -95,7 +95,9 @@ void applySubstitution(Scenario& sc, const std::string& name, const std::string&
   } else {
     std::vector<std::string> fields;
     for (const ScenarioField& sf : scenarioFields()) fields.push_back(sf.name);
-    throw InputError(file, line, "unknown sweep field (got \"" + name +
+    if (file == "--set")  // a parameter by its own name too
+      for (const auto& kv : sc.params.all()) fields.push_back(kv.first);
+    throw InputError(file, line, (file == "--set" ? std::string("unknown parameter or field (got \"") : std::string("unknown sweep field (got \"")) + name +
                                      "\", expected scenario (files), param:NAME, schedule.CHANNEL, terrain.{type, grade_percent, "
                                      "flat_m, slope_m, top_m, surface, surface_right, friction, rolling_resistance, "
                                      "friction_right, rolling_resistance_right}, initial.heading_deg, duration, "
@@ -244,32 +246,59 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
   return sp;
 }
 
-Scenario sweepScenario(const SweepSpec& sp, const SweepRun& run) {
-  Scenario sc = sp.scenario_vary >= 0 ? sp.scenarios.at(run.values[sp.scenario_vary]) : sp.base;
-  sc.name = run.name;
+void applySubstitutions(Scenario& sc, const std::vector<Substitution>& subs, const std::string& file,
+                        bool rowsWithinDuration) {
   // Parameters first (a surface preset or the mass may depend on them), then re-resolve the
   // base's preset surfaces against the new parameters, then the other fields in listed order.
   bool anyParam = false;
-  for (std::size_t k = 0; k < sp.vary.size(); ++k) {
-    if (sp.vary[k].name.rfind("param:", 0) == 0) {
-      applySubstitution(sc, sp.vary[k].name, run.values[k], sp.file, sp.vary[k].line);
+  for (const Substitution& x : subs)
+    if (x.name.rfind("param:", 0) == 0) {
+      applySubstitution(sc, x.name, x.value, file, x.line);
       anyParam = true;
     }
-  }
   if (anyParam) {
     TerrainSpec& t = sc.terrain;
-    if (t.left.name != "custom") t.left = surfaceFromParams(sc.params, t.left.name, sp.file, 1);
-    if (t.right.name != "custom") t.right = surfaceFromParams(sc.params, t.right.name, sp.file, 1);
+    if (t.left.name != "custom") t.left = surfaceFromParams(sc.params, t.left.name, file, 1);
+    if (t.right.name != "custom") t.right = surfaceFromParams(sc.params, t.right.name, file, 1);
   }
   int lastLine = 1;
-  for (std::size_t k = 0; k < sp.vary.size(); ++k) {
-    lastLine = sp.vary[k].line;
-    if (static_cast<int>(k) == sp.scenario_vary) continue;
-    if (sp.vary[k].name.rfind("param:", 0) != 0)
-      applySubstitution(sc, sp.vary[k].name, run.values[k], sp.file, sp.vary[k].line);
+  for (const Substitution& x : subs) {
+    lastLine = x.line;
+    if (x.name.rfind("param:", 0) != 0) applySubstitution(sc, x.name, x.value, file, x.line);
   }
-  checkConsistency(sc, sp.file, lastLine);
+  checkConsistency(sc, file, lastLine, rowsWithinDuration);
+}
+
+Scenario sweepScenario(const SweepSpec& sp, const SweepRun& run) {
+  Scenario sc = sp.scenario_vary >= 0 ? sp.scenarios.at(run.values[sp.scenario_vary]) : sp.base;
+  sc.name = run.name;
+  std::vector<Substitution> subs;
+  for (std::size_t k = 0; k < sp.vary.size(); ++k)
+    if (static_cast<int>(k) != sp.scenario_vary) subs.push_back({sp.vary[k].name, run.values[k], sp.vary[k].line});
+  applySubstitutions(sc, subs, sp.file, sp.settings.empty());  // sweep --set duration may end runs early
   return sc;
+}
+
+void applySettings(Scenario& sc, const std::vector<std::string>& sets) {
+  std::vector<Substitution> subs;
+  for (const std::string& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--set", 0, "expected NAME=VALUE (got \"" + s + "\")");
+    std::string name = s.substr(0, eq);
+    // A declared parameter by its own name, or param:NAME, a scenario field or schedule.CHANNEL as a sweep names them.
+    if (sc.params.has(name)) name = "param:" + name;
+    subs.push_back({name, s.substr(eq + 1), 0});
+  }
+  applySubstitutions(sc, subs, "--set", false);  // a shorter duration ends the run early
+  sc.settings.insert(sc.settings.end(), sets.begin(), sets.end());
+}
+
+void applySweepSettings(SweepSpec& spec, const std::vector<std::string>& sets) {
+  if (sets.empty()) return;
+  applySettings(spec.base, sets);
+  for (auto& [file, sc] : spec.scenarios) applySettings(sc, sets);
+  spec.settings = sets;
 }
 
 std::vector<SweepRun> expandSweep(const SweepSpec& sp) {

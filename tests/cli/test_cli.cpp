@@ -91,3 +91,39 @@ TEST(Cli, EventsFileLineTableAndOutOfRangeExit) {
   EXPECT_NE(sum.find("\"models_in_range\": false"), std::string::npos) << sum;
   EXPECT_NE(sum.find("\"complete\": true"), std::string::npos);
 }
+
+// Quick what-ifs: `run --set NAME=VALUE --duration S` applies a parameter, a scenario field or a
+// schedule channel after the file, with the file's checks and one-line messages (naming --set),
+// and says so in summary.json; `sweep --set` on every run.
+TEST(Cli, SetAndDurationWithoutEditingTheFile) {
+  const std::string sc = write("whatif.xml", R"(<scenario name="whatif" duration="6">
+    <terrain type="flat" surface="dry_clay_loam"/><hydraulics config="none"/>
+    <schedule><at t="0" gear="2" throttle="40"/><at t="5" throttle="60"/></schedule></scenario>)");
+  const std::string dir = ::testing::TempDir() + testTag() + "_whatif";
+  auto r = runCli("run " + sc + " -q -o " + dir + " --set vehicle.mass_kg=18000 --set hydraulics.config=dual_pump_pto"
+                  " --set schedule.throttle=70 --duration 1.5");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string sum = readAll(dir + "/summary.json");
+  EXPECT_NE(sum.find("\"duration_s\": 1.5"), std::string::npos) << sum;
+  EXPECT_NE(sum.find("\"hydraulics\": \"dual_pump_pto\""), std::string::npos);
+  EXPECT_NE(sum.find("\"vehicle.mass_kg=18000\""), std::string::npos);
+  const std::string csv = readAll(dir + "/timeseries.csv");
+  EXPECT_NE(csv.find("\n1.5000,70,"), std::string::npos) << "throttle 70 % on every row, to the new end";
+  r = runCli("run " + sc + " -o " + dir + "_bad --set vehicle.mas_kg=1");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err.rfind("--set: unknown parameter or field (got \"vehicle.mas_kg\"", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("did you mean vehicle.mass_kg?"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  r = runCli("run " + sc + " -o " + dir + "_bad --set vehicle.mass_kg=1");
+  EXPECT_EQ(r.err.rfind("--set: parameter vehicle.mass_kg out of range (got 1", 0), 0u) << r.err;
+  EXPECT_EQ(runCli("run " + sc + " -o " + dir + "_bad --set terrain.grade_percent=5").rc, 2);  // needs a slope
+  struct stat st;
+  EXPECT_NE(::stat((dir + "_bad").c_str(), &st), 0) << "nothing written on bad input";
+
+  const std::string sw = write("whatif_sweep.xml", "<sweep name=\"ws\" base=\"" + sc + "\"><vary name=\"schedule.gear\" values=\"1 2\"/>"
+                                                   "<output column=\"duration_s\"/></sweep>");
+  r = runCli("sweep " + sw + " -q -j 1 -o " + dir + "_sweep --set duration=1");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string rows = readAll(dir + "_sweep/sweep.csv");
+  EXPECT_NE(rows.find("\n0,ws_0000,1,1,1,"), std::string::npos) << rows;
+}

@@ -54,8 +54,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFlag{"Quality", "--video v.mp4 --quality ultra", "--quality: unknown preset (got ultra"},
         BadFlag{"Camera", "--video v.mp4 --camera drone", "--camera: unknown camera (got drone"},
         BadFlag{"NotMp4", "--video v.avi", "--video: not an MP4 file name (got v.avi"},
-        BadFlag{"Unwritable", "--video /nonexistent_dir_for_test/v.mp4",
-                "--video: cannot write the video (got /nonexistent_dir_for_test/v.mp4"}),
+        BadFlag{"Unwritable", "--video /proc/grader_sim_no_such_dir/v.mp4",
+                "--video: cannot write the video (got /proc/grader_sim_no_such_dir/v.mp4"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(CliVideo, RunWritesVideoAndPlots) {

@@ -117,12 +117,19 @@ TEST(Video, RecorderDestroyedWithoutEndLeavesNoFile) {
   EXPECT_TRUE(listDir(dir).empty());
 }
 
+// A folder that does not exist yet is made, as -o makes its own (issue 31).
+TEST(Video, MissingFolderIsMade) {
+  const std::string dir = scratchDir() + "/new/deeper";
+  { render::VideoRecorder rec(dir + "/v.mp4", tinyVideo(30)); }
+  EXPECT_TRUE(listDir(dir).empty()) << "made, and nothing left in it by a recorder that never ended";
+}
+
 TEST(Video, UnwritablePathIsAFlagError) {
   try {
-    render::VideoRecorder rec("/nonexistent_dir_for_test/v.mp4", tinyVideo());
+    render::VideoRecorder rec("/proc/grader_sim_no_such_dir/v.mp4", tinyVideo());
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--video: cannot write the video (got /nonexistent_dir_for_test/v.mp4", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("--video: cannot write the video (got /proc/grader_sim_no_such_dir/v.mp4", 0), 0u)
         << e.what();
   }
 }
