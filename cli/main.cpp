@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -30,6 +31,44 @@ std::string modelsDir() {
   }
   return GRADER_SIM_MODELS_DIR;
 }
+
+namespace {
+
+// An option CLI11 could not place, in one line with a "did you mean": a misspelt option of the
+// subcommand, or an option before the subcommand (options go after it). Empty when every option
+// is the subcommand's (the error is something else: CLI11 says it).
+std::string unknownOption(int argc, char** argv, const std::vector<Command>& commands) {
+  int at = 0;
+  const Command* cmd = nullptr;
+  for (int i = 1; i < argc && !cmd; ++i)
+    for (const Command& c : commands)
+      if (argv[i] == c.sub->get_name()) cmd = &c, at = i;
+  if (!cmd) return "";
+  std::vector<std::string> known = {"--help", "-h"};
+  for (const CLI::Option* o : cmd->sub->get_options()) {
+    for (const std::string& n : o->get_lnames()) known.push_back("--" + n);
+    for (const std::string& n : o->get_snames()) known.push_back("-" + n);
+  }
+  const std::string name = cmd->sub->get_name();
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.size() < 2 || a[0] != '-' || std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.') continue;
+    a = a.substr(0, a.find('='));
+    if (i < at && a != "--help" && a != "-h")
+      return "grader-sim: options go after the subcommand (got \"" + a + "\" before \"" + name +
+             "\", expected grader-sim " + name + " ... " + a + ")";
+    if (i > at && std::find(known.begin(), known.end(), a) == known.end()) {
+      std::string list;
+      for (std::size_t k = 2; k < known.size(); ++k)
+        if (known[k] != "--help" && known[k] != "-h") list += (list.empty() ? "" : ", ") + known[k];
+      return "grader-sim " + name + ": unknown option (got \"" + a + "\", expected one of " + list +
+             gs::didYouMean(a, known) + ")";
+    }
+  }
+  return "";
+}
+
+}  // namespace
 
 }  // namespace gs::cli
 
@@ -65,6 +104,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) {
+      const std::string why = unknownOption(argc, argv, commands);
+      if (!why.empty()) {
+        std::fprintf(stderr, "%s\n", why.c_str());
+        return 2;
+      }
+    }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }

@@ -29,6 +29,13 @@ std::string closest(const std::string& got, const std::vector<std::string>& cand
     const int d = editDistance(got, c);
     if (d < bestD) bestD = d, best = c;
   }
+  if (!best.empty()) return best;
+  // A name without its unit (vehicle_speed for vehicle_speed_kmh): the shortest candidate that is
+  // the name plus an underscored suffix.
+  for (const std::string& c : candidates)
+    if (c.size() > got.size() + 1 && c.compare(0, got.size(), got) == 0 && c[got.size()] == '_' &&
+        (best.empty() || c.size() < best.size()))
+      best = c;
   return best;
 }
 

@@ -1,5 +1,7 @@
 #include "scenario/fields.h"
 
+#include "core/suggest.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -144,7 +146,8 @@ const std::vector<ScenarioField>& scenarioFields() {
          if (v == "none") sc.hydraulics = HydraulicsConfig::None;
          else if (v == "single_pump_divider") sc.hydraulics = HydraulicsConfig::SinglePumpDivider;
          else if (v == "dual_pump_pto") sc.hydraulics = HydraulicsConfig::DualPumpPto;
-         else throw InputError(f, l, "unknown hydraulics config (got \"" + v + "\", expected single_pump_divider, dual_pump_pto or none)");
+         else throw InputError(f, l, "unknown hydraulics config (got \"" + v + "\", expected single_pump_divider, dual_pump_pto or none" +
+                                         didYouMean(v, {"single_pump_divider", "dual_pump_pto", "none"}) + ")");
        }},
       {"hydraulics.control",
        [](Scenario& sc, S v, S f, int l, S) {

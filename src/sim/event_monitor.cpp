@@ -329,8 +329,9 @@ void EventMonitor::controller(const Signals& s) {
   const int st = s.hyd.controller_state;
   if (st == state_) return;
   const std::string from = frontDriveStateName(state_), to = frontDriveStateName(st);
+  const unsigned r = s.hyd.controller_reasons;
   emit({t_, t_, EventKind::AwdState, "ecu", to, double(st), "state", false,
-        from + " -> " + to + " (not driving because: " + frontDriveReasonText(s.hyd.controller_reasons) + ")"});
+        from + " -> " + to + (r ? " (not driving: " + frontDriveReasonText(r) + ")" : std::string())});
   state_ = st;
 }
 

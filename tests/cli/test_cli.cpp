@@ -127,3 +127,20 @@ TEST(Cli, SetAndDurationWithoutEditingTheFile) {
   const std::string rows = readAll(dir + "_sweep/sweep.csv");
   EXPECT_NE(rows.find("\n0,ws_0000,1,1,1,"), std::string::npos) << rows;
 }
+
+// Typos get a "did you mean": an option of the subcommand, an option before the subcommand, a
+// value of a scenario field (README exit codes: one line, exit 2).
+TEST(Cli, OptionTyposGetDidYouMean) {
+  const std::string sc = write("typo.xml", R"(<scenario name="typo" duration="1"><hydraulics config="single_pump"/></scenario>)");
+  auto r = runCli("run " + sc + " --plot");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("grader-sim run: unknown option (got \"--plot\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean --plots?"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  r = runCli("-o /tmp/x run " + sc);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err.rfind("grader-sim: options go after the subcommand (got \"-o\" before \"run\"", 0), 0u) << r.err;
+  r = runCli("run " + sc);
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("did you mean single_pump_divider?"), std::string::npos) << r.err;
+}

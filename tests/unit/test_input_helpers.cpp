@@ -16,6 +16,9 @@ TEST(Suggest, ClosestNameWithinATypo) {
   EXPECT_EQ(closest("simulate", {"run", "params", "scene", "size"}), "");  // a different word
   EXPECT_EQ(didYouMean("rn", {"run"}), "; did you mean run?");
   EXPECT_EQ(didYouMean("xyz", {"run"}), "");
+  // A column or parameter named without its unit: the shortest name that adds one.
+  EXPECT_EQ(closest("vehicle_speed", {"vehicle_speed_kmh", "vehicle_speed_kmh_max", "engine_speed_rpm"}), "vehicle_speed_kmh");
+  EXPECT_EQ(closest("speed", {"vehicle_speed_kmh"}), "");  // not a prefix: a different word
 }
 
 TEST(Gear, NamesAndNumbers) {
