@@ -24,6 +24,7 @@ struct RunArgs {
   bool quiet = false;
   std::string video, camera = "chase", size = "1280x720", fps = "30", quality = "high";
   bool plots = false;
+  std::string plots_format = "png";
   std::vector<std::string> sets;  // --set NAME=VALUE
   std::string duration;           // --duration S
 };
@@ -55,6 +56,12 @@ int run(const RunArgs& a) {
   if (!a.duration.empty()) sets.push_back("duration=" + a.duration);
   if (!sets.empty()) applySettings(sc, sets);
   // Before the run, so a missing gnuplot costs no simulation time.
+  render::PlotFormat plotFormat;
+  try {
+    plotFormat = render::plotFormat(a.plots_format);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--plots-format", 0, e.what());
+  }
   if (a.plots && !render::haveGnuplot())
     throw InputError("--plots", 0, "gnuplot not found on PATH (install it with scripts/setup.sh, or leave out --plots)");
   RunOptions opt;
@@ -77,7 +84,7 @@ int run(const RunArgs& a) {
   render::PlotResult plots;
   if (a.plots) {
     try {
-      plots = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, sc.name);
+      plots = render::writePlots(opt.out_dir + "/timeseries.csv", opt.out_dir, sc.name, plotFormat);
     } catch (const std::exception& e) {
       plots.warnings.push_back(std::string(e.what()) + " (no plots written; the run itself is complete)");
     }
@@ -125,7 +132,8 @@ Command addRunCommand(CLI::App& app) {
   sub->add_option("--size", a->size, "frame size WxH (default 1280x720)")->needs(video);
   sub->add_option("--fps", a->fps, "video frame rate (default 30)")->needs(video);
   sub->add_option("--quality", a->quality, "high (default: shadows, anti-aliasing) or draft (fast)")->needs(video);
-  sub->add_flag("--plots", a->plots, "write PNG plots of the run to DIR/plots/ (gnuplot)");
+  CLI::Option* plots = sub->add_flag("--plots", a->plots, "write plots of the run to DIR/plots/ (gnuplot)");
+  sub->add_option("--plots-format", a->plots_format, "png (default), svg or pdf")->needs(plots);
   sub->add_option("--set", a->sets,
                   "what-if without editing the file: NAME=VALUE, NAME a parameter (grader-sim params), a scenario "
                   "field (terrain.grade_percent, hydraulics.config, ...) or schedule.CHANNEL (every row); repeatable")

@@ -51,6 +51,8 @@ Curve curve(const std::string& column, const std::string& title, const std::stri
 struct Panel {
   std::string ylabel, y2label;  // y2label set when some curve uses the right axis
   std::vector<Curve> curves;
+  bool whole_y = false, whole_y2 = false;  // whole-number ticks (a gear, a 0/1 state)
+  double quiet = 0;  // values within +-quiet count as zero (a straight run's articulation ripple)
 };
 
 struct Figure {
@@ -101,7 +103,7 @@ std::vector<Figure> figures() {
       {"vehicle_speed", "Vehicle speed and gear (cf. thesis Fig. 4.14)",
        {{"vehicle speed [km/h]", "gear [-] (F+, R-, 0 = N)",
          {curve("vehicle_speed_kmh", "vehicle speed", kA),
-          curve("gear_engaged", "gear engaged (right)", kB, true)}}}},
+          curve("gear_engaged", "gear engaged (right)", kB, true)}, false, true}}},
       {"torque_ratio", "Front/rear torque split (cf. thesis Fig. 4.15)",
        {{"torque ratio front/rear [-]", "",
          {ratio("front_torque_desired_Nm", "desired front / rear", kA),
@@ -116,7 +118,12 @@ std::vector<Figure> figures() {
         {"gear [-]", "AWD [0/1]",
          {curve("gear", "gear selected", kA), curve("gear_engaged", "gear engaged", kB),
           curve("awd_button", "AWD button (right)", kC, true),
-          curve("awd_active", "AWD active (right)", kD, true)}}}},
+          curve("awd_active", "AWD active (right)", kD, true)}, true, true},
+        {"articulation [deg]", "",
+         {curve("steer_cmd_deg", "command", kA), curve("articulation_deg", "actual", kB)}, false, false, 0.05},
+        {"draft [N]", "load car speed [km/h]",
+         {curve("draft_demand_N", "draft demand", kA), curve("draft_force_N", "draft acting", kB),
+          curve("load_speed_kmh", "load car set speed (right)", kC, true)}}}},
   };
 }
 
@@ -236,7 +243,31 @@ std::string eventMarkers(const std::string& csvPath) {
 
 }  // namespace
 
-PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title) {
+PlotFormat plotFormat(const std::string& name) {
+  if (name == "png") return {"png", "pngcairo noenhanced size %W,%H font 'sans,11'"};
+  if (name == "svg") return {"svg", "svg noenhanced size %W,%H dynamic font 'sans,11'"};
+  if (name == "pdf") return {"pdf", "pdfcairo noenhanced size %Wi,%Hi font 'sans,9'"};  // inches: W/100
+  throw std::invalid_argument("unknown plot format (got \"" + name + "\", expected png, svg or pdf)");
+}
+
+std::string PlotFormat::terminal(int w, int h) const {
+  std::string t = term;
+  const bool inches = t.find("%Wi") != std::string::npos;
+  auto put = [&](const std::string& key, int v) {
+    const std::size_t at = t.find(key);
+    if (at == std::string::npos) return;
+    char b[32];
+    if (inches) std::snprintf(b, sizeof b, "%.2f", v / 100.0);
+    else std::snprintf(b, sizeof b, "%d", v);
+    t.replace(at, key.size() + (inches ? 1 : 0), b);
+  };
+  put("%W", w);
+  put("%H", h);
+  return t;
+}
+
+PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title,
+                      const PlotFormat& fmt) {
   const std::vector<Figure> figs = figures();
   const Table table = readTable(csvPath);
   for (const Figure& f : figs)
@@ -258,8 +289,8 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
     << "set xrange " << paddedRange(t0, t1) << "\n"
     // Fixed margins keep the panels' time axes aligned; the legends sit in the right margin, off
     // the data.
-    << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n"
-    << "set key at screen 0.775, graph 1 left top Left reverse samplen 3 box opaque\n";
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.77\n"
+    << "set key at screen 0.79, graph 1 left top Left reverse samplen 2 box opaque\n";
   s << eventMarkers(csvPath);
   for (const Figure& f : figs) {
     std::vector<Drawn> drawn;
@@ -275,16 +306,28 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
         d.curves.push_back(i);
         d.dataCol.push_back(int(series.size()) + 1);
       }
+      // A panel whose every curve is zero throughout shows nothing either (hydraulics none: no
+      // front drive; a run without draft).
+      bool allZero = !d.curves.empty();
+      for (std::size_t k = 0; k < d.curves.size() && allZero; ++k)
+        for (double v : series[d.dataCol[k] - 2])
+          if (std::isfinite(v) && std::fabs(v) > p.quiet) {
+            allZero = false;
+            break;
+          }
       if (d.curves.empty())
         res.warnings.push_back("plots: " + f.file + ": \"" + p.ylabel + "\" left out (nothing to show: no finite value)");
+      else if (allZero)
+        ;  // said once per figure below when no panel is left, else silently: a zero panel is no news
       else
         drawn.push_back(std::move(d));
     }
     if (drawn.empty()) {
-      res.warnings.push_back("plots: " + f.file + ".png left out (nothing to show)");
+      res.warnings.push_back("plots: " + f.file + "." + fmt.ext + " left out (nothing to show: every curve zero or undefined)");
+      std::remove((dir + "/" + f.file + "." + fmt.ext).c_str());  // an earlier run's figure is not this run's
       continue;
     }
-    const std::string data = dir + "/." + f.file + ".dat", tmp = dir + "/." + f.file + ".tmp.png";
+    const std::string data = dir + "/." + f.file + ".dat", tmp = dir + "/." + f.file + ".tmp." + fmt.ext;
     {
       std::ofstream o(data);
       char b[64];
@@ -302,9 +345,9 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
     }
     dataFiles.push_back(data);
     tmps.push_back(tmp);
-    finals.push_back(dir + "/" + f.file + ".png");
+    finals.push_back(dir + "/" + f.file + "." + fmt.ext);
     const int n = int(drawn.size());
-    s << "set terminal pngcairo noenhanced size 1200," << (n == 1 ? 600 : 380 * n) << " font 'sans,11'\n"
+    s << "set terminal " << fmt.terminal(1200, n == 1 ? 600 : 380 * n) << "\n"
       << "set output '" << quoted(tmp) << "'\n"
       << "set multiplot layout " << n << ",1 title '" << quoted(f.heading + "  -  " + title) << "'\n";
     for (const Drawn& d : drawn) {
@@ -325,6 +368,8 @@ PlotResult writePlots(const std::string& csvPath, const std::string& outDir, con
                                                     // line at its top does not hide one at the left's
       else
         s << "unset y2label\nunset y2tics\nset ytics mirror\n";
+      s << (p.whole_y ? "set ytics 1\n" : "set ytics autofreq\n");
+      if (usesY2) s << (p.whole_y2 ? "set y2tics 1\n" : "set y2tics autofreq\n");
       s << "plot ";
       for (std::size_t k = 0; k < d.curves.size(); ++k) {
         const Curve& c = p.curves[d.curves[k]];

@@ -18,7 +18,16 @@ struct PlotResult {
 // with no panel left is not drawn. Every figure is drawn under a temporary name and renamed only
 // when gnuplot succeeded: on failure nothing is left and std::runtime_error says why (a missing
 // column, gnuplot not installed, gnuplot's own message).
-PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title);
+// The file format of the figures (`--plots-format`): png (default), svg or pdf.
+struct PlotFormat {
+  std::string ext = "png";
+  std::string term = "pngcairo noenhanced size %W,%H font 'sans,11'";  // %W, %H: the size in pixels
+  std::string terminal(int width_px, int height_px) const;            // gnuplot's terminal line
+};
+PlotFormat plotFormat(const std::string& name);  // std::invalid_argument for another name
+
+PlotResult writePlots(const std::string& csvPath, const std::string& outDir, const std::string& title,
+                      const PlotFormat& format = PlotFormat{});
 
 // `grader-sim compare --plots DIR`: one PNG per column, DIR/<column>.png, the runs' curves of
 // that column overlaid on shared axes (labels[i] names csvPaths[i] in the legend). Every column

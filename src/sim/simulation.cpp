@@ -63,6 +63,8 @@ void Simulation::settle() {
   signals_ = vehicle_->signals();
   signals_.hyd = hyd_;
   signals_.drive_detail = driveDetail_;
+  // The t = 0 row shows the schedule's inputs at t = 0, not the settle's held brakes.
+  signals_.in = inputsAt(nullptr);
   monitor_ = EventMonitor(sc_.params);
   monitor_.begin(signals_);
   settled_ = true;

@@ -2,8 +2,8 @@
 # A new user's first commands on every shipped file (CMakeLists.txt globs scenarios/ and
 # scenarios/sizing/, so a file added later is checked too):
 #   check_outputs.sh run  GRADER_SIM SCENARIO.xml  -- `run --plots` exits 0, prints nothing on
-#       stderr but "warning: plots: ..." lines, writes PNG figures, and timeseries.csv names
-#       every column once
+#       stderr but "warning: plots: ..." lines, writes PNG figures (each of the 7 drawn or left out
+#       with a warning), and timeseries.csv names every column once
 #   check_outputs.sh size GRADER_SIM SPEC.xml      -- `size --plot` exits 0 and writes a PNG
 set -u
 kind=$1 bin=$2 file=$3
@@ -22,7 +22,12 @@ if [ "$kind" = run ]; then
     isPng "$p" || fail "$p is not a PNG"
     n=$((n + 1))
   done
-  [ $n -ge 6 ] || fail "only $n figures"
+  # Every one of the 7 figures is drawn or said why not (hydraulics none: the front drive's three
+  # have nothing to show; a machine held by its brakes has no torque split), and the machine's
+  # speeds and inputs are always there.
+  left=$(grep -c "\.png left out (nothing to show" "$out/err")
+  [ $((n + left)) -eq 7 ] || fail "$n figures and $left left out, expected 7 in all"
+  for f in speeds vehicle_speed operator; do [ -e "$out/run/plots/$f.png" ] || fail "no $f.png"; done
   dup=$(head -1 "$out/run/timeseries.csv" | tr ',' '\n' | sort | uniq -d)
   [ -z "$dup" ] || fail "columns named twice in timeseries.csv: $dup"
   echo "ok: $n figures, $(head -1 "$out/run/timeseries.csv" | tr ',' '\n' | wc -l) unique columns"

@@ -65,7 +65,7 @@ TEST(CliVideo, RunWritesVideoAndPlots) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_TRUE(exists(dir + "/v.mp4"));
   EXPECT_TRUE(exists(dir + "/out/timeseries.csv"));
-  EXPECT_TRUE(exists(dir + "/out/plots/pressures.png"));
+  EXPECT_TRUE(exists(dir + "/out/plots/vehicle_speed.png"));  // (hydraulics none: no front figures)
   EXPECT_EQ(shell("ls -A '" + dir + "' | grep -c part"), "0\n");
 }
 
