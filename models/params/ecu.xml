@@ -191,7 +191,24 @@
   <param name="ecu.creep_speed_gain" value="0.5" min="0" max="100"
          source="[est] pump stroke per relative front speed error (10 % slow -> +5 % stroke)"/>
   <param name="ecu.pressure_cutoff_band_bar" value="20" min="0.1" max="200"
-         source="[est] creep pressure cut-off: pump destrokes fully over this band above max_pressure_bar"/>
+         source="[est] creep pressure cut-off: the pump destrokes over this band below max_pressure_bar (issue 25: it ended 20 bar above it, at the relief setting of 420 bar)"/>
+  <!-- issue 25: turns, creep, traction -->
+  <param name="ecu.articulation_rate_filter_time_s" value="0.1" min="0.001" max="5"
+         source="[est] derivative filter of the articulation sensor for the skid test's turn-in term (a 25 deg turn-in takes 1-6 s; 0.1 s passes it with a 0.1 s lag)"/>
+  <param name="ecu.skid_on_time_s" value="0.4" min="0" max="5"
+         source="[est] a skid must last this long before the divider locks: a front wheel climbing a 0.3 m block turns 30-40 % faster than its partner for 0.2-0.35 s (measured, true slip < 0.08), and an unlock's transient relocked it after 8-12 ms; a real skid lasts seconds (the issue asks a lock within 1 s)"/>
+  <param name="ecu.skid_min_speed_rpm" value="200" min="1" max="10000"
+         source="[est] the skid ratio's speed floor: below 200 motor rpm (6.7 wheel rpm, 1.7 km/h) a difference counts against 200 rpm; two wheels stalled at a wall turn 13 and 32 rpm (a 0.19 'skid' against the old 100 rpm floor); an ice wheel's skid is hundreds of rpm"/>
+  <param name="ecu.skid_blank_time_s" value="0.3" min="0" max="5"
+         source="[est] no new lock this long after the hub clutches close or the lock opens: the motors snap onto the wheels (3-5 Hz ringing, sync_filter_time_s) and settle within ~0.3 s"/>
+  <param name="ecu.creep_accel_mps2" value="0.5" min="0.01" max="10"
+         source="[est] creep: the speed reference ramps at this rate (0 to 6 km/h in 3.3 s; a 16 t machine on 0.2-mu snow can do 2 m/s2 with the front's 30 % of the load at most 0.6)"/>
+  <param name="ecu.creep_slip_max" value="0.08" min="0" max="1"
+         source="[est] creep: the reference stays within 8 % of the ground speed (the rear wheels' CCVS1 speed; they roll free in creep), below the tyres' slip peak of 0.15-0.25 (surfaces.xml)"/>
+  <param name="ecu.creep_slip_floor_kmh" value="0.2" min="0" max="10"
+         source="[est] creep: ...or within 0.2 km/h of it: from rest the front must turn a little ahead of the ground to break away (a 0.2 km/h surplus is 3.6 L/min with 2 x 75 cc, 400 bar/s in 1.5 L)"/>
+  <param name="ecu.pressure_cutoff_rate_time_s" value="0.1" min="0" max="2"
+         source="[est] creep cut-off acts on the pressure predicted this far ahead: the swashplate's lag (pump.displacement_time_constant_s 0.08 s) plus margin; 0 = the present pressure"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
   <param name="ecu_link.ccvs1_wheel_radius_m" value="0.66" min="0.1" max="3"
          source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>

@@ -996,11 +996,15 @@ TEST(EcuLogic, SkidLocksTheDividerWithHysteresis) {
   Machine mc;
   mc.speed_kmh = 1000 / test::aimRpm(p, 1.0);  // Sync's aim for the motors: 1000 rpm
   mc.nL_rpm = mc.nR_rpm = 1000;
-  EXPECT_EQ(engage(p, s, mc).cmd.divider_position, 1);
+  EXPECT_EQ(engage(p, s, mc).cmd.divider_position, 1);  // (engage runs 1.2 s: past the blanking)
   mc.nR_rpm = 1200;  // |dn| / mean = 200 / 1100 = 0.18 > 0.15
   EcuOutput o = run(p, s, mc, kDt);
   EXPECT_TRUE(o.skid);
   EXPECT_NEAR(o.skid_ratio, 200.0 / 1100, 1e-12);
+  // A skid must last skid_on_time_s (issue 25: transients of a block under a wheel, an unlock).
+  o = run(p, s, mc, p.skid_on_time_s - 2 * kDt);
+  EXPECT_EQ(o.cmd.divider_position, 1);
+  o = run(p, s, mc, 2 * kDt);
   EXPECT_EQ(o.cmd.divider_position, 2);
   mc.nR_rpm = 1100;  // 100 / 1050 = 0.095: between off (0.05) and on: stays locked
   o = run(p, s, mc, 5.0);
@@ -1011,9 +1015,11 @@ TEST(EcuLogic, SkidLocksTheDividerWithHysteresis) {
   EXPECT_EQ(o.cmd.divider_position, 2);
   o = run(p, s, mc, 0.02);
   EXPECT_EQ(o.cmd.divider_position, 1);
-  // A short rise above off resets the timer.
+  // After an unlock no new lock for skid_blank_time_s, then the skid's own skid_on_time_s.
   mc.nR_rpm = 1300;
-  run(p, s, mc, kDt);
+  EXPECT_EQ(run(p, s, mc, p.skid_blank_time_s - 0.01).cmd.divider_position, 1);
+  EXPECT_EQ(run(p, s, mc, p.skid_on_time_s + 0.02).cmd.divider_position, 2);
+  // A short rise above off resets the release timer.
   mc.nR_rpm = 1030;
   run(p, s, mc, 0.6);
   mc.nR_rpm = 1100;
@@ -1030,7 +1036,7 @@ TEST(EcuLogic, SkidLocksTheDividerWithHysteresis) {
   // Leaving the clutched states opens the lock (it holds through the release).
   m2.nR_rpm = 1300;
   m2.nL_rpm = 1000;
-  EXPECT_EQ(run(p, s2, m2, kDt).cmd.divider_position, 2);
+  EXPECT_EQ(run(p, s2, m2, p.skid_on_time_s + kDt).cmd.divider_position, 2);
   m2.brake = true;
   m2.speed_kmh = 2;  // the brake suspends the drive in motion only (brake_standstill_kmh)
   EXPECT_EQ(run(p, s2, m2, kDt).cmd.divider_position, 2);
@@ -1064,7 +1070,12 @@ TEST(EcuLogic, SkidIsADepartureFromTheTurnGeometry) {
   const double mean = 0.5 * (mc.nL_rpm + mc.nR_rpm);
   EXPECT_NEAR(o.skid_ratio, std::fabs((mc.nL_rpm - mc.nR_rpm) / mean + t / Rf), 1e-9);
   EXPECT_TRUE(o.skid);
-  EXPECT_EQ(o.cmd.divider_position, 2);
+  EXPECT_EQ(run(p, s, mc, p.skid_on_time_s + kDt).cmd.divider_position, 2);
+  // Locked, the valve pulls the speeds together: any difference between none and the turn's is
+  // the lock holding (its division error), not a skid; it opens after skid_release_time_s.
+  mc.nR_rpm = mc.nL_rpm * (Rf + t / 2) / (Rf - t / 2) * 0.95;  // a little less than the turn's
+  EXPECT_NEAR(run(p, s, mc, kDt).skid_ratio, 0.0, 1e-12);
+  EXPECT_EQ(run(p, s, mc, p.skid_release_time_s + kDt).cmd.divider_position, 1);
 }
 
 // Creep (thesis 1.2): transmission in neutral, front wheels only; the front speed follows the
@@ -1097,17 +1108,18 @@ TEST(EcuLogic, CreepIsAFrontOnlyDriveProportionalToThrottle) {
     EXPECT_EQ(o.cmd.fr_valve, -1);
     EXPECT_NEAR(o.cmd.motor_cmd_left, p.creep_motor_cmd, 1e-12);
     EXPECT_EQ(o.cmd.front_torque_desired_Nm, 0.0);  // speed control: no torque target
-    // Pump flow = motor flow: x Vp n_e eta_p = V_M n_M / eta_M (cc, rpm).
-    const double x = VM_cc * n_M / (p.motor_volumetric_efficiency * p.pump_volumetric_efficiency *
-                                    p.pump_max_displacement_cc * 1500);
+    // Pump flow = motor flow: x Vp n_e = V_M n_M + leakage (cc, rpm; no pressure here, so no
+    // leakage: eq. 2.11 is linear in dp).
+    const double x = VM_cc * n_M / (p.pump_max_displacement_cc * 1500);
     EXPECT_NEAR(o.cmd.pump_cmd, -x, x * 1e-6);
     cmd_at[k++] = o.cmd.pump_cmd;
   }
   EXPECT_NEAR(cmd_at[1] / cmd_at[0], 2.0, 1e-6);
 
   // A stalled front (motors stopped) gets more stroke: creep_speed_gain x the relative speed
-  // error (the pedal's fraction); the pressure cut-off takes half of it away half a band above
-  // the maximum and all of it a band above.
+  // error (the pedal's fraction); the pressure cut-off (issue 25: it ends at the maximum, below
+  // the relief) takes half of it away half a band below the maximum and all of it at the
+  // maximum, once the pressure has stood there (the cut-off also looks ahead by its rate).
   EcuState s{};
   Machine mc;
   mc.mode = Mode::Creep;
@@ -1121,15 +1133,26 @@ TEST(EcuLogic, CreepIsAFrontOnlyDriveProportionalToThrottle) {
   EcuOutput o = run(p, s, mc, kDt);
   const double stall = o.cmd.pump_cmd;  // forward lever (default): positive
   EXPECT_NEAR(stall, std::fmin(1.0, o.pump_ff + p.creep_speed_gain * 0.4), 1e-9);
-  mc.p_high_bar = p.max_pressure_bar + 0.5 * p.pressure_cutoff_band_bar;
-  EXPECT_NEAR(run(p, s, mc, kDt).cmd.pump_cmd, 0.5 * stall, 1e-9);
-  mc.p_high_bar = p.max_pressure_bar + p.pressure_cutoff_band_bar;
-  EXPECT_EQ(run(p, s, mc, kDt).cmd.pump_cmd, 0.0);
+  mc.p_high_bar = p.max_pressure_bar - 0.5 * p.pressure_cutoff_band_bar;
+  const double leak = (p.pump_leakage_lpm_per_bar + 2 * p.motor_leakage_lpm_per_bar) * (mc.p_high_bar - mc.p_low_bar) /
+                      (p.pump_max_displacement_cc * 1500 / 1000);  // eq. 2.11 at that dp, of full stroke
+  EXPECT_NEAR(run(p, s, mc, 2.0).cmd.pump_cmd, 0.5 * (stall + leak), 1e-6);  // rate filter settled (e^-20)
+  mc.p_high_bar = p.max_pressure_bar;
+  EXPECT_EQ(run(p, s, mc, 1.0).cmd.pump_cmd, 0.0);
+  // A pressure rising fast is cut before it gets there: 10 bar below the band, rising.
+  EcuState s3 = s;
+  mc.p_high_bar = p.max_pressure_bar - p.pressure_cutoff_band_bar - 10;
+  run(p, s3, mc, 1.0);
+  const double before = run(p, s3, mc, kDt).cmd.pump_cmd;
+  mc.p_high_bar += 30;  // 30 bar in one cycle
+  EXPECT_LT(run(p, s3, mc, kDt).cmd.pump_cmd, 0.5 * before);
 
-  // No pedal, no drive.
+  // No pedal, no drive, once the machine is at rest (in motion the reference comes down within
+  // creep_slip_max of the ground speed: the front brakes the machine without skidding).
   mc.p_high_bar = 0;
   mc.pedal_pct = 0;
-  EXPECT_EQ(run(p, s, mc, kDt).cmd.pump_cmd, 0.0);
+  mc.speed_kmh = 0;
+  EXPECT_EQ(run(p, s, mc, 0.5).cmd.pump_cmd, 0.0);
 }
 
 TEST(EcuLogic, CreepTransitions) {

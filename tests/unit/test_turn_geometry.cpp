@@ -134,5 +134,45 @@ TEST(TurnGeometry, MirrorTurnSwapsLeftAndRight) {
   }
 }
 
+// The articulation rate's part of the front wheels' speed difference (issue 25, a slow turn-in),
+// against rigid-body velocities built directly: the rear frame turns at w_r about the rear axle
+// centre O (moving at v along x, no side slip there), the front frame at w_r + g' about the pin;
+// w_r is whatever makes the front axle centre's velocity lie along its wheels (the constraint is
+// linear in w_r: solved from two evaluations). The difference of the wheels' speeds along their
+// heading with g' less the one with g' = 0 is the function's.
+double wheelDifference(const TurnGeometry& g, double gam, double del, double v, double gam_rate) {
+  const double ar = g.articulation_to_rear_axle_m, af = g.articulation_to_front_axle_m, h = 0.5 * g.front_track_m;
+  const V2 pin{ar, 0}, F{ar + af * std::cos(gam), af * std::sin(gam)};
+  const V2 axle{-std::sin(gam), std::cos(gam)};
+  const double th = gam + del;
+  const V2 n{-std::sin(th), std::cos(th)}, e{std::cos(th), std::sin(th)};
+  auto vel = [&](V2 P, double wr) {  // velocity of a front-frame point P
+    const double wf = wr + gam_rate;
+    return V2{v - wr * pin.y - wf * (P.y - pin.y), wr * pin.x + wf * (P.x - pin.x)};
+  };
+  const double f0 = dot(vel(F, 0), n), f1 = dot(vel(F, 1), n) - f0;
+  const double wr = -f0 / f1;
+  const V2 L{F.x + h * axle.x, F.y + h * axle.y}, R{F.x - h * axle.x, F.y - h * axle.y};
+  return dot(vel(L, wr), e) - dot(vel(R, wr), e);
+}
+
+TEST(TurnGeometry, ArticulationRateAddsTheFrontFramesYaw) {
+  for (const TurnGeometry& g : {machine(), other()}) {
+    for (double gd : {0.0, 10.0, 25.0}) {
+      for (double dd : {0.0, 8.0}) {
+        for (double rate : {0.2, -0.1}) {
+          for (double v : {0.0, 0.5, 3.0}) {
+            const double want = wheelDifference(g, gd * kDeg, dd * kDeg, v, rate) - wheelDifference(g, gd * kDeg, dd * kDeg, v, 0);
+            EXPECT_NEAR(turnInDifference_mps(g, gd * kDeg, dd * kDeg, rate), want, 1e-12) << gd << " " << dd << " " << rate << " " << v;
+          }
+        }
+      }
+    }
+  }
+  // Straight, machine at rest, pin 1.0 m ahead of the rear axle of a 6.1 m base: the front frame
+  // yaws at g' a_r / (a_r + a_f) = g' / 6.1; the wheels 2.5 m apart differ by 2.5 x that.
+  EXPECT_NEAR(turnInDifference_mps(machine(), 0, 0, 0.2), -2.5 * 0.2 / 6.1, 1e-12);
+}
+
 }  // namespace
 }  // namespace gs::ecu

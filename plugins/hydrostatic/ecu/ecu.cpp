@@ -49,7 +49,7 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   o.reasons = c.reasons;
   o.direction = s.direction;
   o.gear = c.sel;
-  skid(p, s, c, o);                  // 15. divider lock on a skid
+  skid(p, s, in, c, o);              // 15. divider lock on a skid
   commands(p, s, c, o);              // 16. valves, pumps, motors
   return o;
 }
@@ -375,25 +375,63 @@ void leaveTransientStates(const EcuParams& p, EcuState& s, Cycle& c) {
   }
 }
 
-// ---- 15. Skid: the front left/right speed difference beyond the turn geometry's own ->
-//          divider position 2, with hysteresis ---------------------------------------------------
-void skid(const EcuParams& p, EcuState& s, const Cycle& c, EcuOutput& o) {
+// ---- 15. Skid: the front left/right speed difference beyond the one the divider's position and
+//          the turn give -> divider position 2, with hysteresis --------------------------------
+// What the two front motors' speeds should differ by: with the divider open (position 1, a
+// differential), the turn's own difference (turn_geometry.h) at the wheels' measured mean speed,
+// plus the part a changing articulation adds (the front frame yaws about the pin: at low speed a
+// turn-in alone made a 0.15 "skid"). Locked (position 2, equal flow), anything between none and
+// the turn's: the valve pulls the speeds together, but its division error grows with the branch
+// pressures' difference (measured 0.10 apart at 25 deg and 250 bar, against the geometry's 0.19),
+// so a lock holds while the difference stays within that interval (plus skid_off_ratio) and opens
+// after skid_release_time_s. Against the geometry alone (0.19 at 25 deg) a held lock could never
+// fall below skid_off_ratio: in a turn it never opened. A skid must hold for skid_on_time_s
+// (the trapped pressure spinning up the outer wheel at an unlock relocked it 8-12 ms later), and
+// no lock is taken while the clutches close, or for skid_blank_time_s after they have closed or
+// the lock has opened: the motors then snap onto the wheels' speeds and the wheels settle back
+// to the geometry, a transient of the drive's own making, not a wheel losing its grip.
+void skid(const EcuParams& p, EcuState& s, const EcuInput& in, const Cycle& c, EcuOutput& o) {
+  const double dt = c.dt;
+  const double gam = in.articulation_deg * kRadPerDeg, del = in.wheel_steer_deg * kRadPerDeg;
+  if (!s.art_init) {
+    s.art_filt_rad = gam;
+    s.art_init = true;
+  }
+  const double tau = p.articulation_rate_filter_time_s;
+  s.art_filt_rad += dt / (tau + dt) * (gam - s.art_filt_rad);
+  const double gam_rate = (gam - s.art_filt_rad) / tau;
   const double mean = 0.5 * (c.nL + c.nR);
-  const double floor = p.skid_speed_floor_rpm * kRadpsPerRpm;
-  const double skid_ratio = std::fabs((c.nL - c.nR) / (mean > floor ? mean : floor) - c.tr.front_difference);
+  const double floor = p.skid_min_speed_rpm * kRadpsPerRpm;
+  // The sensors give magnitudes: reversing, the turn-in's velocity difference changes sign.
+  const double travel = s.direction < 0 ? -1.0 : 1.0;
+  const double expected = c.tr.front_difference * mean +
+                          travel * turnInDifference_mps(p.geometry, gam, del, gam_rate) * p.hub_ratio / p.wheel_radius_m;
+  const double dn = c.nL - c.nR;
+  const double lo = std::fmin(0.0, expected), hi = std::fmax(0.0, expected);
+  const double departure = s.skid_lock ? (dn < lo ? lo - dn : (dn > hi ? dn - hi : 0.0)) : std::fabs(dn - expected);
+  const double skid_ratio = departure / (mean > floor ? mean : floor);
   o.skid_ratio = skid_ratio;
   const bool driving = clutched(c.st);
   o.skid = driving && skid_ratio > p.skid_on_ratio;
-  if (!driving) {
+  if (!driving || c.st == AwdState::Engage) {
     s.skid_lock = false;
     s.skid_clear_s = 0;
-  } else if (o.skid) {
-    s.skid_lock = true;
-    s.skid_clear_s = 0;
+    s.skid_on_s = 0;
+    s.skid_blank_s = p.skid_blank_time_s;
   } else if (s.skid_lock) {
-    s.skid_clear_s = skid_ratio < p.skid_off_ratio ? s.skid_clear_s + c.dt : 0;
+    s.skid_clear_s = skid_ratio < p.skid_off_ratio ? s.skid_clear_s + dt : 0;
     if (s.skid_clear_s >= p.skid_release_time_s) {
       s.skid_lock = false;
+      s.skid_clear_s = 0;
+      s.skid_on_s = 0;
+      s.skid_blank_s = p.skid_blank_time_s;
+    }
+  } else {
+    s.skid_blank_s = std::fmax(0.0, s.skid_blank_s - dt);
+    s.skid_on_s = o.skid && s.skid_blank_s <= 0 ? s.skid_on_s + dt : 0;
+    if (s.skid_on_s >= p.skid_on_time_s) {
+      s.skid_lock = true;
+      s.skid_on_s = 0;
       s.skid_clear_s = 0;
     }
   }

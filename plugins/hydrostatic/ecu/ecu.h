@@ -160,6 +160,15 @@ struct EcuParams {
   double creep_motor_cmd = 0;
   double creep_speed_gain = 0;
   double pressure_cutoff_band_bar = 0;
+  // issue 25: turns, creep, traction
+  double articulation_rate_filter_time_s = 0;  // derivative filter of the articulation sensor
+  double skid_on_time_s = 0;     // a skid must last this long before the divider locks
+  double skid_blank_time_s = 0;  // no new lock this long after the clutches close or the lock opens
+  double skid_min_speed_rpm = 0;  // the skid ratio's speed floor
+  double creep_accel_mps2 = 0;   // creep: ramp of the speed reference
+  double creep_slip_max = 0;     // creep: reference within this slip of the ground speed...
+  double creep_slip_floor_kmh = 0;  //   ...or within this speed of it, whichever is wider
+  double pressure_cutoff_rate_time_s = 0;  // creep cut-off: pressure predicted this far ahead
 };
 
 // Inputs of one cycle: the latest J1939 frames and the ECU's own I/O.
@@ -251,6 +260,14 @@ struct EcuState {
   double last_target_Nm = 0;    // the last cycle's total torque target
   bool creep_drive = false;     // the engagement under way leads to Creep (else Active)
   bool release_open = false;    // Release, second step: clutches opening, pump at freewheel
+  // issue 25: turns, creep, traction
+  bool art_init = false;
+  double art_filt_rad = 0;      // low-passed articulation (its rate for the skid test) [rad]
+  double skid_on_s = 0;         // how long the skid condition has held (divider open)
+  double skid_blank_s = 0;      // time left in which no new lock is taken [s]
+  double creep_ref_radps = 0;   // ramped creep motor speed reference [rad/s]
+  bool dp_init = false;
+  double dp_filt_Pa[2] = {0, 0};  // low-passed pump dp per loop (its rate for the cut-off) [Pa]
 };
 
 // One control cycle of dt seconds (dt > 0). Pure: output from (params, state, input) only.

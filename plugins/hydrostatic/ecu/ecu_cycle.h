@@ -101,7 +101,7 @@ void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c, Ecu
 void torqueTargets(const EcuParams& p, EcuState& s, Cycle& c, EcuOutput& o);                    // 12
 void pumpCommands(const EcuParams& p, EcuState& s, Cycle& c, EcuOutput& o);                     // 13
 void leaveTransientStates(const EcuParams& p, EcuState& s, Cycle& c);                           // 14
-void skid(const EcuParams& p, EcuState& s, const Cycle& c, EcuOutput& o);                       // 15
+void skid(const EcuParams& p, EcuState& s, const EcuInput& in, const Cycle& c, EcuOutput& o);     // 15
 void commands(const EcuParams& p, const EcuState& s, const Cycle& c, EcuOutput& o);             // 16
 
 }  // namespace gs::ecu::cycle

@@ -108,6 +108,15 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   GS_ECU_SCALAR(creep_motor_cmd);
   GS_ECU_SCALAR(creep_speed_gain);
   GS_ECU_SCALAR(pressure_cutoff_band_bar);
+  // issue 25: turns, creep, traction
+  GS_ECU_SCALAR(articulation_rate_filter_time_s);
+  GS_ECU_SCALAR(skid_on_time_s);
+  GS_ECU_SCALAR(skid_blank_time_s);
+  GS_ECU_SCALAR(skid_min_speed_rpm);
+  GS_ECU_SCALAR(creep_accel_mps2);
+  GS_ECU_SCALAR(creep_slip_max);
+  GS_ECU_SCALAR(creep_slip_floor_kmh);
+  GS_ECU_SCALAR(pressure_cutoff_rate_time_s);
 #undef GS_ECU_SCALAR
   p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
   p.geometry.articulation_to_front_axle_m = get("articulation_to_front_axle_m");

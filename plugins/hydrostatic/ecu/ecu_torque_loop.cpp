@@ -73,33 +73,55 @@ double slipFactor(const EcuParams& p, const Loop& l, double* rel) {
   return clamp(1.0 - (*rel - p.slip_band) / p.slip_cut_width, 0, 1);
 }
 
-// Creep (thesis 1.2): front-only drive, front speed proportional to the throttle; flow
-// feedforward at the motors' displacement plus a proportional trim on the measured speed, and a
-// pressure cut-off above max_pressure_bar.
-void creepPump(const EcuParams& p, Cycle& cy, EcuOutput& o) {
-  const double we = cy.we;
+// Creep (thesis 1.2): front-only drive, front speed proportional to the throttle. The speed
+// reference is ramped (creep_accel_mps2) and held within a slip band of the ground speed: in
+// creep the transmission is in neutral and the rear wheels roll free, so their CCVS1 speed is
+// the ground's. The band is creep_slip_max of it, never narrower than creep_slip_floor_kmh (from
+// rest the front must be allowed to turn a little faster than the ground to break away); a
+// pedal step then neither spins the front (+0.62 on main) nor skids it (-0.88). Pump: the flow
+// the motors draw at the reference plus the leakage at the measured dp (eq. 2.11, as the torque
+// law's feedforward), a proportional trim on the measured speed, and the pressure cut-off.
+// The cut-off acts on the pressure predicted pressure_cutoff_rate_time_s ahead (the swashplate
+// lags: on the present pressure a stall overshot through the relief to 445 bar) and has fully
+// destroked the pump at max_pressure_bar, below the relief setting (thesis eq. 3.22: 420 bar).
+void creepPump(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
+  const double we = cy.we, dt = cy.dt;
   const int nloops = cy.nloops;
   const TurnRatios& tr = cy.tr;
   const Loop* L = cy.L;
   double* u = cy.u;
   const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
-  const double eta_p = p.pump_volumetric_efficiency;
-  const double eta_M = p.motor_volumetric_efficiency;
-  const double wM_max = p.creep_max_speed_kmh * kMpsPerKmh / p.wheel_radius_m * p.hub_ratio;
-  const double wM_ref = clamp(cy.eec2.accelerator_pedal_pct.v / 100.0, 0, 1) * wM_max;
+  const double motor_per_mps = p.hub_ratio / p.wheel_radius_m;  // motor rad/s per m/s at the wheel
+  const double wM_max = p.creep_max_speed_kmh * kMpsPerKmh * motor_per_mps;
+  const double wM_pedal = clamp(cy.eec2.accelerator_pedal_pct.v / 100.0, 0, 1) * wM_max;
+  // Ramp, then the slip band around the ground speed (the rear wheels' when CCVS1 has it).
+  double wM_ref = rampToward(s.creep_ref_radps, wM_pedal, p.creep_accel_mps2 * motor_per_mps * dt);
+  if (cy.has_wheel_speed) {
+    const double w_ground = cy.w_scale;  // v / r x N_F (rolling-radius calibration included)
+    const double band = std::fmax(p.creep_slip_max * w_ground, p.creep_slip_floor_kmh * kMpsPerKmh * motor_per_mps);
+    wM_ref = clamp(wM_ref, std::fmax(0.0, w_ground - band), w_ground + band);
+  }
+  s.creep_ref_radps = wM_ref;
   o.motor_speed_ref_rpm = wM_ref * kRpmPerRadps;
+  const double tau = p.pressure_cutoff_rate_time_s;
   for (int k = 0; k < nloops; ++k) {
     const double wk = nloops == 1 ? wM_ref * tr.front_centre : wM_ref * (k == 0 ? tr.front_left : tr.front_right);
-    const double u_ff = L[k].VM * wk / (eta_M * eta_p * we);
+    const double u_ff = loopFlow(p, L[k], wk, 2 / nloops) / we;
     const double u_fb = p.creep_speed_gain * (wk - L[k].w_meas) / wM_max * Vp_max;
     const double dp = L[k].dp_pump;
-    const double cutoff = clamp(1.0 - (dp - p.max_pressure_bar * kPaPerBar) / (p.pressure_cutoff_band_bar * kPaPerBar), 0, 1);
+    // The pressure's rate, a backward-Euler filtered derivative over the same time.
+    if (!s.dp_init) s.dp_filt_Pa[k] = dp;
+    s.dp_filt_Pa[k] += dt / (tau + dt) * (dp - s.dp_filt_Pa[k]);
+    const double dp_pred = dp + (tau > 0 ? std::fmax(0.0, dp - s.dp_filt_Pa[k]) : 0.0);
+    const double band = p.pressure_cutoff_band_bar * kPaPerBar;
+    const double cutoff = clamp(1.0 - (dp_pred - (p.max_pressure_bar * kPaPerBar - band)) / band, 0, 1);
     u[k] = clamp((u_ff + u_fb) * cutoff, 0, Vp_max);
     if (k == 0) {
       o.pump_ff = u_ff / Vp_max;
       o.pump_fb = u_fb / Vp_max;
     }
   }
+  s.dp_init = true;
 }
 
 }  // namespace
@@ -197,7 +219,12 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
       o.pump_int = s.pump_int[0] / Vp_max;
     }
   }
-  if (st == AwdState::Creep) creepPump(p, cy, o);
+  if (st == AwdState::Creep) {
+    creepPump(p, s, cy, o);
+  } else {
+    s.creep_ref_radps = 0;  // the next creep starts from the ground speed
+    s.dp_init = false;
+  }
   if (!stroked(st)) s.pump_int[0] = s.pump_int[1] = 0;
   s.last_target_Nm = T_des;
 }

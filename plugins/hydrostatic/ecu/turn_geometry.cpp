@@ -27,4 +27,13 @@ TurnRatios turnRatios(const TurnGeometry& g, double gam, double del) {
   return r;
 }
 
+double turnInDifference_mps(const TurnGeometry& g, double gam, double del, double gam_rate) {
+  const double th = gam + del;
+  const double ar = g.articulation_to_rear_axle_m, af = g.articulation_to_front_axle_m;
+  const double den = af * std::cos(del) + ar * std::cos(th);
+  if (std::fabs(den) < 1e-9) return 0;  // geometry folded onto itself: no finite answer
+  const double wf_rate = gam_rate * ar * std::cos(th) / den;
+  return -g.front_track_m * wf_rate * std::cos(del);
+}
+
 }  // namespace gs::ecu

@@ -32,4 +32,13 @@ struct TurnRatios {
 
 TurnRatios turnRatios(const TurnGeometry& g, double articulation_rad, double wheel_steer_rad);
 
+// The front wheels' speed difference v_L - v_R [m/s] that a changing articulation adds to the
+// steady turn's (issue 25: a slow turn-in at low speed). Neither axle slips sideways, so the
+// front frame's yaw rate is w_f = (v sin(g + d) + g' a_r cos(g + d)) / (a_f cos d + a_r cos(g + d))
+// (rear axle centre at speed v, yaw w_r = w_f - g'; front axle centre velocity along its wheels),
+// and the wheels, t apart, differ by -t w_f cos d. This returns the g' part alone: at 0.2 rad/s
+// it is 0.08 m/s, 16 % of the mean at 1.8 km/h, where the steady ratio sees a skid.
+double turnInDifference_mps(const TurnGeometry& g, double articulation_rad, double wheel_steer_rad,
+                            double articulation_rate_radps);
+
 }  // namespace gs::ecu
