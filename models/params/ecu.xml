@@ -205,10 +205,20 @@
          source="[est] creep: the speed reference ramps at this rate (0 to 6 km/h in 3.3 s; a 16 t machine on 0.2-mu snow can do 2 m/s2 with the front's 30 % of the load at most 0.6)"/>
   <param name="ecu.creep_slip_max" value="0.08" min="0" max="1"
          source="[est] creep: the reference stays within 8 % of the ground speed (the rear wheels' CCVS1 speed; they roll free in creep), below the tyres' slip peak of 0.15-0.25 (surfaces.xml)"/>
-  <param name="ecu.creep_slip_floor_kmh" value="0.2" min="0" max="10"
-         source="[est] creep: ...or within 0.2 km/h of it: from rest the front must turn a little ahead of the ground to break away (a 0.2 km/h surplus is 3.6 L/min with 2 x 75 cc, 400 bar/s in 1.5 L)"/>
+  <param name="ecu.creep_slip_floor_kmh" value="0.12" min="0" max="10"
+         source="[est] creep: ...or within 0.12 km/h of it: from rest the front must turn a little ahead of the ground to break away (a 0.12 km/h surplus is 2.2 L/min with 2 x 75 cc, 240 bar/s in 1.5 L); 0.2 km/h let a step on packed snow slip 0.20 at 0.55 km/h"/>
   <param name="ecu.pressure_cutoff_rate_time_s" value="0.1" min="0" max="2"
          source="[est] creep cut-off acts on the pressure predicted this far ahead: the swashplate's lag (pump.displacement_time_constant_s 0.08 s) plus margin; 0 = the present pressure"/>
+  <param name="ecu.lug_speed_rpm" value="1400" min="0" max="5000"
+         source="power regulation (thesis 2.1, eq. 2.7): the front's torque gives way before the engine falls below its peak-torque speed (engine.max_torque_curve: peak 838 Nm at 1400 rpm; below it the torque falls with speed and a constant load lugs it down: 549 rpm under the load car on main)"/>
+  <param name="ecu.lug_droop_rpm" value="150" min="0" max="2000"
+         source="[est] at part pedal the front keeps its full torque down to this far below the governor's set speed (eq. 3.1; the lug speed is then that less lug_band_rpm, if lower than lug_speed_rpm): the governor's own droop under load stays clear of it"/>
+  <param name="ecu.lug_band_rpm" value="200" min="1" max="2000"
+         source="[est] the front's torque target falls linearly to 0 over this band above the lug speed (a proportional power regulator: 200 rpm is 9 % of rated speed)"/>
+  <param name="ecu.engine_idle_speed_rpm" value="800" min="0" max="3000"
+         source="= throttle.idle_speed_rpm, thesis eq. 3.1 (the governor's set speed at zero pedal)"/>
+  <param name="ecu.engine_speed_per_pedal_pct_rpm" value="14" min="0" max="100"
+         source="= throttle.speed_per_pct_rpm, thesis eq. 3.1 (set speed = idle + 14 rpm per pedal %)"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
   <param name="ecu_link.ccvs1_wheel_radius_m" value="0.66" min="0.1" max="3"
          source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>

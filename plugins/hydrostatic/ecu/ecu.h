@@ -169,6 +169,12 @@ struct EcuParams {
   double creep_slip_max = 0;     // creep: reference within this slip of the ground speed...
   double creep_slip_floor_kmh = 0;  //   ...or within this speed of it, whichever is wider
   double pressure_cutoff_rate_time_s = 0;  // creep cut-off: pressure predicted this far ahead
+  // Power regulation (thesis 2.1, eq. 2.7): the front's torque gives way before the engine lugs.
+  double lug_speed_rpm = 0;           // lug speed at full pedal (the peak-torque speed)
+  double lug_droop_rpm = 0;           // ...at part pedal: this far below the governor's set speed
+  double lug_band_rpm = 0;            // the front's torque falls to 0 over this band
+  double engine_idle_speed_rpm = 0;   // the governor's set speed, eq. 3.1: idle + slope x pedal
+  double engine_speed_per_pedal_pct_rpm = 0;
 };
 
 // Inputs of one cycle: the latest J1939 frames and the ECU's own I/O.
@@ -224,7 +230,7 @@ struct EcuOutput {
   double rear_torque_Nm = 0;         // T_r at the rear wheels
   double front_load_share = 0;       // s, filtered
   double slip_relative = 0;          // front wheels' speed / expected - 1 (clutches closed)
-  double slip_factor = 1;            // slip limiter's factor on T*
+  double slip_factor = 1;            // slip limiter's factor on T* (x the power regulation's)
   double turn_front_ratio = 1;       // expected front centre / rear speed
   double skid_ratio = 0;             // departure of (nL - nR) / mean from the geometry's
 };
@@ -268,6 +274,7 @@ struct EcuState {
   double creep_ref_radps = 0;   // ramped creep motor speed reference [rad/s]
   bool dp_init = false;
   double dp_filt_Pa[2] = {0, 0};  // low-passed pump dp per loop (its rate for the cut-off) [Pa]
+  double lug_cut = 0;           // power regulation's cut of the front torque (0 = none)
 };
 
 // One control cycle of dt seconds (dt > 0). Pure: output from (params, state, input) only.

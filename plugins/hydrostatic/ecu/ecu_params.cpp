@@ -117,6 +117,11 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   GS_ECU_SCALAR(creep_slip_max);
   GS_ECU_SCALAR(creep_slip_floor_kmh);
   GS_ECU_SCALAR(pressure_cutoff_rate_time_s);
+  GS_ECU_SCALAR(lug_speed_rpm);
+  GS_ECU_SCALAR(lug_droop_rpm);
+  GS_ECU_SCALAR(lug_band_rpm);
+  GS_ECU_SCALAR(engine_idle_speed_rpm);
+  GS_ECU_SCALAR(engine_speed_per_pedal_pct_rpm);
 #undef GS_ECU_SCALAR
   p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
   p.geometry.articulation_to_front_axle_m = get("articulation_to_front_axle_m");

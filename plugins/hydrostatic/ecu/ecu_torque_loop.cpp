@@ -144,6 +144,24 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
   } else if (st == AwdState::Release) {
     s.ramp = std::fmax(0.0, s.ramp - dt / p.release_ramp_time_s);
   }
+  // Power regulation (thesis 2.1, eq. 2.7: the share of the engine's power the AWD may take):
+  // the front's torque gives way as the engine nears its lug speed, so the pump's load never
+  // drags it below (under the load car at 1 km/h it lugged to 549 rpm, the anti-stall slipped the
+  // transmission clutch and the machine pulled 62 kN where RWD pulls 87). Lug speed: the
+  // peak-torque speed, or at part pedal the set speed (eq. 3.1) less lug_droop_rpm less the band
+  // (the governor's droop under load stays clear of the band). Cut at once, restored over
+  // slip_recovery_time_s, as the slip limiter.
+  {
+    const bool pedal_ok = cy.eec2.accelerator_pedal_pct.valid();
+    const double n_set = p.engine_idle_speed_rpm + p.engine_speed_per_pedal_pct_rpm * (pedal_ok ? cy.eec2.accelerator_pedal_pct.v : 100.0);
+    const double n_lug = std::fmin(p.lug_speed_rpm, n_set - p.lug_droop_rpm - p.lug_band_rpm);
+    const double cut_now = clutched(st) ? 1.0 - clamp((cy.we_rpm - n_lug) / p.lug_band_rpm, 0, 1) : 0.0;
+    if (cut_now > s.lug_cut)
+      s.lug_cut = cut_now;
+    else
+      s.lug_cut += dt / (p.slip_recovery_time_s + dt) * (cut_now - s.lug_cut);
+  }
+  const double lug_factor = 1.0 - s.lug_cut;
   double slip_min_factor = 1;
   for (int k = 0; k < nloops; ++k) {
     double rel = 0;
@@ -157,7 +175,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
     const double f = 1.0 - s.slip_cut[k];
     if (k == 0 || rel > o.slip_relative) o.slip_relative = rel;
     slip_min_factor = std::fmin(slip_min_factor, f);
-    const double T_loop = T_alloc / nloops * f;
+    const double T_loop = T_alloc / nloops * f * lug_factor;
     L[k].T_target = st == AwdState::Release ? s.ramp * s.release_from_Nm / nloops : ramp_target * T_loop;
     // The target's rate (backward-Euler filtered derivative, like the acceleration's): the EEC1
     // torque comes in 1 % steps, the filter spreads each over torque_rate_filter_time_s.
@@ -167,7 +185,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
     s.target_filt_Nm[k] += dt / (tf + dt) * (L[k].T_target - s.target_filt_Nm[k]);
     L[k].T_rate = tf > 0 ? (L[k].T_target - s.target_filt_Nm[k]) / tf : 0.0;
   }
-  o.slip_factor = slip_min_factor;
+  o.slip_factor = slip_min_factor * lug_factor;
 }
 
 // ---- 13. Pump displacement per loop -----------------------------------------------------------
