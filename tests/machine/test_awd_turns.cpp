@@ -21,7 +21,7 @@ namespace {
 // under 60 kN the rear already spins at 50 % slip, and the synchronisation to that spinning rear
 // (issue 25 defect 7, not fixed here) makes a real front skid at the engagement (warranted, 1.1 s
 // locked).
-std::string turnRows(double steer, double draft, double awd_t, double turn_in_s, double throttle = 100) {
+std::string turnRows(double steer, double draft, double awd_t, double turn_in_s, double throttle = 100, int gear = 1) {
   // Every row sets every channel (steering and draft linear between the break points, the
   // button held), at the sorted break points of both ramps and the button.
   const double d0 = std::max(2.0, awd_t + 1);
@@ -33,8 +33,8 @@ std::string turnRows(double steer, double draft, double awd_t, double turn_in_s,
   for (double t : ts) {
     char b[256];
     std::snprintf(b, sizeof b,
-                  "    <at t=\"%g\" gear=\"1\" throttle=\"%g\" awd=\"%d\" mode=\"work\" steer_deg=\"%.6f\" blade_force_N=\"%.3f\"/>\n",
-                  t, throttle, t >= awd_t ? 1 : 0, ramp(t, 1, 1 + turn_in_s, steer), ramp(t, d0, d0 + 1, draft));
+                  "    <at t=\"%g\" gear=\"%d\" throttle=\"%g\" awd=\"%d\" mode=\"work\" steer_deg=\"%.6f\" blade_force_N=\"%.3f\"/>\n",
+                  t, gear, throttle, t >= awd_t ? 1 : 0, ramp(t, 1, 1 + turn_in_s, steer), ramp(t, d0, d0 + 1, draft));
     rows += b;
   }
   return rows;
@@ -71,19 +71,25 @@ TEST(AwdAcceptance, SustainedTurnsNeverLockTheDividerFalsely) {
   }
 }
 
-// A turn-in at low speed (F1 at idle, 1.6 km/h, 0 -> 25 deg over 2 and 4 s): the front frame's
-// yaw about the pin moves the two front wheels apart by (t/2) x its yaw rate, a difference the
-// steady geometry does not have (on main the 2 s turn-in locked the divider for 83 % of the run,
-// 7 onsets, eta 0.01).
+// A turn-in at low speed (F1 and R1 at idle, 1.6 km/h, 0 -> 25 deg over 2 and 4 s): the front
+// frame's yaw about the pin moves the two front wheels apart by (t/2) x its yaw rate, a
+// difference the steady geometry does not have (on main the 2 s turn-in locked the divider for
+// 83 % of the run, 7 onsets, eta 0.01; in R1 68 %). Reversing, the speed sensors' magnitudes see
+// that difference with the other sign.
 TEST(AwdAcceptance, SlowTurnInAtLowSpeedDoesNotLock) {
   for (const char* config : {"single_pump_divider", "dual_pump_pto"}) {
     for (double turn_in : {2.0, 4.0}) {
-      const RunStats r = runStats("turn_in", awdScenario("turn_in", 14, kFlat, config, turnRows(25, 0, 0, turn_in, 0)));
-      // At this speed the rear frame first yaws back while the front swings in (-15 deg), then
-      // turns: its heading ends near where it started, so the articulation shows the turn.
-      const std::string at = std::string(config) + " turn-in over " + std::to_string(int(turn_in)) + " s";
-      ASSERT_GT(r.max_articulation_deg, 24.0) << at;
-      expectTurnBounds(r, at, false, -1);
+      for (int gear : {1, -1}) {
+        const std::string rows = turnRows(25, 0, 0, turn_in, 0, gear);
+        const RunStats r = runStats("turn_in", awdScenario("turn_in", 14, kFlat, config, rows));
+        // At this speed the rear frame first yaws back while the front swings in (-15 deg), then
+        // turns: its heading ends near where it started, so the articulation shows the turn
+        // (reversing it reaches 23.6 deg: the steering works against the rolling front).
+        const std::string at =
+            std::string(config) + (gear > 0 ? " F1" : " R1") + " turn-in over " + std::to_string(int(turn_in)) + " s";
+        ASSERT_GT(r.max_articulation_deg, 23.0) << at;
+        expectTurnBounds(r, at, false, -1);
+      }
     }
   }
 }
