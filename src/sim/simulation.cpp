@@ -51,6 +51,18 @@ Simulation::~Simulation() {
 
 void Simulation::settle() {
   OperatorInputs hold;
+  // A hill start begins from a machine parked on the grade with its drive engaged (issue 25): the
+  // first row's gear, mode and AWD button, the inching pedal down (transmission clutch open) and
+  // the engine at idle; so an AWD machine's front hydrostat holds its share of the slope from the
+  // start instead of engaging after the tandem brakes have let it slide.
+  const OperatorInputs first = sc_.schedule.at(0);
+  if (first.hill_start) {
+    hold.gear = first.gear;
+    hold.mode = first.mode;
+    hold.awd = first.awd;
+    hold.direction = first.direction;
+    hold.inching_pct = 100;
+  }
   hold.brake_pct = 100;
   const double settle = sc_.params.get("sim.settle_time_s");
   const double dt = model_->opt.timestep;

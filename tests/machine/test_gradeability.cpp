@@ -62,36 +62,50 @@ struct Limit {
 
 // Steepest grade at friction mu, by bisection in [lo, hi] % to 0.5 %, on the experiment base
 // `base` (slope_base.xml: hill start; ramp_base.xml: steady climb) with hydraulics `config`.
-Limit bisect(const std::string& base, const std::string& config, double mu, double lo, double hi) {
-  const std::string tag = ::testing::TempDir() + testTag() + "_" + config + "_" + std::to_string(mu);
+// `surface` (a preset) instead of mu and c when given. The sweep's columns are read by name.
+Limit bisect(const std::string& base, const std::string& config, double mu, double lo, double hi,
+             const std::string& surface = "") {
+  const std::string tag = ::testing::TempDir() + testTag() + "_" + config + "_" + std::to_string(mu) + surface;
   const bool hill = base == "slope_base.xml";
   const std::string path = tag + "_grade.xml";
-  std::ofstream(path) << "<sweep name=\"g\" base=\"" << kExperiments << base << "\">\n"
-                      << "<vary name=\"terrain.friction\" values=\"" << mu << "\"/>\n"
-                      << "<vary name=\"terrain.rolling_resistance\" values=\"" << kRR << "\"/>\n"
-                      << "<vary name=\"hydraulics.config\" values=\"" << config << "\"/>\n"
-                      << "<bisect name=\"terrain.grade_percent\" from=\"" << lo << "\" to=\"" << hi
-                      << "\" resolution=\"0.5\" pass=\"" << (hill ? "climbed rollback_m&lt;0.1" : "climbed") << "\"/>\n"
-                      << "<output column=\"rollback_m\"/>\n</sweep>\n";
+  {
+    std::ofstream spec(path);
+    spec << "<sweep name=\"g\" base=\"" << kExperiments << base << "\">\n";
+    if (surface.empty())
+      spec << "<vary name=\"terrain.friction\" values=\"" << mu << "\"/>\n"
+           << "<vary name=\"terrain.rolling_resistance\" values=\"" << kRR << "\"/>\n";
+    else
+      spec << "<vary name=\"terrain.surface\" values=\"" << surface << "\"/>\n";
+    spec << "<vary name=\"hydraulics.config\" values=\"" << config << "\"/>\n"
+         << "<bisect name=\"terrain.grade_percent\" from=\"" << lo << "\" to=\"" << hi
+         << "\" resolution=\"0.5\" pass=\"" << (hill ? "climbed rollback_m&lt;0.1" : "climbed") << "\"/>\n"
+         << "<output column=\"rollback_m\"/>\n</sweep>\n";
+  }
   const SweepSpec sp = loadSweep(path, GRADER_SIM_MODELS_DIR);
   SweepOptions o;
   o.quiet = true;
   o.out_dir = tag + "_out";
   runSweep(sp, expandSweep(sp), o);
   std::ifstream f(o.out_dir + "/sweep.csv");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    return c;
+  };
   std::string line;
   std::getline(f, line);
+  const std::vector<std::string> head = split(line);
   std::getline(f, line);
-  std::vector<std::string> c;
-  std::stringstream ss(line);
-  for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
-  c.resize(12);
-  // run,name,friction,rr,config,grade,grade_fail,result,runs,failed,complete,rollback_m
+  std::vector<std::string> c = split(line);
+  c.resize(head.size());
+  const auto col = [&](const char* n) { return c[std::find(head.begin(), head.end(), n) - head.begin()]; };
+  // run,name,(friction,rr | surface),config,grade,grade_fail,result,runs,failed,complete,rollback_m
   Limit l;
-  l.result = c[7];
-  if (!c[5].empty()) l.grade = std::stod(c[5]);
-  if (!c[11].empty()) l.rollback_m = std::stod(c[11]);
-  l.failed = c[9];
+  l.result = col("bisect_result");
+  if (!col("terrain.grade_percent").empty()) l.grade = std::stod(col("terrain.grade_percent"));
+  if (!col("rollback_m").empty()) l.rollback_m = std::stod(col("rollback_m"));
+  l.failed = col("bisect_failed");
   return l;
 }
 
@@ -139,23 +153,39 @@ TEST(Gradeability, AllWheelDriveSteadyClimbReachesMuMinusC) {
   EXPECT_GT(r[0].grade / 100, rearDriveClosedForm(0.3) + 0.03);
 }
 
-// The hill start with AWD is limited by what holds the machine before the drive does: the
-// service brakes, on the tandems only. The service brake no longer suspends the front at a
-// standstill (ecu.brake_standstill_kmh), so the front engages against the held brakes and its
-// hydrostat (pump at zero flow, clutches closed) stops a slide the rear brakes cannot; but where
-// the braked rear axle cannot hold the machine at rest (its adhesion, the RWD closed form), the
-// machine is already sliding when the schedule starts. Measured: 22.8 % at mu 0.3 (RWD 20.9 %),
-// 44.7 % at mu 0.6 (RWD 43.8 %); the steady climb reaches mu - c (above). So: within 10 % of the
-// rear axle's adhesion limit, and not below RWD (0.5 %, the bisection's resolution).
-TEST(Gradeability, AllWheelDriveHillStartIsHeldByTheRearBrakes) {
-  const auto awd = bisectBoth("slope_base.xml", "single_pump_divider", rearDriveClosedForm);
+// The hill start with AWD (issue 25, defect 11): a real AWD machine parked on a grade with its
+// drive engaged holds its front wheels hydrostatically. The run now settles with the first row's
+// drive engaged (sim/simulation.cpp: gear, AWD, inching pedal down), and braked at a standstill
+// the ECU never gives less pump flow than the motors' zero-speed flow (their leakage at the
+// measured dp), so the front holds its share of the slope from the start instead of engaging
+// after the tandem brakes have let the machine slide. Before: 22.8 % at mu 0.3 (RWD 20.9 %),
+// 44.7 % at mu 0.6 (RWD 43.8 %), dry clay loam 41.3 % (RWD 39.8 %). Bounds: at least 5 points
+// above RWD on dry clay loam (the issue's) and at mu 0.6, 3 at mu 0.3 (the front's load share
+// 0.2-0.25 of less grip), and never above the steady climb's mu - c (+ the 10 % tolerance).
+TEST(Gradeability, AllWheelDriveHillStartGainsOnTheRearDrive) {
+  const auto awd = bisectBoth("slope_base.xml", "single_pump_divider", awdReference);
   const auto rwd = bisectBoth("slope_base.xml", "none", rearDriveClosedForm);
   for (int k = 0; k < 2; ++k) {
     const double mu = k == 0 ? 0.3 : 0.6;
-    expectNear(awd[k], rearDriveClosedForm(mu), "AWD hill start", mu);
-    EXPECT_GE(awd[k].grade, rwd[k].grade - 0.5) << "mu " << mu;
+    std::printf("AWD hill start mu %.1f: %.2f %% (%s), RWD %.2f %%\n", mu, awd[k].grade, awd[k].result.c_str(), rwd[k].grade);
+    EXPECT_EQ(awd[k].result, "ok") << "mu " << mu;
+    EXPECT_EQ(awd[k].failed, "0") << "mu " << mu;
+    EXPECT_GE(awd[k].grade, rwd[k].grade + (k == 0 ? 3.0 : 5.0)) << "mu " << mu;
+    EXPECT_LE(awd[k].grade / 100, 1.10 * awdReference(mu)) << "mu " << mu;
     EXPECT_LT(awd[k].rollback_m, 0.1);
   }
+  // Dry clay loam (mu 0.55): the issue's bound, 5 points above RWD. A thread each.
+  Limit clay[2];
+  std::thread a([&] { clay[0] = bisect("slope_base.xml", "single_pump_divider", 0, 30, 60, "dry_clay_loam"); });
+  std::thread b([&] { clay[1] = bisect("slope_base.xml", "none", 0, 30, 60, "dry_clay_loam"); });
+  a.join();
+  b.join();
+  std::printf("dry clay loam hill start: AWD %.2f %% (%s), RWD %.2f %% (%s)\n", clay[0].grade, clay[0].result.c_str(),
+              clay[1].grade, clay[1].result.c_str());
+  EXPECT_EQ(clay[0].result, "ok");
+  EXPECT_EQ(clay[1].result, "ok");
+  EXPECT_GE(clay[0].grade, clay[1].grade + 5.0);
+  EXPECT_LT(clay[0].rollback_m, 0.1);
 }
 
 // The hill start itself, 2 points below the RWD limit at mu 0.3 (20 %): the brakes stay fully on

@@ -199,6 +199,13 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
   const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
   double* u = cy.u;
   double& T_des = cy.T_des;
+  // Hydrostatic hold at rest (issue 25: hill starts): braked at a standstill with the drive
+  // engaged, the pump never gives less than the flow the motors draw at zero speed (the leakage
+  // at the measured dp, eq. 2.11), so the closed loop holds the front wheels where they are as a
+  // parked AWD machine's does: a wheel the slope turns back pumps into the high side and meets
+  // the pressure it makes. The torque law's integral is frozen meanwhile.
+  const bool hold = clutched(st) && st != AwdState::Creep && st != AwdState::Release && cy.brake &&
+                    cy.kmh <= p.brake_standstill_kmh;
   for (int k = 0; k < nloops; ++k) {
     double ff = 0, fb = 0;  // ff: the law's flow feedforward [m^3/rad]; fb: fraction of full stroke
     if (st == AwdState::Sync) {
@@ -208,7 +215,7 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
       ls.w_ref *= 1.0 + p.sync_lead;
       u[k] = syncLaw(p, ls, 2 / nloops, we, dt, &s.pump_int[k], &ff);
     } else if (clutched(st) && st != AwdState::Creep) {
-      u[k] = torqueLaw(p, L[k], 2 / nloops, c, we, shifting, dt, &s.pump_int[k], &ff, &fb);
+      u[k] = torqueLaw(p, L[k], 2 / nloops, c, we, shifting || hold, dt, &s.pump_int[k], &ff, &fb);
       T_des += L[k].T_target;
     }
     // Lead for the swashplate's lag (pump.displacement_time_constant_s): the motors' flow V_M w_M
@@ -230,6 +237,7 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
         damp = -h * p.torque_error_gain_per_s * surplus;
       }
       u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we + damp), 0, Vp_max);
+      if (hold) u[k] = std::fmax(u[k], clamp(loopFlow(p, L[k], 0.0, 2 / nloops) / we, 0, Vp_max));
     }
     if (k == 0) {
       o.pump_ff = ff / Vp_max;
