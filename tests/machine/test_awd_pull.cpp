@@ -16,7 +16,7 @@ namespace gs::test {
 namespace {
 
 struct Pull {
-  double pull_N = 0, speed_kmh = 0, min_engine_rpm = 1e9;
+  double pull_N = 0, speed_kmh = 0, min_engine_rpm = 1e9, max_relief_lpm = 0;
 };
 
 // F1 full throttle, the load car holding `kmh`; the pull is the mean over the last 5 s
@@ -33,6 +33,7 @@ Pull pull(const char* surface, double kmh, int awd) {
   const double duration = 15;
   runWindow("pull", awdScenario("pull", duration, terrain, "single_pump_divider", rows), nullptr, [&](const Signals& s) {
     if (s.t_s > 1) p.min_engine_rpm = std::min(p.min_engine_rpm, s.engine_speed_rpm);
+    p.max_relief_lpm = std::max(p.max_relief_lpm, s.hyd.relief_flow_lpm);
     if (s.t_s >= duration - 5) {
       p.pull_N += s.draft_force_N;
       p.speed_kmh += s.vehicle_speed_kmh;
@@ -57,6 +58,10 @@ TEST(AwdAcceptance, LoadCarPullIsNeverBelowTheRearDrives) {
       EXPECT_NEAR(awd.speed_kmh, kmh, 0.1) << surface << kmh;
       EXPECT_GE(awd.pull_N, rwd.pull_N) << surface << kmh;
       EXPECT_GE(awd.min_engine_rpm, lug_rpm) << surface << kmh;
+      // The launch against the load car with the motors still at minimum displacement: the
+      // pressure cut-off keeps the torque loop's overshoot below the relief (main: 442 bar,
+      // 10.8 L/min over it, dual pump at 18 t).
+      EXPECT_EQ(awd.max_relief_lpm, 0.0) << surface << kmh;
     }
   }
 }

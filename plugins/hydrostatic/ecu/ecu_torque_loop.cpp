@@ -73,6 +73,20 @@ double slipFactor(const EcuParams& p, const Loop& l, double* rel) {
   return clamp(1.0 - (*rel - p.slip_band) / p.slip_cut_width, 0, 1);
 }
 
+// Pressure cut-off factor of one loop (issue 25): 1 below max_pressure_bar - the band, 0 at
+// max_pressure_bar, below the relief setting (thesis eq. 3.22: 420 bar), on the pressure
+// predicted pressure_cutoff_rate_time_s ahead by its filtered rate (rising only: the
+// swashplate lags 0.08 s, and on the present pressure a stall overshot through the relief to
+// 445 bar). Updates the loop's rate filter: called once per loop and cycle.
+double cutoffFactor(const EcuParams& p, EcuState& s, const Loop& l, int k, double dt) {
+  const double tau = p.pressure_cutoff_rate_time_s, dp = l.dp_pump;
+  if (!s.dp_init) s.dp_filt_Pa[k] = dp;
+  s.dp_filt_Pa[k] += dt / (tau + dt) * (dp - s.dp_filt_Pa[k]);
+  const double dp_pred = dp + (tau > 0 ? std::fmax(0.0, dp - s.dp_filt_Pa[k]) : 0.0);
+  const double band = p.pressure_cutoff_band_bar * kPaPerBar;
+  return clamp(1.0 - (dp_pred - (p.max_pressure_bar * kPaPerBar - band)) / band, 0, 1);
+}
+
 // Creep (thesis 1.2): front-only drive, front speed proportional to the throttle. The speed
 // reference is ramped (creep_accel_mps2) and held within a slip band of the ground speed: in
 // creep the transmission is in neutral and the rear wheels roll free, so their CCVS1 speed is
@@ -80,11 +94,9 @@ double slipFactor(const EcuParams& p, const Loop& l, double* rel) {
 // rest the front must be allowed to turn a little faster than the ground to break away); a
 // pedal step then neither spins the front (+0.62 on main) nor skids it (-0.88). Pump: the flow
 // the motors draw at the reference plus the leakage at the measured dp (eq. 2.11, as the torque
-// law's feedforward), a proportional trim on the measured speed, and the pressure cut-off.
-// The cut-off acts on the pressure predicted pressure_cutoff_rate_time_s ahead (the swashplate
-// lags: on the present pressure a stall overshot through the relief to 445 bar) and has fully
-// destroked the pump at max_pressure_bar, below the relief setting (thesis eq. 3.22: 420 bar).
-void creepPump(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
+// law's feedforward), a proportional trim on the measured speed, and the pressure cut-off
+// (cutoffFactor: the pump fully destroked at max_pressure_bar, below the relief).
+void creepPump(const EcuParams& p, EcuState& s, Cycle& cy, const double* cut, EcuOutput& o) {
   const double we = cy.we, dt = cy.dt;
   const int nloops = cy.nloops;
   const TurnRatios& tr = cy.tr;
@@ -103,25 +115,16 @@ void creepPump(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
   }
   s.creep_ref_radps = wM_ref;
   o.motor_speed_ref_rpm = wM_ref * kRpmPerRadps;
-  const double tau = p.pressure_cutoff_rate_time_s;
   for (int k = 0; k < nloops; ++k) {
     const double wk = nloops == 1 ? wM_ref * tr.front_centre : wM_ref * (k == 0 ? tr.front_left : tr.front_right);
     const double u_ff = loopFlow(p, L[k], wk, 2 / nloops) / we;
     const double u_fb = p.creep_speed_gain * (wk - L[k].w_meas) / wM_max * Vp_max;
-    const double dp = L[k].dp_pump;
-    // The pressure's rate, a backward-Euler filtered derivative over the same time.
-    if (!s.dp_init) s.dp_filt_Pa[k] = dp;
-    s.dp_filt_Pa[k] += dt / (tau + dt) * (dp - s.dp_filt_Pa[k]);
-    const double dp_pred = dp + (tau > 0 ? std::fmax(0.0, dp - s.dp_filt_Pa[k]) : 0.0);
-    const double band = p.pressure_cutoff_band_bar * kPaPerBar;
-    const double cutoff = clamp(1.0 - (dp_pred - (p.max_pressure_bar * kPaPerBar - band)) / band, 0, 1);
-    u[k] = clamp((u_ff + u_fb) * cutoff, 0, Vp_max);
+    u[k] = clamp((u_ff + u_fb) * cut[k], 0, Vp_max);
     if (k == 0) {
       o.pump_ff = u_ff / Vp_max;
       o.pump_fb = u_fb / Vp_max;
     }
   }
-  s.dp_init = true;
 }
 
 }  // namespace
@@ -206,6 +209,10 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
   // the pressure it makes. The torque law's integral is frozen meanwhile.
   const bool hold = clutched(st) && st != AwdState::Creep && st != AwdState::Release && cy.brake &&
                     cy.kmh <= p.brake_standstill_kmh;
+  double cut[2] = {1, 1};  // pressure cut-off per loop (cutoffFactor), while the pump strokes
+  for (int k = 0; k < nloops; ++k)
+    if (stroked(st)) cut[k] = cutoffFactor(p, s, L[k], k, dt);
+  s.dp_init = stroked(st);
   for (int k = 0; k < nloops; ++k) {
     double ff = 0, fb = 0;  // ff: the law's flow feedforward [m^3/rad]; fb: fraction of full stroke
     if (st == AwdState::Sync) {
@@ -237,6 +244,14 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
         damp = -h * p.torque_error_gain_per_s * surplus;
       }
       u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we + damp), 0, Vp_max);
+      // Under torque control the cut-off takes away only the surplus over the flow the motors
+      // draw at their measured speed (which holds the pressure): cutting it all would starve
+      // motors in motion, which then brake their wheels. A launch with the motors still at
+      // minimum displacement overshot the 400 bar cap to 442 bar through the relief.
+      if (st != AwdState::Creep) {
+        const double u_keep = clamp(loopFlow(p, L[k], L[k].w_meas, 2 / nloops) / we, 0, Vp_max);
+        if (u[k] > u_keep) u[k] = u_keep + (u[k] - u_keep) * cut[k];
+      }
       if (hold) u[k] = std::fmax(u[k], clamp(loopFlow(p, L[k], 0.0, 2 / nloops) / we, 0, Vp_max));
     }
     if (k == 0) {
@@ -245,12 +260,10 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
       o.pump_int = s.pump_int[0] / Vp_max;
     }
   }
-  if (st == AwdState::Creep) {
-    creepPump(p, s, cy, o);
-  } else {
+  if (st == AwdState::Creep)
+    creepPump(p, s, cy, cut, o);
+  else
     s.creep_ref_radps = 0;  // the next creep starts from the ground speed
-    s.dp_init = false;
-  }
   if (!stroked(st)) s.pump_int[0] = s.pump_int[1] = 0;
   s.last_target_Nm = T_des;
 }
