@@ -151,7 +151,7 @@
   <param name="ecu.skid_release_time_s" value="1.0" min="0" max="60"
          source="[est] difference below skid_off_ratio this long before the lock opens"/>
   <param name="ecu.skid_speed_floor_rpm" value="100" min="1" max="10000"
-         source="[est] motor speed floor of the ratio so sensor noise at standstill is not a skid"/>
+         source="[est] motor speed floor of the slip limiter's ratio and of the torque estimate's friction fade, so sensor noise at standstill is neither slip nor friction (the skid test has its own floor, ecu.skid_min_speed_rpm)"/>
 
   <!-- Engagement and release (README.md: state diagram) -->
   <param name="ecu.sync_gain_per_s" value="5" min="0" max="200"
