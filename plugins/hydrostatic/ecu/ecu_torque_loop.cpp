@@ -73,28 +73,53 @@ double slipFactor(const EcuParams& p, const Loop& l, double* rel) {
   return clamp(1.0 - (*rel - p.slip_band) / p.slip_cut_width, 0, 1);
 }
 
-// Creep (thesis 1.2): front-only drive, front speed proportional to the throttle; flow
-// feedforward at the motors' displacement plus a proportional trim on the measured speed, and a
-// pressure cut-off above max_pressure_bar.
-void creepPump(const EcuParams& p, Cycle& cy, EcuOutput& o) {
-  const double we = cy.we;
+// Pressure cut-off factor of one loop (issue 25): 1 below max_pressure_bar - the band, 0 at
+// max_pressure_bar, below the relief setting (thesis eq. 3.22: 420 bar), on the pressure
+// predicted pressure_cutoff_rate_time_s ahead by its filtered rate (rising only: the
+// swashplate lags 0.08 s, and on the present pressure a stall overshot through the relief to
+// 445 bar). Updates the loop's rate filter: called once per loop and cycle.
+double cutoffFactor(const EcuParams& p, EcuState& s, const Loop& l, int k, double dt) {
+  const double tau = p.pressure_cutoff_rate_time_s, dp = l.dp_pump;
+  if (!s.dp_init) s.dp_filt_Pa[k] = dp;
+  s.dp_filt_Pa[k] += dt / (tau + dt) * (dp - s.dp_filt_Pa[k]);
+  const double dp_pred = dp + (tau > 0 ? std::fmax(0.0, dp - s.dp_filt_Pa[k]) : 0.0);
+  const double band = p.pressure_cutoff_band_bar * kPaPerBar;
+  return clamp(1.0 - (dp_pred - (p.max_pressure_bar * kPaPerBar - band)) / band, 0, 1);
+}
+
+// Creep (thesis 1.2): front-only drive, front speed proportional to the throttle. The speed
+// reference is ramped (creep_accel_mps2) and held within a slip band of the ground speed: in
+// creep the transmission is in neutral and the rear wheels roll free, so their CCVS1 speed is
+// the ground's. The band is creep_slip_max of it, never narrower than creep_slip_floor_kmh (from
+// rest the front must be allowed to turn a little faster than the ground to break away); a
+// pedal step then neither spins the front (+0.62 on main) nor skids it (-0.88). Pump: the flow
+// the motors draw at the reference plus the leakage at the measured dp (eq. 2.11, as the torque
+// law's feedforward), a proportional trim on the measured speed, and the pressure cut-off
+// (cutoffFactor: the pump fully destroked at max_pressure_bar, below the relief).
+void creepPump(const EcuParams& p, EcuState& s, Cycle& cy, const double* cut, EcuOutput& o) {
+  const double we = cy.we, dt = cy.dt;
   const int nloops = cy.nloops;
   const TurnRatios& tr = cy.tr;
   const Loop* L = cy.L;
   double* u = cy.u;
   const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
-  const double eta_p = p.pump_volumetric_efficiency;
-  const double eta_M = p.motor_volumetric_efficiency;
-  const double wM_max = p.creep_max_speed_kmh * kMpsPerKmh / p.wheel_radius_m * p.hub_ratio;
-  const double wM_ref = clamp(cy.eec2.accelerator_pedal_pct.v / 100.0, 0, 1) * wM_max;
+  const double motor_per_mps = p.hub_ratio / p.wheel_radius_m;  // motor rad/s per m/s at the wheel
+  const double wM_max = p.creep_max_speed_kmh * kMpsPerKmh * motor_per_mps;
+  const double wM_pedal = clamp(cy.eec2.accelerator_pedal_pct.v / 100.0, 0, 1) * wM_max;
+  // Ramp, then the slip band around the ground speed (the rear wheels' when CCVS1 has it).
+  double wM_ref = rampToward(s.creep_ref_radps, wM_pedal, p.creep_accel_mps2 * motor_per_mps * dt);
+  if (cy.has_wheel_speed) {
+    const double w_ground = cy.w_scale;  // v / r x N_F (rolling-radius calibration included)
+    const double band = std::fmax(p.creep_slip_max * w_ground, p.creep_slip_floor_kmh * kMpsPerKmh * motor_per_mps);
+    wM_ref = clamp(wM_ref, std::fmax(0.0, w_ground - band), w_ground + band);
+  }
+  s.creep_ref_radps = wM_ref;
   o.motor_speed_ref_rpm = wM_ref * kRpmPerRadps;
   for (int k = 0; k < nloops; ++k) {
     const double wk = nloops == 1 ? wM_ref * tr.front_centre : wM_ref * (k == 0 ? tr.front_left : tr.front_right);
-    const double u_ff = L[k].VM * wk / (eta_M * eta_p * we);
+    const double u_ff = loopFlow(p, L[k], wk, 2 / nloops) / we;
     const double u_fb = p.creep_speed_gain * (wk - L[k].w_meas) / wM_max * Vp_max;
-    const double dp = L[k].dp_pump;
-    const double cutoff = clamp(1.0 - (dp - p.max_pressure_bar * kPaPerBar) / (p.pressure_cutoff_band_bar * kPaPerBar), 0, 1);
-    u[k] = clamp((u_ff + u_fb) * cutoff, 0, Vp_max);
+    u[k] = clamp((u_ff + u_fb) * cut[k], 0, Vp_max);
     if (k == 0) {
       o.pump_ff = u_ff / Vp_max;
       o.pump_fb = u_fb / Vp_max;
@@ -122,6 +147,24 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
   } else if (st == AwdState::Release) {
     s.ramp = std::fmax(0.0, s.ramp - dt / p.release_ramp_time_s);
   }
+  // Power regulation (thesis 2.1, eq. 2.7: the share of the engine's power the AWD may take):
+  // the front's torque gives way as the engine nears its lug speed, so the pump's load never
+  // drags it below (under the load car at 1 km/h it lugged to 549 rpm, the anti-stall slipped the
+  // transmission clutch and the machine pulled 62 kN where RWD pulls 87). Lug speed: the
+  // peak-torque speed, or at part pedal the set speed (eq. 3.1) less lug_droop_rpm less the band
+  // (the governor's droop under load stays clear of the band). Cut at once, restored over
+  // slip_recovery_time_s, as the slip limiter.
+  {
+    const bool pedal_ok = cy.eec2.accelerator_pedal_pct.valid();
+    const double n_set = p.engine_idle_speed_rpm + p.engine_speed_per_pedal_pct_rpm * (pedal_ok ? cy.eec2.accelerator_pedal_pct.v : 100.0);
+    const double n_lug = std::fmin(p.lug_speed_rpm, n_set - p.lug_droop_rpm - p.lug_band_rpm);
+    const double cut_now = clutched(st) ? 1.0 - clamp((cy.we_rpm - n_lug) / p.lug_band_rpm, 0, 1) : 0.0;
+    if (cut_now > s.lug_cut)
+      s.lug_cut = cut_now;
+    else
+      s.lug_cut += dt / (p.slip_recovery_time_s + dt) * (cut_now - s.lug_cut);
+  }
+  const double lug_factor = 1.0 - s.lug_cut;
   double slip_min_factor = 1;
   for (int k = 0; k < nloops; ++k) {
     double rel = 0;
@@ -135,7 +178,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
     const double f = 1.0 - s.slip_cut[k];
     if (k == 0 || rel > o.slip_relative) o.slip_relative = rel;
     slip_min_factor = std::fmin(slip_min_factor, f);
-    const double T_loop = T_alloc / nloops * f;
+    const double T_loop = T_alloc / nloops * f * lug_factor;
     L[k].T_target = st == AwdState::Release ? s.ramp * s.release_from_Nm / nloops : ramp_target * T_loop;
     // The target's rate (backward-Euler filtered derivative, like the acceleration's): the EEC1
     // torque comes in 1 % steps, the filter spreads each over torque_rate_filter_time_s.
@@ -145,7 +188,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
     s.target_filt_Nm[k] += dt / (tf + dt) * (L[k].T_target - s.target_filt_Nm[k]);
     L[k].T_rate = tf > 0 ? (L[k].T_target - s.target_filt_Nm[k]) / tf : 0.0;
   }
-  o.slip_factor = slip_min_factor;
+  o.slip_factor = slip_min_factor * lug_factor;
 }
 
 // ---- 13. Pump displacement per loop -----------------------------------------------------------
@@ -159,6 +202,17 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
   const double Vp_max = p.pump_max_displacement_cc * kM3PerRadPerCc;
   double* u = cy.u;
   double& T_des = cy.T_des;
+  // Hydrostatic hold at rest (issue 25: hill starts): braked at a standstill with the drive
+  // engaged, the pump never gives less than the flow the motors draw at zero speed (the leakage
+  // at the measured dp, eq. 2.11), so the closed loop holds the front wheels where they are as a
+  // parked AWD machine's does: a wheel the slope turns back pumps into the high side and meets
+  // the pressure it makes. The torque law's integral is frozen meanwhile.
+  const bool hold = clutched(st) && st != AwdState::Creep && st != AwdState::Release && cy.brake &&
+                    cy.kmh <= p.brake_standstill_kmh;
+  double cut[2] = {1, 1};  // pressure cut-off per loop (cutoffFactor), while the pump strokes
+  for (int k = 0; k < nloops; ++k)
+    if (stroked(st)) cut[k] = cutoffFactor(p, s, L[k], k, dt);
+  s.dp_init = stroked(st);
   for (int k = 0; k < nloops; ++k) {
     double ff = 0, fb = 0;  // ff: the law's flow feedforward [m^3/rad]; fb: fraction of full stroke
     if (st == AwdState::Sync) {
@@ -168,7 +222,7 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
       ls.w_ref *= 1.0 + p.sync_lead;
       u[k] = syncLaw(p, ls, 2 / nloops, we, dt, &s.pump_int[k], &ff);
     } else if (clutched(st) && st != AwdState::Creep) {
-      u[k] = torqueLaw(p, L[k], 2 / nloops, c, we, shifting, dt, &s.pump_int[k], &ff, &fb);
+      u[k] = torqueLaw(p, L[k], 2 / nloops, c, we, shifting || hold, dt, &s.pump_int[k], &ff, &fb);
       T_des += L[k].T_target;
     }
     // Lead for the swashplate's lag (pump.displacement_time_constant_s): the motors' flow V_M w_M
@@ -190,6 +244,15 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
         damp = -h * p.torque_error_gain_per_s * surplus;
       }
       u[k] = clamp(u[k] + p.pump_time_constant_s * (q_dot / we - u[k] * we_dot / we + damp), 0, Vp_max);
+      // Under torque control the cut-off takes away only the surplus over the flow the motors
+      // draw at their measured speed (which holds the pressure): cutting it all would starve
+      // motors in motion, which then brake their wheels. A launch with the motors still at
+      // minimum displacement overshot the 400 bar cap to 442 bar through the relief.
+      if (st != AwdState::Creep) {
+        const double u_keep = clamp(loopFlow(p, L[k], L[k].w_meas, 2 / nloops) / we, 0, Vp_max);
+        if (u[k] > u_keep) u[k] = u_keep + (u[k] - u_keep) * cut[k];
+      }
+      if (hold) u[k] = std::fmax(u[k], clamp(loopFlow(p, L[k], 0.0, 2 / nloops) / we, 0, Vp_max));
     }
     if (k == 0) {
       o.pump_ff = ff / Vp_max;
@@ -197,7 +260,10 @@ void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
       o.pump_int = s.pump_int[0] / Vp_max;
     }
   }
-  if (st == AwdState::Creep) creepPump(p, cy, o);
+  if (st == AwdState::Creep)
+    creepPump(p, s, cy, cut, o);
+  else
+    s.creep_ref_radps = 0;  // the next creep starts from the ground speed
   if (!stroked(st)) s.pump_int[0] = s.pump_int[1] = 0;
   s.last_target_Nm = T_des;
 }
