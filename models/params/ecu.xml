@@ -134,8 +134,8 @@
          source="[est] deceleration below which the AWD resumes (hysteresis)"/>
   <param name="ecu.decel_max_engine_torque_pct" value="40" min="-125" max="125"
          source="[est] deceleration counts only in overrun (engine below this % torque); a machine slowed by a load stays driven"/>
-  <param name="ecu.direction_change_time_s" value="0.5" min="0" max="10"
-         source="[est] F/R change: pump at zero and valves off this long (swashplate stroking time 0.4 s)"/>
+  <param name="ecu.direction_change_time_s" value="0.1" min="0" max="10"
+         source="[est] F/R change: pump commanded to zero and the F/R valve off at least this long (a solenoid valve switches in 50-100 ms); the swashplate's return to zero is measured (ecu.swash_zero_band), not timed (0.5 s of wait left a shuttle at 3.4 km/h in standby)"/>
   <param name="ecu.reversal_speed_kmh" value="1" min="0" max="20"
          source="[est] F/R change: the new direction is taken only below this speed (CCVS1 speed is unsigned)"/>
   <param name="ecu.swash_zero_band" value="0.02" min="0" max="0.5"
@@ -192,6 +192,9 @@
          source="[est] pump stroke per relative front speed error (10 % slow -> +5 % stroke)"/>
   <param name="ecu.pressure_cutoff_band_bar" value="20" min="0.1" max="200"
          source="[est] creep pressure cut-off: pump destrokes fully over this band above max_pressure_bar"/>
+  <!-- issue 25: direction and shifts -->
+  <param name="ecu.sync_rollback_limit_rpm" value="300" min="0" max="2000"
+         source="[est] Sync closes the clutches, motors at rest and pump at zero, onto front wheels rolling against the drive slower than this (motor side; 10 wheel rpm, 2.5 km/h): the locked motors at minimum displacement then pump at most 2 x 18 cc x 300 rpm = 10.8 L/min into the stopped pump, which its and the motors' leakage (0.0123 + 2 x 0.0117 L/min/bar) settle at 300 bar with no overshoot (first order, V / (B k) = 0.25 s), below ecu.max_pressure_bar (400 bar: 397 rpm); faster, they stay open"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
   <param name="ecu_link.ccvs1_wheel_radius_m" value="0.66" min="0.1" max="3"
          source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>

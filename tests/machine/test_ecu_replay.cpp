@@ -70,7 +70,8 @@ TEST(EcuReplay, Sim1SignalsReproduceTheCommands) {
   std::ofstream f(log);
   f << "t_s,eec1,eec2,etc2,ccvs1,awd_button,mode,direction,motor_speed_left_rpm,motor_speed_right_rpm,"
        "pressure_high_bar,pressure_low_bar,swash_position,eec3,pressure2_high_bar,pressure2_low_bar,"
-       "swash2_position,articulation_deg,wheel_steer_deg,inclination_deg\n";
+       "swash2_position,articulation_deg,wheel_steer_deg,inclination_deg,front_wheel_speed_left_rpm,"
+       "front_wheel_speed_right_rpm\n";
   std::vector<ecu::EcuOutput> ref;
   char buf[1024];
   while (sim.time() < 8.0) {
@@ -78,12 +79,12 @@ TEST(EcuReplay, Sim1SignalsReproduceTheCommands) {
     EcuLinkState ls;
     ASSERT_TRUE(readEcuLinkState(sim.model(), sim.data(), &ls));
     const ecu::EcuInput& e = ls.input;
-    std::snprintf(buf, sizeof buf, "%.17g,%s,%s,%s,%s,%d,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+    std::snprintf(buf, sizeof buf, "%.17g,%s,%s,%s,%s,%d,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                   sim.time(), hex(e.eec1).c_str(), hex(e.eec2).c_str(), hex(e.etc2).c_str(), hex(e.ccvs1).c_str(),
                   e.awd_button ? 1 : 0, modeName(e.mode), e.direction, e.motor_speed_left_rpm, e.motor_speed_right_rpm,
                   e.pump_pressure_high_bar, e.pump_pressure_low_bar, e.swash_position, hex(e.eec3).c_str(),
                   e.pump2_pressure_high_bar, e.pump2_pressure_low_bar, e.swash2_position, e.articulation_deg,
-                  e.wheel_steer_deg, e.inclination_deg);
+                  e.wheel_steer_deg, e.inclination_deg, e.front_wheel_speed_left_rpm, e.front_wheel_speed_right_rpm);
     f << buf;
     ref.push_back(ls.output);
   }

@@ -41,6 +41,9 @@ struct Machine {
   // sync_lead above the wheels rolling at the rear's speed), the default, so the engagement
   // completes; once engaged the front then runs sync_lead ahead, inside the slip limiter's band.
   double nL_rpm = -1, nR_rpm = -1;
+  // The way the motors turn (dual-channel sensors, signed): +1 forward, -1 reverse, 0 = the
+  // direction of the selected gear, else of the lever (a machine driving the way it is asked).
+  int travel = 0;
   double p_high_bar = 0, p_low_bar = 0;
   double swash = 0;
   double p2_high_bar = 0, p2_low_bar = 0, swash2 = 0;  // second loop (pump_loops 2)
@@ -80,8 +83,11 @@ inline EcuInput inputs(const Machine& m) {
   in.mode = m.mode;
   in.direction = m.lever;
   const double n_sync = aimRpm(defaultParams(), m.speed_kmh);
-  in.motor_speed_left_rpm = m.nL_rpm < 0 ? n_sync : m.nL_rpm;
-  in.motor_speed_right_rpm = m.nR_rpm < 0 ? n_sync : m.nR_rpm;
+  // The sensors are dual-channel (signed, + = forward): a machine driving in reverse turns its
+  // motors backwards; the magnitudes above are along the drive direction.
+  const int sense = m.travel != 0 ? m.travel : m.selected_gear != 0 ? (m.selected_gear > 0 ? 1 : -1) : (m.lever < 0 ? -1 : 1);
+  in.motor_speed_left_rpm = sense * (m.nL_rpm < 0 ? n_sync : m.nL_rpm);
+  in.motor_speed_right_rpm = sense * (m.nR_rpm < 0 ? n_sync : m.nR_rpm);
   in.pump_pressure_high_bar = m.p_high_bar;
   in.pump_pressure_low_bar = m.p_low_bar;
   in.swash_position = m.swash;

@@ -833,7 +833,9 @@ TEST(EcuLogic, DirectionChangeReleasesThenStrokesThePumpToZero) {
   EcuOutput o = engage(p, s, mc);
   ASSERT_EQ(o.cmd.fr_valve, 1);
   mc.swash = o.cmd.pump_cmd;  // the swashplate is still stroked forward
-  // Shuttle to R1: the transmission opens (current 0), selected -1.
+  // Shuttle to R1: the transmission opens (current 0), selected -1; the machine still rolls
+  // forward (its motors turn forward).
+  mc.travel = 1;
   mc.selected_gear = -1;
   mc.current_gear = 0;
   o = run(p, s, mc, kDt);
@@ -863,6 +865,7 @@ TEST(EcuLogic, DirectionChangeReleasesThenStrokesThePumpToZero) {
   EXPECT_EQ(o.cmd.fr_valve, -1);
   EXPECT_EQ(o.cmd.front_torque_desired_Nm, 0.0);
   mc.current_gear = -1;
+  mc.travel = -1;  // reversing now
   ASSERT_GT(runUntil(p, s, mc, AwdState::Active, 2 * engagementTime(p), &o), 0);
   EXPECT_EQ(o.cmd.fr_valve, -1);
   EXPECT_LT(o.cmd.pump_cmd, 0.0);

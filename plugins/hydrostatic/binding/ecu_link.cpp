@@ -63,8 +63,8 @@ ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, co
   e.awd_button = in.awd;
   e.mode = ecuMode(in.mode);
   e.direction = leverDirection(in);
-  e.motor_speed_left_rpm = std::fabs(s.motor_speed_left_rpm);
-  e.motor_speed_right_rpm = std::fabs(s.motor_speed_right_rpm);
+  e.motor_speed_left_rpm = s.motor_speed_left_rpm;  // dual-channel sensors: signed
+  e.motor_speed_right_rpm = s.motor_speed_right_rpm;
   const bool reverse = latched_direction < 0;
   e.pump_pressure_high_bar = reverse ? s.port_b_bar[0] : s.port_a_bar[0];
   e.pump_pressure_low_bar = reverse ? s.port_a_bar[0] : s.port_b_bar[0];
@@ -75,6 +75,9 @@ ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, co
   e.articulation_deg = prev.articulation_deg;
   e.wheel_steer_deg = 0;
   e.inclination_deg = prev.pitch_deg;
+  e.front_wheel_speed_left_rpm = prev.wheel_speed_rpm[FL];
+  e.front_wheel_speed_right_rpm = prev.wheel_speed_rpm[FR];
+  e.front_wheel_sensors = true;
   return e;
 }
 

@@ -19,7 +19,10 @@
 //                               switch = on in mode park
 //   lever direction           = sign of the selected gear, or the schedule's `direction` while
 //                               the gear is neutral (creep)
-//   motor speed sensors       = circuit motor shaft speeds of the previous step (rpm, magnitude)
+//   motor speed sensors       = circuit motor shaft speeds of the previous step (rpm, signed:
+//                               dual-channel sensors, + = turning the wheel forward)
+//   front wheel speed sensors = spin of the front wheels of the previous step (rpm, signed; on
+//                               the hubs' wheel side, so they see the wheels with the clutches open)
 //   pump pressures            = ports A / B of each pump after the previous step, swapped while the
 //                               latched direction is reverse (high = the driving port)
 //   swash positions           = each pump's actual stroke after the previous step (-1..1)

@@ -36,7 +36,7 @@ EcuOutput ecuStep(const EcuParams& p, EcuState& s, const EcuInput& in, double dt
   motion(p, s, c, o);                // 3. acceleration, deceleration and overspeed latches
   reasons(p, s, in, c);              // 4. what the operator asks, and what stops it
   direction(p, s, in, c);            // 5. the latched drive direction
-  kinematics(p, in, c, o);           // 6-7. turn geometry, synchronous motor speed
+  kinematics(p, s, in, c, o);        // 6-7. turn geometry, synchronous motor speed
   nextState(s, in, c);               // 8. the state diagram
   motorDisplacement(p, s, c);        // 9. motor command and the model of its displacement
   measureLoops(p, s, in, c, o);      // 10. each loop's pressures, speeds and torque
@@ -71,6 +71,11 @@ double motorTable(const EcuParams& p, int g) {
 
 }  // namespace
 
+// The front wheels' mean peripheral speed from their hub sensors, signed (+ = forward) [m/s].
+double frontWheelsSpeed(const EcuParams& p, const EcuInput& in) {
+  return 0.5 * (in.front_wheel_speed_left_rpm + in.front_wheel_speed_right_rpm) * kRadpsPerRpm * p.wheel_radius_m;
+}
+
 double rearRatio(const EcuParams& p, int g) {
   if (g > 0 && g <= kForwardGears) return p.rear_ratio_forward[g - 1];
   if (g < 0 && -g <= kReverseGears) return p.rear_ratio_reverse[-g - 1];
@@ -94,7 +99,8 @@ void readInputs(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c, E
       std::isfinite(in.pump_pressure_high_bar) && std::isfinite(in.pump_pressure_low_bar) &&
       std::isfinite(in.swash_position) && std::isfinite(in.pump2_pressure_high_bar) &&
       std::isfinite(in.pump2_pressure_low_bar) && std::isfinite(in.swash2_position) &&
-      std::isfinite(in.articulation_deg) && std::isfinite(in.wheel_steer_deg) && std::isfinite(in.inclination_deg);
+      std::isfinite(in.articulation_deg) && std::isfinite(in.wheel_steer_deg) && std::isfinite(in.inclination_deg) &&
+      std::isfinite(in.front_wheel_speed_left_rpm) && std::isfinite(in.front_wheel_speed_right_rpm);
   c.signals_ok = sensors_ok && eec1.engine_speed_rpm.valid() && eec1.actual_torque_pct.valid() &&
                  gearOk(etc2.selected) && gearOk(etc2.current);
 
@@ -155,10 +161,13 @@ void motion(const EcuParams& p, EcuState& s, Cycle& c, EcuOutput& o) {
   c.we_dot = (c.we - s.we_filt) / tau;
   // Deceleration in overrun (thesis simulation 3: no pump displacement while the machine slows);
   // a machine slowed by a load keeps a high engine torque and stays driven. Debounced, and not
-  // counted while the drive engages, so the engagement's own transient cannot trip it.
+  // counted while the drive engages, so the engagement's own transient cannot trip it; nor while
+  // a shift has the gear open: the engine is then unloaded (low torque) and a machine under
+  // draft slows, which is not overrun (a loaded F1 -> F2 upshift released the AWD for 1.65 s).
+  c.gear_open = c.signals_ok && c.sel != 0 && c.cur != c.sel;
   const bool decel_now = c.accel < -p.decel_on_mps2 && c.torque_pct < p.decel_max_engine_torque_pct &&
                          !p.hydrostatic_retarding;
-  s.decel_s = decel_now && !engaging(s.state) ? s.decel_s + dt : 0;
+  s.decel_s = decel_now && !engaging(s.state) && !c.gear_open ? s.decel_s + dt : 0;
   if (s.decel_s >= p.decel_debounce_s)
     s.decel = true;
   else if (c.accel > -p.decel_off_mps2)
@@ -209,9 +218,11 @@ void reasons(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c) {
 
 // ---- 5. Direction: swash sign and F/R valves. A change of a latched direction releases the
 //         drive, waits direction_change_time_s with the pump at zero (skipped when the pump was
-//         not stroked), and needs the swashplate at zero and the machine below
-//         reversal_speed_kmh: the CCVS1 speed has no sign, so the machine must have stopped
-//         before the front is driven the other way. ----------------------------------------------
+//         not stroked), and needs the swashplate at zero and the machine not moving against the
+//         new direction faster than reversal_speed_kmh: the front wheels' dual-channel sensors
+//         give the machine's speed with its sign, so a machine that already rolls the new way
+//         (a shuttle at speed passes zero while the drive lets go) takes the new direction at
+//         once, and one still rolling the old way is not driven against its rotation. ------------
 void direction(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c) {
   const bool swash_zero = std::fabs(in.swash_position) <= p.swash_zero_band &&
                           (p.pump_loops < 2 || std::fabs(in.swash2_position) <= p.swash_zero_band);
@@ -225,7 +236,10 @@ void direction(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c) {
       } else if (!stroked(s.state)) {
         s.dir_change_s += c.dt;  // the wait counts once the drive has let go
       }
-      if (s.dir_change_s >= p.direction_change_time_s && swash_zero && c.kmh < p.reversal_speed_kmh) {
+      // The machine's speed along the new direction (front wheels, mean, signed); without the
+      // wheel sensors the unsigned CCVS1 speed, taken as still along the old direction.
+      const double v_new = in.front_wheel_sensors ? c.want_dir * frontWheelsSpeed(p, in) : -c.v;
+      if (s.dir_change_s >= p.direction_change_time_s && swash_zero && v_new > -p.reversal_speed_kmh * kMpsPerKmh) {
         s.direction = c.want_dir;
         s.dir_changing = false;
         s.held_torque_Nm = 0;  // nothing of the old direction's torque survives the change
@@ -240,8 +254,15 @@ void direction(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c) {
 
 // ---- 6. Turn geometry: the wheel speeds the machine's kinematics give (turn_geometry.h);
 //      7. the synchronous motor speed --------------------------------------------------------
-void kinematics(const EcuParams& p, const EcuInput& in, Cycle& c, EcuOutput& o) {
+void kinematics(const EcuParams& p, const EcuState& s, const EcuInput& in, Cycle& c, EcuOutput& o) {
+  // The signed sensors are read along the latched drive direction (+ = turning the way the drive
+  // pushes), before the first latch along the one asked.
+  c.frame = s.direction != 0 ? s.direction : (c.want_dir != 0 ? c.want_dir : 1);
+  const double wheel_to_motor = kRadpsPerRpm * p.hub_ratio * c.frame;
   c.tr = turnRatios(p.geometry, in.articulation_deg * kRadPerDeg, in.wheel_steer_deg * kRadPerDeg);
+  c.wheel_sensors = in.front_wheel_sensors;
+  c.w_wheel[0] = in.front_wheel_speed_left_rpm * wheel_to_motor;
+  c.w_wheel[1] = in.front_wheel_speed_right_rpm * wheel_to_motor;
   o.turn_front_ratio = c.tr.front_centre;
   // Motor speed per unit of turn ratio that the rear wheels' speed gives (rolling-radius
   // calibration included); x the front centre's ratio: the synchronous speed of both motors.

@@ -160,6 +160,8 @@ struct EcuParams {
   double creep_motor_cmd = 0;
   double creep_speed_gain = 0;
   double pressure_cutoff_band_bar = 0;
+  // issue 25: direction and shifts
+  double sync_rollback_limit_rpm = 0;  // Sync may close onto wheels rolling back slower than this (motor side)
 };
 
 // Inputs of one cycle: the latest J1939 frames and the ECU's own I/O.
@@ -172,7 +174,9 @@ struct EcuInput {
   bool awd_button = false;
   Mode mode = Mode::WorkTravel;
   int direction = 0;  // F/N/R lever: +1 forward, 0 neutral, -1 reverse (creep uses it)
-  double motor_speed_left_rpm = 0, motor_speed_right_rpm = 0;  // front motor speed sensors
+  // Front motor speed sensors, dual-channel (Hall, thesis 2.3.2): signed, + = the motor turning
+  // the wheel forward [rpm]. With the hub clutches open they see the rotors, not the wheels.
+  double motor_speed_left_rpm = 0, motor_speed_right_rpm = 0;
   // Pump port pressures, gauge: "high" = the port that drives in the selected direction (A in
   // forward, B in reverse), "low" = the other; in overrun high may be below low.
   double pump_pressure_high_bar = 0, pump_pressure_low_bar = 0;
@@ -182,6 +186,12 @@ struct EcuInput {
   double articulation_deg = 0;  // articulation angle sensor, + = front frame turned left
   double wheel_steer_deg = 0;   // front wheel steer angle sensor (mean), + = left
   double inclination_deg = 0;   // frame pitch (inclinometer), + = nose up
+  // issue 25: direction and shifts
+  // Front wheel speed sensors on the hubs' wheel side (dual-channel, as ABS sensors: a tone ring
+  // on the wheel hub), signed, + = forward [wheel rpm]: what the clutches would close onto, and,
+  // with the clutches open, the machine's own rolling speed and direction.
+  double front_wheel_speed_left_rpm = 0, front_wheel_speed_right_rpm = 0;
+  bool front_wheel_sensors = false;  // fitted (false: an older log; Sync then aims at the rear's speed)
 };
 
 // Commands to the hydrostatic circuit (consumed by the circuit binding).

@@ -19,8 +19,15 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
   const double eta_p = p.pump_volumetric_efficiency;
   const int nloops = cy.nloops = p.pump_loops >= 2 ? 2 : 1;
   const double c = cy.c = p.hub_ratio * p.front_torque_efficiency;
-  const double nL = cy.nL = std::fabs(in.motor_speed_left_rpm) * kRadpsPerRpm;
-  const double nR = cy.nR = std::fabs(in.motor_speed_right_rpm) * kRadpsPerRpm;
+  // Signed sensors, read along the drive direction: a motor turning against it is negative.
+  const double nL = cy.nL = cy.frame * in.motor_speed_left_rpm * kRadpsPerRpm;
+  const double nR = cy.nR = cy.frame * in.motor_speed_right_rpm * kRadpsPerRpm;
+  // Sync closes the clutches onto the front wheels: its reference is their own speed (hub
+  // sensors, signed along the drive direction), not the rear's. With the clutches open the
+  // front wheels roll with the ground, so a spinning rear (ice) or a machine rolling back against
+  // the drive is seen as it is: a reference at or below zero keeps the pump at zero and the
+  // clutches open (Sync closes only with the motors at the aim and at or above the wheels).
+  const bool sync_on_wheels = cy.st == AwdState::Sync && cy.wheel_sensors;
   Loop* L = cy.L;
   const double hi[2] = {in.pump_pressure_high_bar, in.pump2_pressure_high_bar};
   const double lo[2] = {in.pump_pressure_low_bar, in.pump2_pressure_low_bar};
@@ -29,8 +36,17 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
   for (int k = 0; k < nloops; ++k) {
     Loop& l = L[k];
     l.VM = nloops == 1 ? 2.0 * Vm_each : Vm_each;  // eq. 4.9
-    l.w_ref = nloops == 1 ? w_ref_centre : w_scale * (k == 0 ? tr.front_left : tr.front_right);
     l.w_meas = nloops == 1 ? 0.5 * (nL + nR) : (k == 0 ? nL : nR);
+    l.w_ref = nloops == 1 ? w_ref_centre : w_scale * (k == 0 ? tr.front_left : tr.front_right);
+    if (sync_on_wheels) {
+      l.w_ref = nloops == 1 ? 0.5 * (cy.w_wheel[0] + cy.w_wheel[1]) : cy.w_wheel[k];
+      // At rest (forward within the sync band, a sensor count or two) or rolling back slowly (a
+      // start from rest on a grade): aim at rest, i.e. the motors' own speed once they are
+      // stopped or dragged back, so the clutches close with the motors stopped and the stopped
+      // pump holds the wheels hydrostatically; the motors never turn against them.
+      if (l.w_ref < p.sync_band_rpm * kRadpsPerRpm && l.w_ref > -p.sync_rollback_limit_rpm * kRadpsPerRpm)
+        l.w_ref = std::fmin(0.0, l.w_meas);
+    }
     // Unloaded motors ring against the oil's compliance (a few Hz): Sync judges the mean speed.
     s.w_filt[k] = stroked(s.state) ? s.w_filt[k] + dt / (p.sync_filter_time_s + dt) * (l.w_meas - s.w_filt[k]) : l.w_meas;
     l.w_sync = s.w_filt[k];
@@ -49,7 +65,8 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
     l.dp_motor = dp_motor_bar * kPaPerBar;
     l.VM_rate = (nloops == 1 ? 2.0 : 1.0) * Vm_rate;
     // Less the motors' no-load friction while they turn (at part load it is ~10 % of the torque).
-    const double turning = l.w_meas > p.skid_speed_floor_rpm * kRadpsPerRpm ? 1.0 : l.w_meas / (p.skid_speed_floor_rpm * kRadpsPerRpm);
+    const double w_floor = p.skid_speed_floor_rpm * kRadpsPerRpm;
+    const double turning = std::fabs(l.w_meas) > w_floor ? (l.w_meas > 0 ? 1.0 : -1.0) : l.w_meas / w_floor;
     l.T_est = c * l.VM * dp_motor_bar * kPaPerBar - turning * p.front_friction_torque_Nm / nloops;
     T_est_total += l.T_est;
   }
@@ -98,14 +115,20 @@ void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, Ec
   // Load share: static share, less the transfer to the rear by the grade (inclinometer), by the
   // draft at draft_height_m (estimated from the wheels' total traction less the grade, rolling
   // and inertia forces) and by the acceleration at the CG height (moments about the rear axle).
+  // The traction, the draft and the acceleration act along the drive direction d (+1 / -1): in
+  // reverse the draft and the inertia push the machine forward, so they load the front, and the
+  // grade resists the drive by d sin(a) (reversing down a nose-up slope it helps). The static
+  // grade term is the same either way. (Forward-only, a reverse launch estimated 0.26 for a
+  // real 0.39-0.41.)
   {
     const double a = in.inclination_deg * kRadPerDeg;
+    const double d = cy.frame;
     const double W = p.machine_mass_kg * kG;
     const double F_total = (T_rear + T_est_total) / p.wheel_radius_m;
-    const double draft = std::max(0.0, F_total - W * (std::sin(a) + p.rolling_resistance * std::cos(a)) -
+    const double draft = std::max(0.0, F_total - W * (d * std::sin(a) + p.rolling_resistance * std::cos(a)) -
                                             p.machine_mass_kg * accel);
     const double s_raw = p.front_torque_share - p.cg_height_m / p.wheelbase_m * std::tan(a) -
-                         (p.draft_height_m * draft + p.cg_height_m * p.machine_mass_kg * accel) /
+                         d * (p.draft_height_m * draft + p.cg_height_m * p.machine_mass_kg * accel) /
                              (p.wheelbase_m * W * std::cos(a));
     const double s_now = clamp(s_raw, p.share_min, p.share_max);
     s.share = s.share > 0 ? s.share + dt / (p.share_filter_time_s + dt) * (s_now - s.share) : s_now;

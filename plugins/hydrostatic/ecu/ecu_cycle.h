@@ -35,6 +35,8 @@ inline bool engaging(AwdState s) { return s == AwdState::Sync || s == AwdState::
 
 // Total rear ratio |g| of a gear (eq. 3.4); 0 for neutral.
 double rearRatio(const EcuParams& p, int g);
+// The front wheels' mean speed from their hub sensors, signed (+ = forward) [m/s].
+double frontWheelsSpeed(const EcuParams& p, const EcuInput& in);
 
 // One closed loop (a pump and the motor(s) it feeds) as the controller sees it this cycle.
 struct Loop {
@@ -85,6 +87,11 @@ struct Cycle {
   double T_rear = 0, T_alloc = 0;
   double u[2] = {0, 0};         // pump displacement per loop [m^3/rad]
   double T_des = 0;
+  // issue 25: direction and shifts
+  int frame = 1;                // the drive direction the signed sensors are read in (+1 / -1)
+  bool gear_open = false;       // a shift's open gear (selected != current), set in step 3
+  bool wheel_sensors = false;   // front wheel hub sensors fitted (EcuInput::front_wheel_sensors)
+  double w_wheel[2] = {0, 0};   // front wheels' speeds along `frame`, motor side (x N_F) [rad/s]
 };
 
 // The steps, in the order ecuStep runs them (the section numbers of the README's law).
@@ -93,7 +100,7 @@ void referenceSpeed(const EcuParams& p, Cycle& c, EcuOutput& o);                
 void motion(const EcuParams& p, EcuState& s, Cycle& c, EcuOutput& o);                          // 3
 void reasons(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c);                    // 4
 void direction(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c);                  // 5
-void kinematics(const EcuParams& p, const EcuInput& in, Cycle& c, EcuOutput& o);                // 6, 7
+void kinematics(const EcuParams& p, const EcuState& s, const EcuInput& in, Cycle& c, EcuOutput& o);  // 6, 7
 void nextState(EcuState& s, const EcuInput& in, Cycle& c);                                      // 8
 void motorDisplacement(const EcuParams& p, EcuState& s, Cycle& c);                              // 9
 void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& c, EcuOutput& o);  // 10

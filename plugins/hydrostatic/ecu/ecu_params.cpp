@@ -108,6 +108,8 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   GS_ECU_SCALAR(creep_motor_cmd);
   GS_ECU_SCALAR(creep_speed_gain);
   GS_ECU_SCALAR(pressure_cutoff_band_bar);
+  // issue 25: direction and shifts
+  GS_ECU_SCALAR(sync_rollback_limit_rpm);
 #undef GS_ECU_SCALAR
   p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
   p.geometry.articulation_to_front_axle_m = get("articulation_to_front_axle_m");

@@ -130,7 +130,8 @@ EcuLog loadEcuLog(const std::string& path) {
                                            // optional (older logs lack them): EEC3, the second
                                            // loop's sensors, articulation, wheel steer, inclination
                                            "eec3", "pressure2_high_bar", "pressure2_low_bar", "swash2_position",
-                                           "articulation_deg", "wheel_steer_deg", "inclination_deg"});
+                                           "articulation_deg", "wheel_steer_deg", "inclination_deg",
+                                           "front_wheel_speed_left_rpm", "front_wheel_speed_right_rpm"});
   EcuLog log;
   log.t_s = times(c);
   const int ce1 = c.col("eec1", true), ce2 = c.col("eec2", true), ct2 = c.col("etc2", true), ccv = c.col("ccvs1", true);
@@ -140,6 +141,7 @@ EcuLog loadEcuLog(const std::string& path) {
   const int ce3 = c.col("eec3", false), cp2h = c.col("pressure2_high_bar", false), cp2l = c.col("pressure2_low_bar", false);
   const int csw2 = c.col("swash2_position", false), cart = c.col("articulation_deg", false);
   const int cst = c.col("wheel_steer_deg", false), cinc = c.col("inclination_deg", false);
+  const int cfl = c.col("front_wheel_speed_left_rpm", false), cfr = c.col("front_wheel_speed_right_rpm", false);
   log.in.resize(c.rows.size());
   for (std::size_t r = 0; r < c.rows.size(); ++r) {
     ecu::EcuInput& e = log.in[r];
@@ -175,6 +177,12 @@ EcuLog loadEcuLog(const std::string& path) {
     if (cart >= 0) e.articulation_deg = c.num(r, cart);
     if (cst >= 0) e.wheel_steer_deg = c.num(r, cst);
     if (cinc >= 0) e.inclination_deg = c.num(r, cinc);
+    // Both or none: without them (an older log) the ECU runs as it did without the sensors.
+    e.front_wheel_sensors = cfl >= 0 && cfr >= 0;
+    if (e.front_wheel_sensors) {
+      e.front_wheel_speed_left_rpm = c.num(r, cfl);
+      e.front_wheel_speed_right_rpm = c.num(r, cfr);
+    }
   }
   return log;
 }

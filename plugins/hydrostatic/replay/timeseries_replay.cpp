@@ -41,6 +41,7 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
   const int cpitch = c.col("pitch_deg", false);
   const int crw[4] = {c.col("wheel_speed_rl_f_rpm", false), c.col("wheel_speed_rl_b_rpm", false),
                       c.col("wheel_speed_rr_f_rpm", false), c.col("wheel_speed_rr_b_rpm", false)};
+  const int cfw[2] = {c.col("wheel_speed_fl_rpm", false), c.col("wheel_speed_fr_rpm", false)};
   EcuLinkParams lp;
   lp.engine_reference_torque_Nm = ecu::loadEcuParams(p).engine_reference_torque_Nm;
   lp.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
@@ -78,6 +79,10 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
     for (int k = 0; k < 4; ++k)  // without the rear wheel speeds: the speed through the tyre radius
       now.wheel_speed_rpm[rear[k]] = crw[k] >= 0 ? c.num(r, crw[k])
                                                  : now.vehicle_speed_kmh / 3.6 / lp.ccvs1_wheel_radius_m * kRpmPerRadps;
+    const int front[2] = {FL, FR};
+    for (int k = 0; k < 2; ++k)  // the front wheels' hub sensors, the same way
+      now.wheel_speed_rpm[front[k]] = cfw[k] >= 0 ? c.num(r, cfw[k])
+                                                  : now.vehicle_speed_kmh / 3.6 / lp.ccvs1_wheel_radius_m * kRpmPerRadps;
     in.direction = now.vehicle_speed_kmh < 0 ? -1 : 1;
     if (r == 0) prev = now;
     const int latched = leverDirection(in);
