@@ -1,19 +1,21 @@
 <?xml version="1.0"?>
 <!-- AWD controller (ECU) calibration: plugins/hydrostatic/ecu (thesis 4.1.3-4.1.4, 4.2, Fig 4.27;
      creep mode thesis 1.2). The first block is the controller's own copy of the plant data, as on
-     a real ECU: it is NOT read from the circuit's parameters, so a calibration error can be
-     simulated by overriding only one side. Each source names the value it reproduces. -->
+     a real ECU. A copy declared from="plant.name" follows that plant parameter (one source: a
+     sized design, `grader-sim size -o`, sets the plant and the ECU is calibrated to it) until the
+     ecu.* parameter itself is overridden, so a calibration error is still simulated by
+     overriding only one side. Each source names the value it reproduces. -->
 <params>
   <!-- Plant knowledge (eq. 4.3-4.19) -->
-  <param name="ecu.pump_max_displacement_cc" value="56" min="1" max="1000"
+  <param name="ecu.pump_max_displacement_cc" from="pump.max_displacement_cc" value="56" min="1" max="1000"
          source="= pump.max_displacement_cc; docs/design.md 6: A4VG 56 class, 56 cc/rev"/>
-  <param name="ecu.pump_volumetric_efficiency" value="0.96" min="0.5" max="1"
+  <param name="ecu.pump_volumetric_efficiency" from="pump.volumetric_efficiency" value="0.96" min="0.5" max="1"
          source="eq. 4.4 eta_p; = pump.volumetric_efficiency, docs/design.md 6 (0.96)"/>
-  <param name="ecu.motor_max_displacement_cc" value="75" min="1" max="1000"
+  <param name="ecu.motor_max_displacement_cc" from="motor.max_displacement_cc" value="75" min="1" max="1000"
          source="= motor.max_displacement_cc; thesis sec. 2.6.3: 75 cc/rev"/>
-  <param name="ecu.motor_min_displacement_cc" value="18" min="1" max="1000"
+  <param name="ecu.motor_min_displacement_cc" from="motor.min_displacement_cc" value="18" min="1" max="1000"
          source="= motor.min_displacement_cc; docs/design.md 6: 18 cc/rev [est] so the AWD reaches ~27 km/h"/>
-  <param name="ecu.motor_volumetric_efficiency" value="0.96" min="0.5" max="1"
+  <param name="ecu.motor_volumetric_efficiency" from="motor.volumetric_efficiency" value="0.96" min="0.5" max="1"
          source="eq. 4.5-4.10 eta_M; = motor.volumetric_efficiency, docs/design.md 6 (0.96)"/>
   <param name="ecu.pump_leakage_lpm_per_bar" value="0.0123" min="0" max="10"
          source="eq. 2.11: the pump's leakage is linear in dp, (1 - 0.96) x 56 cc x 2200 rpm = 4.93 L/min at its nominal 400 bar (pump.* in hydraulics.xml)"/>
@@ -23,31 +25,31 @@
          source="motor hydromechanical 0.92 x hub 0.96 (docs/design.md 6, hub.efficiency): wheel torque per ideal V dp"/>
   <param name="ecu.front_friction_torque_Nm" value="120" min="0" max="100000"
          source="both motors' no-load friction at the wheels: 2 x motor.friction_noload_Nm (2 Nm) x hub.ratio (30); subtracted from the pressure's torque while the motors turn"/>
-  <param name="ecu.divider_loss_a_bar" value="0" min="0" max="50"
+  <param name="ecu.divider_loss_a_bar" from="divider.loss_a_bar" value="0" min="0" max="50"
          source="eq. 4.12 a; = divider.loss_a_bar (the ECU's copy of the valve curve; zeroed by the binding for dual_pump_pto)"/>
-  <param name="ecu.divider_loss_b_bar_per_lpm" value="0.03" min="0" max="10"
+  <param name="ecu.divider_loss_b_bar_per_lpm" from="divider.loss_b_bar_per_lpm" value="0.03" min="0" max="10"
          source="eq. 4.12 b; = divider.loss_b_bar_per_lpm"/>
-  <param name="ecu.divider_loss_c_bar_per_lpm2" value="6e-4" min="0" max="1"
+  <param name="ecu.divider_loss_c_bar_per_lpm2" from="divider.loss_c_bar_per_lpm2" value="6e-4" min="0" max="1"
          source="eq. 4.12 c; = divider.loss_c_bar_per_lpm2"/>
-  <param name="ecu.hub_ratio" value="30" min="1" max="200"
+  <param name="ecu.hub_ratio" from="hub.ratio" value="30" min="1" max="200"
          source="N_F of eq. 4.14; = hub.ratio, docs/design.md 6: 30 [est]"/>
-  <param name="ecu.rear_ratio_forward" value="121.6 73.0 47.6 31.3 21.1 13.7" min="1" max="1000"
+  <param name="ecu.rear_ratio_forward" from="transmission.ratio_forward" value="121.6 73.0 47.6 31.3 21.1 13.7" min="1" max="1000"
          source="g of eq. 4.14 for F1..F6; = transmission.ratio_forward, docs/design.md 6"/>
-  <param name="ecu.rear_ratio_reverse" value="121.6 47.6 21.1" min="1" max="1000"
+  <param name="ecu.rear_ratio_reverse" from="transmission.ratio_reverse" value="121.6 47.6 21.1" min="1" max="1000"
          source="g for R1..R3 = F1, F3, F5; = transmission.ratio_reverse, docs/design.md 6"/>
-  <param name="ecu.driveline_efficiency" value="0.88" min="0.1" max="1"
+  <param name="ecu.driveline_efficiency" from="driveline.efficiency" value="0.88" min="0.1" max="1"
          source="= driveline.efficiency, docs/design.md 6: 0.88 [est]"/>
-  <param name="ecu.wheel_radius_m" value="0.66" min="0.1" max="3"
+  <param name="ecu.wheel_radius_m" from="tyre.rolling_radius_m" value="0.66" min="0.1" max="3"
          source="docs/design.md 6: rolling radius 0.66 m (14.00-24)"/>
-  <param name="ecu.bulk_modulus_Pa" value="1.0e9" min="1e7" max="3e9"
+  <param name="ecu.bulk_modulus_Pa" from="fluid.bulk_modulus_Pa" value="1.0e9" min="1e7" max="3e9"
          source="B of eq. 4.11, 4.26; = fluid.bulk_modulus_Pa, docs/design.md 6: 1 GPa effective"/>
-  <param name="ecu.line_volume_m3" value="1.5e-3" min="1e-6" max="0.1"
+  <param name="ecu.line_volume_m3" from="line.volume_m3" value="1.5e-3" min="1e-6" max="0.1"
          source="V of eq. 3.20 (dp/dt = B/V sum Q); = line.volume_m3, docs/design.md 6: 1.5 L [est]"/>
   <param name="ecu.max_pressure_bar" value="400" min="10" max="1000"
          source="desired-torque and creep pressure cap; docs/design.md 6: A4VG nominal 400 bar (relief 420)"/>
   <param name="ecu.max_hydraulic_power_kW" value="60" min="0.1" max="1000"
          source="[est] P = dp Q / 600 cap: ~46 % of the 130 kW engine so the rear keeps the larger share; pump corner 400 bar x 118 L/min = 79 kW"/>
-  <param name="ecu.pump_hydromechanical_efficiency" value="0.92" min="0.5" max="1"
+  <param name="ecu.pump_hydromechanical_efficiency" from="pump.hydromechanical_efficiency" value="0.92" min="0.5" max="1"
          source="= pump.hydromechanical_efficiency, docs/design.md 6 (0.92): the pump's load on the engine, V_p dp / eta, for the net engine torque"/>
   <param name="ecu.pump_drag_torque_Nm" value="8" min="0" max="1000"
          source="each pump's load on the engine at zero stroke: charge pump 11.6 cc/rev x 22 bar (4.1 Nm ideal, RE 92003) plus the pump's no-load drag; 7.9-8.1 Nm measured in this simulation (engine power, AWD off vs configuration none, F1-F3)"/>
@@ -56,7 +58,7 @@
 
   <!-- AWD control law (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
   <!-- Machine, for the load-share estimate and the turn geometry (the ECU's own copy) -->
-  <param name="ecu.machine_mass_kg" value="16000" min="100" max="300000"
+  <param name="ecu.machine_mass_kg" from="vehicle.mass_kg" value="16000" min="100" max="300000"
          source="= vehicle.mass_kg, docs/design.md 6: 16 000 kg operating mass"/>
   <param name="ecu.cg_height_m" value="1.3" min="0.1" max="10"
          source="docs/design.md 6: CG height 1.3 m [est] (load transfer by grade and acceleration, h / L)"/>
@@ -74,7 +76,7 @@
          source="docs/design.md 6: track 2.5 m (front wheels at y = +-1.25 m in models/grader.xml)"/>
 
   <!-- AWD control law: allocation (README.md "Allocation"), inner torque loop (thesis 4.1.1, 4.1.4, eq. 4.18-4.26, Fig 4.6-4.8) -->
-  <param name="ecu.front_torque_share" value="0.30" min="0" max="1"
+  <param name="ecu.front_torque_share" from="vehicle.front_axle_share" value="0.30" min="0" max="1"
          source="static front axle load share s0 on level ground at rest (docs/design.md 6: 30 %; Cat 140H 28.7 %): the allocation asks T_r s / (1 - s) of the front"/>
   <param name="ecu.share_min" value="0.10" min="0" max="1"
          source="[est] the estimated share never leaves share_min..share_max (a grade of 60 % gives 0.17 with h/L = 0.21)"/>
@@ -112,7 +114,7 @@
          source="[est] thesis 4.1.4 motor-gear table, F1..F6: largest displacement whose flow at the gear's top speed (2200 rpm) fits 95 % of the pump's"/>
   <param name="ecu.motor_cmd_reverse" value="1.0 0.35 0.0" min="0" max="1"
          source="[est] R1..R3 = the F1, F3, F5 entries (same ratios)"/>
-  <param name="ecu.motor_displacement_rate_cc_per_s" value="80" min="0.1" max="10000"
+  <param name="ecu.motor_displacement_rate_cc_per_s" from="motor.displacement_rate_cc_per_s" value="80" min="0.1" max="10000"
          source="= motor.displacement_rate_cc_per_s (80 cc/s): the controller's model of the motors' displacement follows its command at this rate"/>
   <param name="ecu.motor_ramp_per_s" value="1.0" min="0.01" max="100"
          source="[est] thesis 4.1.4 activation ramp: min to max motor command in 1 s"/>
@@ -158,7 +160,7 @@
          source="[est] Sync: integral gain of the motor speed trim (error time constant 0.2 s, once the swashplate has arrived: frozen while it strokes; the feedforward does the rest)"/>
   <param name="ecu.sync_filter_time_s" value="0.1" min="0.001" max="2"
          source="[est] Sync judges the motors' mean speed: unloaded motors ring against the oil's compliance at 3-5 Hz (18 cc, 1 GPa, 1.5 L, 0.008 kg m^2)"/>
-  <param name="ecu.pump_time_constant_s" value="0.08" min="0" max="2"
+  <param name="ecu.pump_time_constant_s" from="pump.displacement_time_constant_s" value="0.08" min="0" max="2"
          source="= pump.displacement_time_constant_s (0.08 s): lead on the pump command while the motors' displacement moves"/>
   <param name="ecu.sync_band_rpm" value="15" min="0" max="1000"
          source="[est] Sync: motor speed within this of wheel x N_F counts as synchronous (15 rpm = 0.5 wheel rpm, 0.12 km/h)"/>
@@ -196,7 +198,7 @@
   <param name="ecu.sync_rollback_limit_rpm" value="300" min="0" max="2000"
          source="[est] Sync closes the clutches, motors at rest and pump at zero, onto front wheels rolling against the drive slower than this (motor side; 10 wheel rpm, 2.5 km/h): the locked motors at minimum displacement then pump at most 2 x 18 cc x 300 rpm = 10.8 L/min into the stopped pump, which its and the motors' leakage (0.0123 + 2 x 0.0117 L/min/bar) settle at 300 bar with no overshoot (first order, V / (B k) = 0.25 s), below ecu.max_pressure_bar (400 bar: 397 rpm); faster, they stay open"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
-  <param name="ecu_link.ccvs1_wheel_radius_m" value="0.66" min="0.1" max="3"
+  <param name="ecu_link.ccvs1_wheel_radius_m" from="tyre.rolling_radius_m" value="0.66" min="0.1" max="3"
          source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>
   <param name="ecu_link.brake_switch_pct" value="5" min="0" max="100"
          source="[est] service brake switch (CCVS1 SPN 597) closes above this pedal travel: pedal free play, so a resting foot does not cut the AWD"/>

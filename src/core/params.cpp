@@ -63,7 +63,7 @@ void ParamSet::loadFile(const std::string& path) {
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const int line = e->GetLineNum();
     xml::expectName(e, "param", path);
-    xml::allowOnly(e, {"name", "value", "min", "max", "source"}, path);
+    xml::allowOnly(e, {"name", "value", "min", "max", "source", "from"}, path);
     const std::string name = xml::required(e, "name", path);
     if (params_.count(name))
       throw InputError(path, line, "parameter " + name + " declared twice (first in " +
@@ -74,10 +74,30 @@ void ParamSet::loadFile(const std::string& path) {
     if (const char* mn = e->Attribute("min")) p.min = parseNumber(mn, path, line, "min of " + name);
     if (const char* mx = e->Attribute("max")) p.max = parseNumber(mx, path, line, "max of " + name);
     p.source = xml::required(e, "source", path);
+    if (const char* f = e->Attribute("from")) p.from = f;
     p.file = path;
     p.line = line;
     checkRange(name, p, path, line);
     params_[name] = std::move(p);
+  }
+  follow();
+}
+
+void ParamSet::follow() {
+  for (auto& [name, p] : params_) {
+    if (p.from.empty() || p.overridden) continue;
+    const auto src = params_.find(p.from);
+    if (src == params_.end()) continue;  // declared in a file not loaded yet
+    const Param& q = src->second;
+    if (q.value.size() != p.value.size())
+      throw InputError(p.file, p.line, "parameter " + name + " follows " + p.from + " but needs " +
+                                           std::to_string(p.value.size()) + " value(s) (it has " +
+                                           std::to_string(q.value.size()) + ")");
+    Param c = p;
+    c.value = q.value;
+    // Out of the follower's range: the plant value set at q's file and line is at fault.
+    checkRange(name, c, q.file, q.line);
+    p.value = c.value;
   }
 }
 
@@ -94,6 +114,9 @@ void ParamSet::loadDir(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   for (const auto& f : files) loadFile(f);
+  for (const auto& [name, p] : params_)
+    if (!p.from.empty() && !params_.count(p.from))
+      throw InputError(p.file, p.line, "parameter " + name + " follows " + p.from + ", which is not declared");
 }
 
 void ParamSet::set(const std::string& name, const std::string& text, const std::string& file,
@@ -113,8 +136,10 @@ void ParamSet::set(const std::string& name, const std::string& text, const std::
                                      std::to_string(p.value.size()) + ")");
   p.file = file;
   p.line = line;
+  p.overridden = true;
   checkRange(name, p, file, line);
   it->second = std::move(p);
+  follow();
 }
 
 void ParamSet::overrideFromFile(const std::string& path) {

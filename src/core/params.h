@@ -8,6 +8,8 @@
 //   </params>
 //
 // Every parameter is declared once, with a source; scenarios may only override declared names.
+// A declaration may say from="other.name": its value then follows that parameter's (declared or
+// overridden) until the parameter itself is overridden; `value` is the declared default's copy.
 #include <map>
 #include <string>
 #include <vector>
@@ -20,6 +22,10 @@ struct Param {
   std::string source;         // one-line provenance
   std::string file;           // where it was last set
   int line = 0;
+  // Declared `from="other.name"`: a copy of another parameter (one source: a controller's copy of
+  // the plant data follows the plant), until it is itself overridden.
+  std::string from;
+  bool overridden = false;    // set by set() / overrideFromFile() after its declaration
 };
 
 class ParamSet {
@@ -39,6 +45,8 @@ class ParamSet {
   const std::map<std::string, Param>& all() const { return params_; }
 
  private:
+  // Copies every from= parameter not overridden from its source (range-checked).
+  void follow();
   std::map<std::string, Param> params_;
 };
 

@@ -19,6 +19,9 @@ void EnergyLedger::add(const Signals& s, double dt) {
   const FrontDriveSignals& h = s.hyd;
   hyd_in_kJ_ += h.hydraulic_power_in_kW * dt;
   hyd_out_kJ_ += h.hydraulic_power_out_kW * dt;
+  const double in = h.hydraulic_power_in_kW, out = h.hydraulic_power_out_kW;
+  hyd_supplied_kJ_ += (std::fmax(in, 0.0) + std::fmax(-out, 0.0)) * dt;
+  hyd_delivered_kJ_ += (std::fmax(out, 0.0) + std::fmax(-in, 0.0)) * dt;
   pump_shaft_kJ_ += h.pump_shaft_power_kW * dt;
   motor_shaft_kJ_ += h.motor_shaft_power_kW * dt;
   stored_kJ_ += h.stored_power_kW * dt;
@@ -49,7 +52,13 @@ nlohmann::json EnergyLedger::json(double distance_m, double duration_s) const {
   j["mean_engine_power_kW"] = duration_s > 0 ? engine_kJ_ / duration_s : 0.0;
   j["hydraulic_energy_in_kJ"] = hyd_in_kJ_;
   j["hydraulic_energy_out_kJ"] = hyd_out_kJ_;
-  j["hydraulic_efficiency"] = hyd_in_kJ_ > 1e-9 ? hyd_out_kJ_ / hyd_in_kJ_ : 0.0;  // motor Q dp / pump Q dp
+  // Delivered over supplied, whichever way the power flows (motor Q dp / pump Q dp while the pump
+  // drives, pump Q dp / motor Q dp while the wheels drive back): the net out / in read 0 (or
+  // nonsense) once power flowed back. Equal to out / in in a run that never flows back; 0 in a
+  // run with no hydraulic energy at all.
+  j["hydraulic_efficiency"] = hyd_supplied_kJ_ > 1e-9 ? hyd_delivered_kJ_ / hyd_supplied_kJ_ : 0.0;
+  j["hydraulic_energy_supplied_kJ"] = hyd_supplied_kJ_;
+  j["hydraulic_energy_delivered_kJ"] = hyd_delivered_kJ_;
   j["pump_shaft_energy_kJ"] = pump_shaft_kJ_;
   j["motor_shaft_energy_kJ"] = motor_shaft_kJ_;
   j["hydraulic_stored_kJ"] = stored_kJ_;

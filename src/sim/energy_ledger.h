@@ -21,6 +21,10 @@ class EnergyLedger {
   double fuel_l_ = 0, engine_kJ_ = 0, friction_kJ_ = 0, hyd_in_kJ_ = 0, hyd_out_kJ_ = 0;
   double pump_shaft_kJ_ = 0, motor_shaft_kJ_ = 0, stored_kJ_ = 0, drawbar_kJ_ = 0;
   double loss_kJ_[8] = {};
+  // Hydraulic energy by the way it flows, each step: supplied to the lines (the pump driving, or
+  // the motors pumping when the wheels drive them) and delivered from them (the motors driving,
+  // or the pump motoring back into the engine).
+  double hyd_supplied_kJ_ = 0, hyd_delivered_kJ_ = 0;
 };
 
 }  // namespace gs

@@ -30,7 +30,8 @@ const std::vector<std::string> kSummaryColumns = {
     // energy ledger (sim/energy_ledger.h)
     "fuel_l", "fuel_energy_kJ", "fuel_rate_mean_lph", "fuel_per_km_l", "fuel_per_drawbar_work_l_per_kNkm",
     "engine_work_kJ", "engine_energy_kJ", "engine_friction_kJ", "engine_heat_kJ", "mean_engine_power_kW",
-    "hydraulic_energy_in_kJ", "hydraulic_energy_out_kJ", "hydraulic_efficiency", "pump_shaft_energy_kJ",
+    "hydraulic_energy_in_kJ", "hydraulic_energy_out_kJ", "hydraulic_energy_supplied_kJ",
+    "hydraulic_energy_delivered_kJ", "hydraulic_efficiency", "pump_shaft_energy_kJ",
     "motor_shaft_energy_kJ", "hydraulic_stored_kJ", "heat_kJ", "drawbar_work_kJ", "loss_leakage_kJ",
     "loss_relief_kJ", "loss_charge_relief_kJ", "loss_makeup_kJ", "loss_flushing_kJ", "loss_divider_kJ",
     "loss_friction_kJ", "loss_hub_kJ"};

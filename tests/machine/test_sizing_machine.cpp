@@ -14,6 +14,8 @@
 #include <string>
 
 #include "../common/harness.h"
+#include "hydrostatic/binding/hydraulic_signals.h"
+#include "hydrostatic/ecu/ecu_params.h"
 #include "sizing/report.h"
 #include "sizing/sizing.h"
 
@@ -249,4 +251,61 @@ TEST(SizingRoundTrip, MaxTractionOnPlatformRig) {
               s.r.F_max_N, F_stall, F_N, 100 * (F_N / F_stall - 1), m.dp_bar, m.wheel_rpm);
   EXPECT_LT(m.wheel_rpm, 0.5) << "the wheels must stall";
   EXPECT_NEAR(F_N, F_stall, kRoundTripTol * F_stall);
+}
+
+// The sized design on the whole machine under the AWD controller (issue 25, defect 12): the ECU's
+// calibration follows the sized plant (motors 55 / 17.4 cc, not ecu.xml's 75 / 18), so the front
+// tracks its desired torque within 10 % (the issue's bound; main: 3.0 kNm delivered for 1.1
+// desired) and the axles do not fight: no power back through either axle at any step (< 0.1 kW,
+// as LevelGroundPartLoadNeverFights) and the same adhesion utilisation front and rear: mean
+// traction / normal load per axle within 0.02 (LevelGroundPartLoadNeverFights' bound; main's
+// front +3.2 kN against rear -3.2 kN is 0.07 apart). F1 and F3 at part load,
+// the AWD button at 5 s; the whole run from 1 s after the button (Sync, fill and ramp before).
+TEST(SizingRoundTrip, SizedMachineUnderTheEcu) {
+  const Sized s = sizeThesisDesign();
+  if (const std::string why = whyNotSimulable(s); !why.empty()) GTEST_SKIP() << why;
+  {
+    gs::ParamSet p = gs::loadDefaultParams(GRADER_SIM_MODELS_DIR);
+    p.overrideFromFile(s.design);
+    const gs::ecu::EcuParams e = gs::ecu::loadEcuParams(p);
+    EXPECT_EQ(e.motor_max_displacement_cc, p.get("motor.max_displacement_cc"));
+    EXPECT_EQ(e.motor_min_displacement_cc, p.get("motor.min_displacement_cc"));
+    EXPECT_EQ(e.pump_max_displacement_cc, p.get("pump.max_displacement_cc"));
+  }
+  struct Case { int gear; double throttle; } cases[] = {{1, 50}, {3, 58}};
+  for (const Case& c : cases) {
+    std::ostringstream xml;
+    xml << "<scenario name=\"sized_ecu\" duration=\"14\" timestep=\"0.002\" output_dt=\"0.01\">\n"
+        << "  <terrain type=\"flat\" surface=\"dry_clay_loam\"/>\n  <hydraulics config=\"single_pump_divider\"/>\n"
+        << "  <params file=\"" << s.design << "\"/>\n  <schedule>\n"
+        << "    <at t=\"0\" gear=\"" << c.gear << "\" throttle=\"" << c.throttle << "\" awd=\"0\" mode=\"work\"/>\n"
+        << "    <at t=\"5\" awd=\"1\"/>\n  </schedule>\n</scenario>\n";
+    const gs::Scenario sc = gs::test::scenario("sized_ecu", xml.str());
+    gs::Simulation sim(sc, GRADER_SIM_MODELS_DIR);
+    sim.settle();
+    double err = 0, des = 0, back_W = 0, tf = 0, tr = 0, nf = 0, nr = 0;
+    while (sim.time() < sc.duration_s - 1e-9) {
+      sim.step();
+      const gs::Signals& g = sim.signals();
+      if (g.t_s < 6.0) continue;
+      err += std::fabs(g.hyd.front_torque_actual_Nm - g.hyd.front_torque_desired_Nm);
+      des += g.hyd.front_torque_desired_Nm;
+      const gs::HydraulicSignals h = gs::hydraulicSignals(g);
+      const double rpm = M_PI / 30;
+      back_W = std::max({back_W, -h.wheel_torque_left_Nm * g.wheel_speed_rpm[gs::FL] * rpm,
+                         -h.wheel_torque_right_Nm * g.wheel_speed_rpm[gs::FR] * rpm,
+                         -g.sprocket_torque_left_Nm * g.wheel_speed_rpm[gs::RL_F] * rpm,
+                         -g.sprocket_torque_right_Nm * g.wheel_speed_rpm[gs::RR_F] * rpm});
+      for (int w = 0; w < gs::kWheels; ++w) {
+        (gs::isFront(w) ? tf : tr) += g.traction_N[w];
+        (gs::isFront(w) ? nf : nr) += g.normal_N[w];
+      }
+    }
+    const double du = tf / nf - tr / nr;
+    std::printf("sized design under the ECU, F%d %.0f %%: tracking error %.3f, max back power %.0f W, u_f - u_r %.4f\n",
+                c.gear, c.throttle, err / des, back_W, du);
+    EXPECT_LE(err / des, 0.10) << "F" << c.gear;
+    EXPECT_LT(back_W, 100.0) << "F" << c.gear;
+    EXPECT_LE(std::fabs(du), 0.02) << "F" << c.gear;
+  }
 }

@@ -871,6 +871,37 @@ TEST(EcuLogic, DirectionChangeReleasesThenStrokesThePumpToZero) {
   EXPECT_LT(o.cmd.pump_cmd, 0.0);
 }
 
+// With the front wheel hub sensors (signed), a shuttle takes the new direction as soon as the
+// machine no longer moves against it, whatever its speed: one that already reverses at 2 km/h
+// (above reversal_speed_kmh) is not left waiting (issue 25, defect 3), one still rolling the old
+// way at 2 km/h waits.
+TEST(EcuLogic, DirectionChangeWithWheelSensorsFollowsTheSignedSpeed) {
+  const EcuParams& p = defaultParams();
+  for (const double wheels_kmh : {-2.0, 2.0}) {
+    EcuState s{};
+    Machine mc;
+    engage(p, s, mc);
+    mc.selected_gear = -1;
+    mc.current_gear = -1;
+    mc.speed_kmh = 2.0;  // CCVS1: unsigned
+    mc.travel = wheels_kmh > 0 ? 1 : -1;
+    mc.swash = 0;
+    EcuInput in = inputs(mc);
+    in.front_wheel_sensors = true;
+    in.front_wheel_speed_left_rpm = in.front_wheel_speed_right_rpm = wheels_kmh / 3.6 / p.wheel_radius_m * 60 / (2 * kPi);
+    EcuOutput o;
+    const int n = static_cast<int>((releaseTime(p) + p.release_timeout_s + p.direction_change_time_s + 0.1) / kDt);
+    for (int i = 0; i < n; ++i) o = ecuStep(p, s, in, kDt);
+    if (wheels_kmh < 0) {
+      EXPECT_EQ(o.direction, -1) << "already reversing: the new direction at once";
+      EXPECT_FALSE(o.reasons & kReasonDirectionChange);
+    } else {
+      EXPECT_EQ(o.direction, 1) << "still rolling forward faster than reversal_speed_kmh: wait";
+      EXPECT_TRUE(o.reasons & kReasonDirectionChange);
+    }
+  }
+}
+
 TEST(EcuLogic, ShiftHoldsTheTorqueThenTimesOut) {
   const EcuParams& p = defaultParams();
   EcuState s{};

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/input_error.h"
 #include "core/params.h"
 #include "hydrostatic/ecu/ecu_params.h"
 
@@ -39,6 +40,37 @@ TEST(EcuParams, DualPumpRunsTwoLoopsWithoutADivider) {
   // Everything else is the same calibration.
   EXPECT_EQ(dual.pump_max_displacement_cc, single.pump_max_displacement_cc);
   EXPECT_EQ(dual.motor_max_displacement_cc, single.motor_max_displacement_cc);
+}
+
+// One source (issue 25, defect 12): the ECU's copy of the plant data follows the plant
+// parameters (declared from= in ecu.xml) unless the ecu.* parameter is itself overridden, so a
+// sized design (`size -o`, plant names only) calibrates the ECU, and a mis-calibration is still
+// one override away. Exact copies: no tolerance.
+TEST(EcuParams, PlantKnowledgeFollowsThePlantUnlessOverridden) {
+  ParamSet ps;
+  ps.loadDir(std::string(GRADER_SIM_MODELS_DIR) + "/params");
+  EXPECT_EQ(ps.get("ecu.motor_max_displacement_cc"), ps.get("motor.max_displacement_cc"));
+  ps.set("motor.max_displacement_cc", "55", "design.xml", 3);
+  ps.set("motor.min_displacement_cc", "17.44", "design.xml", 4);
+  ps.set("hub.ratio", "25", "design.xml", 5);
+  const EcuParams p = loadEcuParams(ps);
+  EXPECT_EQ(p.motor_max_displacement_cc, 55);
+  EXPECT_EQ(p.motor_min_displacement_cc, 17.44);
+  EXPECT_EQ(p.hub_ratio, 25);
+  // An explicit ecu.* override is the controller's own calibration: it stays, whichever order
+  // the two sides are set in.
+  ps.set("ecu.motor_max_displacement_cc", "70", "miscal.xml", 1);
+  ps.set("motor.max_displacement_cc", "60", "design.xml", 3);
+  EXPECT_EQ(loadEcuParams(ps).motor_max_displacement_cc, 70);
+  EXPECT_EQ(loadEcuParams(ps).motor_min_displacement_cc, 17.44);
+  // A plant value outside the ECU's range is an error at the plant value's file and line.
+  try {
+    ps.set("motor.min_displacement_cc", "0.5", "design.xml", 4);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("design.xml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ecu.motor_min_displacement_cc"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
