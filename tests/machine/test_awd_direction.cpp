@@ -208,4 +208,43 @@ TEST(AwdAcceptance, LoadedUpshiftKeepsTheAwd) {
   }
 }
 
+// Reverse launches (issue 25, defect 5): accelerating backwards loads the front (the inertia
+// force at the CG height points forward), so the ECU's load-share estimate must rise above the
+// static share, as the real one does, and fall below it in the same launch forwards. R1 and F1
+// at 100 %, level clay loam. Over every Active step with the machine accelerating along its
+// travel by more than 0.5 m/s2 (h a / (L g) = 0.011 of share: beyond the estimate's noise), the
+// mean estimate must lie on the real share's side of s0 and be closer to the real share than s0
+// is (what a transfer term must achieve to be worth having; the estimate lags by its filters, 0.2
+// + 0.3 s, in a 0.4 s launch, so it gets about a third of the way: 0.318 for a real 0.375). Main:
+// 0.282, on the wrong side (the issue's 0.26 for a real 0.39-0.41). (|u_f - u_r| over these launches, 0.3-0.5, is set by the
+// take-up's end: the clutch locks and the rear's torque collapses faster than the front's
+// torque loop follows, forwards as much as backwards; printed, not bounded here.)
+TEST(AwdAcceptance, ReverseLaunchLoadsTheFront) {
+  const ParamSet ps = loadDefaultParams(GRADER_SIM_MODELS_DIR);
+  const double s0 = ps.get("ecu.front_torque_share");
+  for (const int gear : {-1, 1}) {
+    // The throttle ramps 0 -> 100 % over the first second (the schedule interpolates).
+    const std::string rows = "    <at t=\"0\" gear=\"" + std::to_string(gear) + "\" throttle=\"0\" awd=\"1\" mode=\"work\"/>\n"
+                             "    <at t=\"1\" throttle=\"100\"/>\n";
+    double prev_v = NAN, est = 0, real = 0;
+    int n = 0;
+    const Monitor m = runMonitored("launch", awdScenario("launch", 6, kFlat, "single_pump_divider", rows), gear, [&](const Signals& s) {
+      const double v = s.vehicle_speed_kmh / 3.6;
+      const double a = std::isnan(prev_v) ? 0 : gear * (v - prev_v) / 0.002;
+      prev_v = v;
+      if (!is(s, AwdState::Active) || a < 0.5) return;
+      est += hydraulicSignals(s).ecu_load_share;
+      real += (s.normal_N[FL] + s.normal_N[FR]) / (s.normal_N[FL] + s.normal_N[FR] + s.normal_N[RL_F] + s.normal_N[RL_B] + s.normal_N[RR_F] + s.normal_N[RR_B]);
+      ++n;
+    });
+    est /= n, real /= n;
+    std::printf("%s launch: %d accelerating steps, share estimate %.3f, real %.3f (s0 %.2f)\n", gear < 0 ? "R1" : "F1", n, est, real, s0);
+    m.print(gear < 0 ? "R1" : "F1");
+    ASSERT_GT(n, 50) << "the launch must accelerate";
+    EXPECT_GT((est - s0) * (real - s0), 0.0) << "the estimate moves the wrong way, gear " << gear;
+    EXPECT_LT(std::fabs(est - real), std::fabs(real - s0)) << "gear " << gear;
+    EXPECT_EQ(m.closings_against, 0) << gear;
+  }
+}
+
 }  // namespace gs::test
