@@ -196,7 +196,7 @@
          source="[est] creep pressure cut-off: pump destrokes fully over this band above max_pressure_bar"/>
   <!-- issue 25: direction and shifts -->
   <param name="ecu.sync_rollback_limit_rpm" value="300" min="0" max="2000"
-         source="[est] Sync closes the clutches, motors at rest and pump at zero, onto front wheels rolling against the drive slower than this (motor side; 10 wheel rpm, 2.5 km/h): the locked motors at minimum displacement then pump at most 2 x 18 cc x 300 rpm = 10.8 L/min into the stopped pump, which its and the motors' leakage (0.0123 + 2 x 0.0117 L/min/bar) settle at 300 bar with no overshoot (first order, V / (B k) = 0.25 s), below ecu.max_pressure_bar (400 bar: 397 rpm); faster, they stay open"/>
+         source="[est] creep mode (the front the only drive): Sync closes the clutches, motors at rest and pump at zero, onto front wheels rolling against the drive slower than this (motor side; 10 wheel rpm, 2.5 km/h): the locked motors at minimum displacement then pump at most 2 x 18 cc x 300 rpm = 10.8 L/min into the stopped pump, which its and the motors' leakage (0.0123 + 2 x 0.0117 L/min/bar) settle at 300 bar with no overshoot (first order, V / (B k) = 0.25 s), below ecu.max_pressure_bar (400 bar: 397 rpm); faster, they stay open"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
   <param name="ecu_link.ccvs1_wheel_radius_m" from="tyre.rolling_radius_m" value="0.66" min="0.1" max="3"
          source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>

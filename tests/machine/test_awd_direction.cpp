@@ -137,17 +137,23 @@ TEST(AwdAcceptance, CreepFromRestUpTenPercent) {
 // An icy 7 % grade (surface ice, mu 0.12), F1: the rear alone cannot climb it (0.7 x 0.12 <
 // 0.07 + 0.02 rolling) and spins while the machine slides back; the AWD asked at the start, and
 // asked 2 s later with the machine already sliding. The clutches must never close onto front
-// wheels turning against their motors (main: +568 rpm motors onto -111 rpm wheels).
+// wheels turning against their motors (main: +350 rpm motors onto -111 rpm wheels, and +241 onto
+// -139). Asked at rest, they close at once (before the slide) and the front climbs; asked while
+// sliding back, Sync waits with the pump at zero (the pump would have to stroke against the
+// drive to meet the wheels, which the torque law does not), so the machine keeps sliding: no
+// closing, printed.
 TEST(AwdAcceptance, IcyGradeNeverClosesAgainstTheRotation) {
   const char* ice = "<terrain type=\"slope\" grade_percent=\"7\" surface=\"ice\"/>";
-  const char* rows[] = {
-      "    <at t=\"0\" gear=\"1\" throttle=\"60\" awd=\"1\" mode=\"work\"/>\n",
-      "    <at t=\"0\" gear=\"1\" throttle=\"30\" awd=\"0\" mode=\"work\"/>\n    <at t=\"2\" awd=\"1\"/>\n",
+  struct Case { const char* rows; bool engages; } cases[] = {
+      {"    <at t=\"0\" gear=\"1\" throttle=\"60\" awd=\"1\" mode=\"work\"/>\n", true},
+      {"    <at t=\"0\" gear=\"1\" throttle=\"30\" awd=\"0\" mode=\"work\"/>\n    <at t=\"2\" awd=\"1\"/>\n", false},
   };
-  for (const char* r : rows) {
+  for (const Case& c : cases) {
+    const char* r = c.rows;
     const Monitor m = runMonitored("ice7", awdScenario("ice7", 10, ice, "single_pump_divider", r), 1);
     m.print("ice 7 %");
-    EXPECT_GE(m.closings, 1) << r;
+    if (c.engages) EXPECT_GE(m.closings, 1) << r;
+    if (c.engages) EXPECT_LE(m.x_max_back, 0.3) << r;  // engaged before the slide, the front climbs
     EXPECT_EQ(m.closings_against, 0) << r;
     EXPECT_EQ(m.relief_lpm, 0.0) << r;
     EXPECT_EQ(m.cavitation_lpm, 0.0) << r;

@@ -40,11 +40,16 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
     l.w_ref = nloops == 1 ? w_ref_centre : w_scale * (k == 0 ? tr.front_left : tr.front_right);
     if (sync_on_wheels) {
       l.w_ref = nloops == 1 ? 0.5 * (cy.w_wheel[0] + cy.w_wheel[1]) : cy.w_wheel[k];
-      // At rest (forward within the sync band, a sensor count or two) or rolling back slowly (a
-      // start from rest on a grade): aim at rest, i.e. the motors' own speed once they are
-      // stopped or dragged back, so the clutches close with the motors stopped and the stopped
-      // pump holds the wheels hydrostatically; the motors never turn against them.
-      if (l.w_ref < p.sync_band_rpm * kRadpsPerRpm && l.w_ref > -p.sync_rollback_limit_rpm * kRadpsPerRpm)
+      // At rest (within the sync band, a sensor count or two) or, in creep, rolling back slowly
+      // (a start from rest on a grade, where the front is the only drive): aim at rest, i.e. the
+      // motors' own speed once they are stopped or dragged back, so the clutches close with the
+      // motors stopped and the stopped pump holds the wheels hydrostatically; the motors never
+      // turn against them. In work mode the rear drives: a machine already rolling back is left
+      // to it (held by the dragged motors at minimum displacement against a stopped pump, a 30 %
+      // grade cavitated the low side: the charge pump at idle cannot make up the leakage at
+      // 370 bar), and Sync closes once it rolls the drive's way.
+      const double back_limit = s.creep_drive ? p.sync_rollback_limit_rpm : p.sync_band_rpm;
+      if (l.w_ref < p.sync_band_rpm * kRadpsPerRpm && l.w_ref > -back_limit * kRadpsPerRpm)
         l.w_ref = std::fmin(0.0, l.w_meas);
     }
     // Unloaded motors ring against the oil's compliance (a few Hz): Sync judges the mean speed.
