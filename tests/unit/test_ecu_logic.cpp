@@ -875,6 +875,40 @@ TEST(EcuLogic, DirectionChangeReleasesThenStrokesThePumpToZero) {
 // machine no longer moves against it, whatever its speed: one that already reverses at 2 km/h
 // (above reversal_speed_kmh) is not left waiting (issue 25, defect 3), one still rolling the old
 // way at 2 km/h waits.
+// Sync closes the clutches onto the front wheels: with their hub sensors its reference is their
+// own signed speed, not the rear's CCVS1 speed (issue 25, defects 2 and 7). A rear spinning at 5
+// km/h over front wheels at rest: the motors at rest are in sync and the engagement completes
+// within its hold; front wheels sliding back at 1 km/h in work mode: the pump stays at zero and
+// the clutches open (never closed against the rotation); the same slide in creep, within
+// sync_rollback_limit_rpm: closed with the motors at rest.
+TEST(EcuLogic, SyncAimsAtTheFrontWheelsOwnSignedSpeed) {
+  const EcuParams& p = defaultParams();
+  auto wheelRpm = [&](double kmh) { return kmh / 3.6 / p.wheel_radius_m * 60 / (2 * kPi); };
+  struct Case { Mode mode; int gear; double front_kmh; bool closes; } cases[] = {
+      {Mode::WorkTravel, 1, 0.0, true}, {Mode::WorkTravel, 1, -1.0, false}, {Mode::Creep, 0, -1.0, true}};
+  for (const Case& c : cases) {
+    EcuState s{};
+    Machine mc;
+    mc.mode = c.mode;
+    mc.selected_gear = mc.current_gear = c.gear;
+    mc.lever = 1;
+    mc.speed_kmh = 5.0;            // the rear wheels' speed, spinning
+    mc.nL_rpm = mc.nR_rpm = 0.0;   // the motors at rest
+    EcuInput in = inputs(mc);
+    in.front_wheel_sensors = true;
+    in.front_wheel_speed_left_rpm = in.front_wheel_speed_right_rpm = wheelRpm(c.front_kmh);
+    bool closed = false, stroked = false;
+    const int n = static_cast<int>((p.sync_hold_s + p.clutch_fill_time_s + 0.2) / kDt);
+    for (int i = 0; i < n; ++i) {
+      const EcuOutput o = ecuStep(p, s, in, kDt);
+      closed = closed || o.cmd.clutch_valve;
+      stroked = stroked || (o.state == AwdState::Sync && o.cmd.pump_cmd != 0);
+    }
+    EXPECT_EQ(closed, c.closes) << "mode " << static_cast<int>(c.mode) << ", front " << c.front_kmh << " km/h";
+    if (!c.closes) EXPECT_FALSE(stroked) << "the pump must stay at zero while the wheels roll against the drive";
+  }
+}
+
 TEST(EcuLogic, DirectionChangeWithWheelSensorsFollowsTheSignedSpeed) {
   const EcuParams& p = defaultParams();
   for (const double wheels_kmh : {-2.0, 2.0}) {
