@@ -16,6 +16,7 @@
 #include <string>
 
 #include "../common/harness.h"
+#include "sim/energy_ledger.h"
 #include "sim/runner.h"
 
 using namespace gs;
@@ -68,4 +69,32 @@ TEST(EnergyLedger, FuelHeatAndDrawbarWorkAddUp) {
   EXPECT_NEAR(j["fuel_per_km_l"].get<double>(), fuelL / (dist / 1000), 1e-9);
   EXPECT_NEAR(j["fuel_per_drawbar_work_l_per_kNkm"].get<double>(), fuelL / (j["drawbar_work_kJ"].get<double>() / 1000), 1e-9);
   EXPECT_NEAR(j["fuel_rate_mean_lph"].get<double>(), fuelL / (10.0 / 3600), 1e-9);
+}
+
+// hydraulic_efficiency whichever way the power flows (issue 25, minor): delivered over supplied
+// hydraulic energy. Fed by hand (closed form): 2 s of the pump driving (in 10 kW, out 8 kW), then
+// 1 s of the wheels driving back (the motors supply 6 kW, the pump takes 4.5 kW back to the
+// engine: in -4.5, out -6). Net out / in would be (16 - 6) / (20 - 4.5) = 0.645, a figure of
+// nothing; delivered / supplied = (16 + 4.5) / (20 + 6) = 0.788. Only back-flow: 4.5 / 6 = 0.75
+// (net out / in read 0 there before).
+TEST(EnergyLedger, HydraulicEfficiencyWhicheverWayThePowerFlows) {
+  const double dt = 0.002;
+  auto feed = [&](gs::EnergyLedger& l, double in_kW, double out_kW, double seconds) {
+    gs::Signals s;
+    s.hyd.hydraulic_power_in_kW = in_kW;
+    s.hyd.hydraulic_power_out_kW = out_kW;
+    for (int i = 0; i < static_cast<int>(seconds / dt + 0.5); ++i) l.add(s, dt);
+  };
+  gs::EnergyLedger both(0.835, 42.8e6);
+  feed(both, 10, 8, 2);
+  feed(both, -4.5, -6, 1);
+  const nlohmann::json j = both.json(0, 3);
+  // Rectangle sums of constants: exact but for the double sums' rounding (1e-12 relative).
+  EXPECT_NEAR(j["hydraulic_energy_supplied_kJ"].get<double>(), 26.0, 1e-9);
+  EXPECT_NEAR(j["hydraulic_energy_delivered_kJ"].get<double>(), 20.5, 1e-9);
+  EXPECT_NEAR(j["hydraulic_efficiency"].get<double>(), 20.5 / 26.0, 1e-12);
+  EXPECT_NEAR(j["hydraulic_energy_in_kJ"].get<double>(), 15.5, 1e-9);  // the net figures stay as they were
+  gs::EnergyLedger back(0.835, 42.8e6);
+  feed(back, -4.5, -6, 1);
+  EXPECT_NEAR(back.json(0, 1)["hydraulic_efficiency"].get<double>(), 0.75, 1e-12);
 }
