@@ -833,7 +833,9 @@ TEST(EcuLogic, DirectionChangeReleasesThenStrokesThePumpToZero) {
   EcuOutput o = engage(p, s, mc);
   ASSERT_EQ(o.cmd.fr_valve, 1);
   mc.swash = o.cmd.pump_cmd;  // the swashplate is still stroked forward
-  // Shuttle to R1: the transmission opens (current 0), selected -1.
+  // Shuttle to R1: the transmission opens (current 0), selected -1; the machine still rolls
+  // forward (its motors turn forward).
+  mc.travel = 1;
   mc.selected_gear = -1;
   mc.current_gear = 0;
   o = run(p, s, mc, kDt);
@@ -863,9 +865,75 @@ TEST(EcuLogic, DirectionChangeReleasesThenStrokesThePumpToZero) {
   EXPECT_EQ(o.cmd.fr_valve, -1);
   EXPECT_EQ(o.cmd.front_torque_desired_Nm, 0.0);
   mc.current_gear = -1;
+  mc.travel = -1;  // reversing now
   ASSERT_GT(runUntil(p, s, mc, AwdState::Active, 2 * engagementTime(p), &o), 0);
   EXPECT_EQ(o.cmd.fr_valve, -1);
   EXPECT_LT(o.cmd.pump_cmd, 0.0);
+}
+
+// With the front wheel hub sensors (signed), a shuttle takes the new direction as soon as the
+// machine no longer moves against it, whatever its speed: one that already reverses at 2 km/h
+// (above reversal_speed_kmh) is not left waiting (issue 25, defect 3), one still rolling the old
+// way at 2 km/h waits.
+// Sync closes the clutches onto the front wheels: with their hub sensors its reference is their
+// own signed speed, not the rear's CCVS1 speed (issue 25, defects 2 and 7). A rear spinning at 5
+// km/h over front wheels at rest: the motors at rest are in sync and the engagement completes
+// within its hold; front wheels sliding back at 1 km/h in work mode: the pump stays at zero and
+// the clutches open (never closed against the rotation); the same slide in creep, within
+// sync_rollback_limit_rpm: closed with the motors at rest.
+TEST(EcuLogic, SyncAimsAtTheFrontWheelsOwnSignedSpeed) {
+  const EcuParams& p = defaultParams();
+  auto wheelRpm = [&](double kmh) { return kmh / 3.6 / p.wheel_radius_m * 60 / (2 * kPi); };
+  struct Case { Mode mode; int gear; double front_kmh; bool closes; } cases[] = {
+      {Mode::WorkTravel, 1, 0.0, true}, {Mode::WorkTravel, 1, -1.0, false}, {Mode::Creep, 0, -1.0, true}};
+  for (const Case& c : cases) {
+    EcuState s{};
+    Machine mc;
+    mc.mode = c.mode;
+    mc.selected_gear = mc.current_gear = c.gear;
+    mc.lever = 1;
+    mc.speed_kmh = 5.0;            // the rear wheels' speed, spinning
+    mc.nL_rpm = mc.nR_rpm = 0.0;   // the motors at rest
+    EcuInput in = inputs(mc);
+    in.front_wheel_sensors = true;
+    in.front_wheel_speed_left_rpm = in.front_wheel_speed_right_rpm = wheelRpm(c.front_kmh);
+    bool closed = false, stroked = false;
+    const int n = static_cast<int>((p.sync_hold_s + p.clutch_fill_time_s + 0.2) / kDt);
+    for (int i = 0; i < n; ++i) {
+      const EcuOutput o = ecuStep(p, s, in, kDt);
+      closed = closed || o.cmd.clutch_valve;
+      stroked = stroked || (o.state == AwdState::Sync && o.cmd.pump_cmd != 0);
+    }
+    EXPECT_EQ(closed, c.closes) << "mode " << static_cast<int>(c.mode) << ", front " << c.front_kmh << " km/h";
+    if (!c.closes) EXPECT_FALSE(stroked) << "the pump must stay at zero while the wheels roll against the drive";
+  }
+}
+
+TEST(EcuLogic, DirectionChangeWithWheelSensorsFollowsTheSignedSpeed) {
+  const EcuParams& p = defaultParams();
+  for (const double wheels_kmh : {-2.0, 2.0}) {
+    EcuState s{};
+    Machine mc;
+    engage(p, s, mc);
+    mc.selected_gear = -1;
+    mc.current_gear = -1;
+    mc.speed_kmh = 2.0;  // CCVS1: unsigned
+    mc.travel = wheels_kmh > 0 ? 1 : -1;
+    mc.swash = 0;
+    EcuInput in = inputs(mc);
+    in.front_wheel_sensors = true;
+    in.front_wheel_speed_left_rpm = in.front_wheel_speed_right_rpm = wheels_kmh / 3.6 / p.wheel_radius_m * 60 / (2 * kPi);
+    EcuOutput o;
+    const int n = static_cast<int>((releaseTime(p) + p.release_timeout_s + p.direction_change_time_s + 0.1) / kDt);
+    for (int i = 0; i < n; ++i) o = ecuStep(p, s, in, kDt);
+    if (wheels_kmh < 0) {
+      EXPECT_EQ(o.direction, -1) << "already reversing: the new direction at once";
+      EXPECT_FALSE(o.reasons & kReasonDirectionChange);
+    } else {
+      EXPECT_EQ(o.direction, 1) << "still rolling forward faster than reversal_speed_kmh: wait";
+      EXPECT_TRUE(o.reasons & kReasonDirectionChange);
+    }
+  }
 }
 
 TEST(EcuLogic, ShiftHoldsTheTorqueThenTimesOut) {

@@ -122,6 +122,8 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   GS_ECU_SCALAR(lug_band_rpm);
   GS_ECU_SCALAR(engine_idle_speed_rpm);
   GS_ECU_SCALAR(engine_speed_per_pedal_pct_rpm);
+  // issue 25: direction and shifts
+  GS_ECU_SCALAR(sync_rollback_limit_rpm);
 #undef GS_ECU_SCALAR
   p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
   p.geometry.articulation_to_front_axle_m = get("articulation_to_front_axle_m");
