@@ -75,8 +75,13 @@ void Simulation::settle() {
   signals_ = vehicle_->signals();
   signals_.hyd = hyd_;
   signals_.drive_detail = driveDetail_;
-  // The t = 0 row shows the schedule's inputs at t = 0, not the settle's held brakes.
+  // The t = 0 row shows the schedule's inputs at t = 0, not the settle's held brakes; a hill
+  // start begins as it settled, brakes held and the inching pedal down (hill_start.h).
   signals_.in = inputsAt(nullptr);
+  if (signals_.in.hill_start) {
+    signals_.in.brake_pct = hold.brake_pct;
+    signals_.in.inching_pct = 100;
+  }
   monitor_ = EventMonitor(sc_.params);
   monitor_.begin(signals_);
   settled_ = true;

@@ -180,6 +180,10 @@ struct EcuParams {
   double engine_speed_per_pedal_pct_rpm = 0;
   // issue 25: direction and shifts
   double sync_rollback_limit_rpm = 0;  // Sync may close onto wheels rolling back slower than this (motor side)
+  // issue 25: power circulation at take-up ends and shifts
+  double torque_integral_band = 0;       // the integral trim integrates only within this error fraction of T*
+  double engine_inertia_kgm2 = 0;        // the rear's torque is the engine's less what its inertia takes
+  double engine_accel_filter_time_s = 0;  //   (J dw_e/dt, the engine speed's rate filtered over this)
 };
 
 // Inputs of one cycle: the latest J1939 frames and the ECU's own I/O.
@@ -288,6 +292,9 @@ struct EcuState {
   bool dp_init = false;
   double dp_filt_Pa[2] = {0, 0};  // low-passed pump dp per loop (its rate for the cut-off) [Pa]
   double lug_cut = 0;           // power regulation's cut of the front torque (0 = none)
+  // issue 25: power circulation at take-up ends and shifts
+  double we_prev = 0;           // last cycle's engine speed [rad/s] (0 = not started)
+  double we_accel = 0;          // its filtered rate [rad/s^2]
 };
 
 // One control cycle of dt seconds (dt > 0). Pure: output from (params, state, input) only.

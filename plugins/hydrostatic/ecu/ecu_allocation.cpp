@@ -48,7 +48,11 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
       // to it (held by the dragged motors at minimum displacement against a stopped pump, a 30 %
       // grade cavitated the low side: the charge pump at idle cannot make up the leakage at
       // 370 bar), and Sync closes once it rolls the drive's way.
-      const double back_limit = s.creep_drive ? p.sync_rollback_limit_rpm : p.sync_band_rpm;
+      // Braked (a hill start, a machine parked on the grade with its drive engaged: the tandem
+      // brakes hold most of it) the front engages onto the slow creep back as in creep mode, so
+      // it holds its share hydrostatically from the start.
+      const bool braked_hold = cy.brake && cy.kmh <= p.brake_standstill_kmh;
+      const double back_limit = s.creep_drive || braked_hold ? p.sync_rollback_limit_rpm : p.sync_band_rpm;
       if (l.w_ref < p.sync_band_rpm * kRadpsPerRpm && l.w_ref > -back_limit * kRadpsPerRpm)
         l.w_ref = std::fmin(0.0, l.w_meas);
     }
@@ -106,10 +110,19 @@ void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, Ec
   const double kf = share_now / (1.0 - share_now);
   const double g = rearRatio(p, cur);
   double& T_rear = cy.T_rear;
+  // The engine's inertia takes J dw_e/dt of its torque before the clutch (thesis eq. 3.2): in the
+  // driveline's ~2 Hz swing and at a take-up's end the rear's torque swings through zero while
+  // the net torque the frames report does not, and a front following the frames pushed against
+  // a rear that was braking.
+  const double we_raw = s.we_prev > 0 ? (cy.we - s.we_prev) / dt : 0.0;
+  s.we_accel += dt / (p.engine_accel_filter_time_s + dt) * (we_raw - s.we_accel);
+  s.we_prev = cy.we;
+  const double inertia_Nm = p.engine_inertia_kgm2 * s.we_accel;
   if (!shifting && g > 0) {
     const double G = g * p.driveline_efficiency;
-    T_rear = (net_Nm - T0) * G / (1.0 + kf * G * a_load);
-    if (T_rear < 0 && !p.hydrostatic_retarding) T_rear = (net_Nm - T0) * G;  // no front torque
+    const double net = net_Nm - inertia_Nm;
+    T_rear = (net - T0) * G / (1.0 + kf * G * a_load);
+    if (T_rear < 0 && !p.hydrostatic_retarding) T_rear = (net - T0) * G;  // no front torque
     s.held_torque_Nm = T_rear;
     o.net_engine_torque_Nm = T_rear / G;
   } else {

@@ -124,6 +124,10 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   GS_ECU_SCALAR(engine_speed_per_pedal_pct_rpm);
   // issue 25: direction and shifts
   GS_ECU_SCALAR(sync_rollback_limit_rpm);
+  // issue 25: power circulation at take-up ends and shifts
+  GS_ECU_SCALAR(torque_integral_band);
+  GS_ECU_SCALAR(engine_inertia_kgm2);
+  GS_ECU_SCALAR(engine_accel_filter_time_s);
 #undef GS_ECU_SCALAR
   p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
   p.geometry.articulation_to_front_axle_m = get("articulation_to_front_axle_m");
