@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "core/input_error.h"
+#include "core/stop_signal.h"
 #include "render/camera.h"
 #include "render/hud.h"
 #include "render/plots.h"
@@ -62,6 +63,7 @@ int run(const RunArgs& a) {
     opt.observers.push_back(rec.get());
     opt.progress = false;  // the recorder's bar (frames, fps) replaces the runner's
   }
+  installStopHandlers();  // SIGINT/SIGTERM: whole rows, an incomplete summary, exit 128 + signal
   const nlohmann::json s = runScenario(sc, modelsDir(), opt);
   // The run is complete and its files are written: a figure that cannot be drawn is a warning,
   // never a failed run (exit 3 means the simulation failed).

@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "core/input_error.h"
+#include "core/stop_signal.h"
 #include "sweep/sweep.h"
 
 namespace gs::cli {
@@ -87,6 +88,7 @@ Command addSweepCommand(CLI::App& app) {
             o.out_dir = out;
             o.progress = !a->quiet;
             o.quiet = a->quiet;
+            installStopHandlers();  // SIGINT/SIGTERM: finished rows kept, no shard.json, exit 128 + signal
             const SweepOutcome r = runSweep(spec, runs, o);
             if (!a->quiet)
               std::printf("sweep %s: %zu of %zu runs (%zu failed) in %.1f s with -j %d: %.1f runs/min -> %s/sweep.csv\n",

@@ -1,7 +1,8 @@
 #pragma once
 // Each grader-sim subcommand lives in its own file: add<Name>Command registers its subcommand and
 // options and returns it with the function main() calls when it was chosen. That function
-// returns the exit code (0 ok) or throws InputError (exit 2) or SimulationError (exit 3).
+// returns the exit code (0 ok) or throws InputError (exit 2), SimulationError (exit 3),
+// OutputError (exit 5) or Terminated (exit 128 + signal).
 #include <CLI/CLI.hpp>
 
 #include <functional>

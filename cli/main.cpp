@@ -1,5 +1,6 @@
 // grader-sim: command-line entry point (docs/design.md section 4).
-// Exit codes: 0 success, 2 bad input, 3 simulation failed.
+// Exit codes: 0 success, 2 bad input, 3 simulation failed, 5 an output could not be written,
+// 128 + signal when SIGINT/SIGTERM stopped a run (130, 143).
 #include <unistd.h>
 
 #include <cstdio>
@@ -76,6 +77,12 @@ int main(int argc, char** argv) {
   } catch (const gs::SimulationError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 3;
+  } catch (const gs::OutputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 5;
+  } catch (const gs::Terminated& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 128 + e.sig;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());
     return 3;

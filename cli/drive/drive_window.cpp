@@ -3,7 +3,6 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +11,7 @@
 #include <memory>
 
 #include "core/input_error.h"
+#include "core/stop_signal.h"
 #include "cli/drive/png_writer.h"
 #include "render/flag_error.h"
 #include "render/hud.h"
@@ -27,10 +27,6 @@ namespace {
 constexpr double kFrameS = 1.0 / 30;  // one frame; at speed 0 also the simulated time per frame
 constexpr int kMaxGeom = 2000;
 const char* const kCameras[] = {"chase", "front", "side", "top", "wheel"};
-
-// Ctrl-C in the terminal ends the drive as Esc does, so the files are still written.
-volatile std::sig_atomic_t interrupted = 0;
-void onInterrupt(int) { interrupted = 1; }
 
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -164,15 +160,17 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
     }
   };
 
-  interrupted = 0;
-  std::signal(SIGINT, onInterrupt);
+  // Ctrl-C in the terminal or SIGTERM ends the drive at the end of a step, its files written
+  // with "complete": false, "terminated" (exit 128 + signal); Esc and the window's close are
+  // the normal end.
+  installStopHandlers();
   try {
     sim.settle();
     log.begin(sim);
     wall0 = rateWall = wallNow();
     while (!quit) {
       glfwPollEvents();
-      if (glfwWindowShouldClose(win.get()) || interrupted) quit = true;
+      if (glfwWindowShouldClose(win.get()) || stopRequested()) quit = true;
       while (!live.q.empty()) {
         handle(live.q.front());
         live.q.pop_front();
@@ -186,6 +184,7 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
         while (!quit && !paused && sim.time() < target - eps) {
           while (nextKey < opt.keys.size() && opt.keys[nextKey].t_s <= sim.time() + eps) handle(opt.keys[nextKey++]);
           if (opt.exit_at >= 0 && sim.time() >= opt.exit_at - eps) quit = true;
+          if (stopRequested()) quit = true;
           if (quit || paused) break;
           ctl.update(dt, sim.currentInputs());
           sim.overrideInputs(ctl.override());
@@ -241,12 +240,23 @@ nlohmann::json drive(const Scenario& sc, const std::string& modelsDir, const Dri
       glfwSwapBuffers(win.get());
     }
   } catch (const SimulationError& e) {
-    std::signal(SIGINT, SIG_DFL);
     log.fail(sim, e);
     throw;
+  } catch (const OutputError& e) {
+    log.outputFailed(sim, e);
+    throw;
   }
-  std::signal(SIGINT, SIG_DFL);
-  return log.finish(sim, sim.time());
+  try {
+    if (const int sig = stopRequested()) {
+      log.terminated(sim, sig);
+      throw Terminated(sig, std::string("terminated by ") + signalName(sig) + " at t=" + formatTime(sim.time()) +
+                                " s: " + opt.out_dir + "/summary.json says \"complete\": false");
+    }
+    return log.finish(sim, sim.time());
+  } catch (const OutputError& e) {
+    log.outputFailed(sim, e);
+    throw;
+  }
 }
 
 }  // namespace gs::drive

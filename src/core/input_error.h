@@ -1,7 +1,9 @@
 #pragma once
 // Bad user input: always reported as one line "FILE:LINE: what (got VALUE, expected ...)", exit 2.
 // Line 0 means the fault is the file (or flag) as a whole (missing, unreadable): "FILE: what".
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -54,6 +56,25 @@ class SimulationError : public std::runtime_error {
         t_s(t_s), cause(cause) {}
   double t_s;
   std::string cause;
+};
+
+// An output that could not be written whole (disk full, I/O error, a failed rename): exit 5.
+// One line naming the file and the system's reason; the rows written before it are whole, and
+// summary.json says "complete": false with "output_failure" where it can still be written.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(const std::string& path, const std::string& what, int err)
+      : std::runtime_error(path + ": " + what + " (" + std::strerror(err) + ")"), path(path), err(err) {}
+  std::string path;
+  int err;
+};
+
+// The run was stopped by SIGINT or SIGTERM at the end of a step (core/stop_signal.h): exit
+// 128 + signal. The files hold whole rows; summary.json says "complete": false, "terminated".
+class Terminated : public std::runtime_error {
+ public:
+  Terminated(int sig, const std::string& what) : std::runtime_error(what), sig(sig) {}
+  int sig;
 };
 
 }  // namespace gs

@@ -5,10 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
+#include "core/dir_lock.h"
 #include "core/files.h"
 #include "core/input_error.h"
 #include "core/progress.h"
+#include "core/stop_signal.h"
 #include "sim/energy_ledger.h"
 #include "sim/run_metrics.h"
 #include "sim/simulation.h"
@@ -26,7 +29,11 @@ RunLog::RunLog(const Simulation& sim, const RunOptions& opt)
     : dir_(opt.out_dir), metrics_(std::make_unique<RunMetrics>()) {
   const Scenario& sc = sim.scenario();
   makeDirs(dir_);
+  lock_ = std::make_unique<DirLock>(dir_);
+  // In progress first: from here on a kill leaves a summary that says the run is not complete.
+  writeJson(dir_ + "/summary.json", {{"scenario", sc.name}, {"complete", false}, {"in_progress", true}});
   if (opt.write_csv) csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv");
+  else removeFile(dir_ + "/timeseries.csv");  // an older run's rows are not this run's
   const double dt = sim.model()->opt.timestep;
   every_ = std::max(1L, std::lround(sc.output_dt_s / dt));
   dt_ = dt;
@@ -59,12 +66,34 @@ void RunLog::onStep(const Simulation& sim) {
   metrics_->sample(sim.signals());
 }
 
-void RunLog::fail(const Simulation& sim, const SimulationError& e) {
-  if (csv_) csv_->close();
+void RunLog::writeIncomplete(const Simulation& sim) {
   j_["complete"] = false;
-  j_["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
   j_["steps"] = sim.steps();
   writeJson(dir_ + "/summary.json", j_);
+}
+
+void RunLog::fail(const Simulation& sim, const SimulationError& e) {
+  if (csv_) csv_->close();
+  j_["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
+  writeIncomplete(sim);
+}
+
+void RunLog::outputFailed(const Simulation& sim, const OutputError& e) {
+  csv_.reset();  // as it is: its last whole row is on disk, a further write would fail again
+  j_["output_failure"] = {{"t_s", sim.time()}, {"file", e.path}, {"reason", std::strerror(e.err)}};
+  try {
+    writeIncomplete(sim);
+  } catch (const OutputError&) {
+    // The disk is still full: the in-progress summary written at the start stays, and says
+    // "complete": false; the error being reported is the first one.
+  }
+}
+
+void RunLog::terminated(const Simulation& sim, int sig) {
+  if (csv_) csv_->close();
+  j_["terminated"] = signalName(sig);
+  j_["terminated_t_s"] = sim.time();
+  writeIncomplete(sim);
 }
 
 nlohmann::json RunLog::finish(const Simulation& sim, double duration_s) {
@@ -91,11 +120,13 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   const long nSteps = std::lround(sc.duration_s / dt);
   const auto t0 = std::chrono::steady_clock::now();
   const bool tty = opt.progress && isatty(STDERR_FILENO);
+  int stopped = 0;  // the signal that stopped the run at the end of a step
   try {
     sim.settle();
     log.begin(sim);
     for (StepObserver* o : opt.observers) o->begin(sim);
     for (long k = 1; k <= nSteps; ++k) {
+      if ((stopped = stopRequested()) != 0) break;
       sim.step();
       for (StepObserver* o : opt.observers) o->onStep(sim);
       log.onStep(sim);
@@ -111,10 +142,32 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
     log.fail(sim, e);
     if (tty) std::fprintf(stderr, "\n");
     throw;
+  } catch (const OutputError& e) {
+    for (StepObserver* o : opt.observers) o->end(sim, false);
+    log.outputFailed(sim, e);
+    if (tty) std::fprintf(stderr, "\n");
+    throw;
   }
   if (tty) clearProgress();
+  if (const int sig = stopped) {
+    for (StepObserver* o : opt.observers) o->end(sim, false);
+    try {
+      log.terminated(sim, sig);
+    } catch (const OutputError& e) {
+      log.outputFailed(sim, e);
+      throw;
+    }
+    throw Terminated(sig, std::string("terminated by ") + signalName(sig) + " at t=" + formatTime(sim.time()) +
+                              " s: " + log.dir() + "/summary.json says \"complete\": false");
+  }
   for (StepObserver* o : opt.observers) o->end(sim, true);
-  nlohmann::json j = log.finish(sim, sc.duration_s);
+  nlohmann::json j;
+  try {
+    j = log.finish(sim, sc.duration_s);
+  } catch (const OutputError& e) {
+    log.outputFailed(sim, e);
+    throw;
+  }
   if (opt.metrics) j.update(log.metrics().metrics());
   return j;
 }

@@ -31,6 +31,8 @@ struct RunOptions {
   std::vector<StepObserver*> observers;
 };
 
+class DirLock;
+class OutputError;
 class SimulationError;
 class TimeseriesWriter;
 
@@ -41,7 +43,10 @@ class RunMetrics;
 
 class RunLog {
  public:
-  // Makes the directory and opens timeseries.csv (InputError when it cannot).
+  // Makes the directory (InputError when it cannot), locks it (InputError naming the holder when
+  // another writer has it), marks it in progress (summary.json replaced by one that says
+  // "complete": false, "in_progress": true, so no older complete summary sits beside new rows)
+  // and creates timeseries.csv (OutputError when it cannot).
   RunLog(const Simulation& sim, const RunOptions& opt);
   ~RunLog();
   void begin(const Simulation& sim);   // after settle(): the t = 0 row
@@ -51,9 +56,18 @@ class RunLog {
   const RunMetrics& metrics() const { return *metrics_; }
   // The run failed: closes the CSV, writes the summary with "complete": false.
   void fail(const Simulation& sim, const SimulationError& e);
+  // An output could not be written: the CSV is left on its last whole row and the summary says
+  // "complete": false with "output_failure" (file, reason), when it can still be written.
+  void outputFailed(const Simulation& sim, const OutputError& e);
+  // Stopped by a signal at the end of a step: closes the CSV (checked: OutputError) and writes
+  // the summary with "complete": false and "terminated": "SIGTERM" (or "SIGINT").
+  void terminated(const Simulation& sim, int sig);
+  const std::string& dir() const { return dir_; }
 
  private:
+  void writeIncomplete(const Simulation& sim);
   std::string dir_;
+  std::unique_ptr<DirLock> lock_;
   std::unique_ptr<TimeseriesWriter> csv_;
   std::unique_ptr<RunMetrics> metrics_;
   std::unique_ptr<EnergyLedger> ledger_;
@@ -65,7 +79,9 @@ class RunLog {
 
 // Runs the scenario; returns the summary (also written to DIR/summary.json). Throws InputError
 // before anything is written; on SimulationError the files written so far are closed and the
-// summary says "complete": false with the time and cause, then the error is rethrown.
+// summary says "complete": false with the time and cause, then the error is rethrown. A failed
+// write throws OutputError (summary: "output_failure"); SIGINT/SIGTERM (core/stop_signal.h)
+// stop it at the end of a step and throw Terminated (summary: "terminated").
 nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt);
 
 }  // namespace gs

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/input_error.h"
+#include "core/files.h"
 #include "sim/drive_registry.h"
 
 namespace gs {
@@ -129,17 +129,18 @@ std::string TimeseriesWriter::header() {
   return h;
 }
 
-TimeseriesWriter::TimeseriesWriter(const std::string& path) : path_(path) {
-  f_ = std::fopen(path.c_str(), "wb");
-  if (!f_) throw InputError(path, 0, "cannot write the output file");
-  std::fprintf(f_, "%s\n", header().c_str());
+TimeseriesWriter::TimeseriesWriter(const std::string& path) : f_(std::make_unique<OutputFile>(path)) {
+  const std::string h = header() + "\n";
+  f_->write(h.data(), h.size());
 }
 
-TimeseriesWriter::~TimeseriesWriter() { close(); }
+// Quietly: a destructor runs on the way out of an error already being reported.
+TimeseriesWriter::~TimeseriesWriter() = default;
 
 void TimeseriesWriter::close() {
-  if (f_) std::fclose(f_);
-  f_ = nullptr;
+  if (!f_) return;
+  std::unique_ptr<OutputFile> f = std::move(f_);
+  f->close();
 }
 
 void TimeseriesWriter::write(const Signals& s) {
@@ -153,7 +154,8 @@ void TimeseriesWriter::write(const Signals& s) {
     *p++ = ',';
   }
   p[-1] = '\n';
-  std::fwrite(buf, 1, static_cast<size_t>(p - buf), f_);
+  if (!f_) return;  // closed after a failed write: the run is already being stopped
+  f_->write(buf, static_cast<size_t>(p - buf));
 }
 
 }  // namespace gs

@@ -1,7 +1,7 @@
 #pragma once
 // timeseries.csv (docs/design.md section 4): one header row, one row per output sample; every column
 // name carries its unit. Fixed printf formats keep reruns byte-identical.
-#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,17 +21,20 @@ struct TimeseriesColumn {
 // Every column of timeseries.csv, in file order (the Python module reads the same table).
 const std::vector<TimeseriesColumn>& timeseriesColumns();
 
+class OutputFile;
+
+// Every write is checked (core/files.h): a row that cannot be written throws OutputError and
+// the file ends on the last whole row; close() flushes and syncs, checked too.
 class TimeseriesWriter {
  public:
-  explicit TimeseriesWriter(const std::string& path);  // throws InputError if it cannot open
+  explicit TimeseriesWriter(const std::string& path);  // OutputError if it cannot be created
   ~TimeseriesWriter();
   void write(const Signals& s);
   void close();
   static std::string header();
 
  private:
-  std::FILE* f_ = nullptr;
-  std::string path_;
+  std::unique_ptr<OutputFile> f_;
 };
 
 }  // namespace gs

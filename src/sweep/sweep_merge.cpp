@@ -1,10 +1,14 @@
 // Joins the shard directories of one sweep into the bytes of an unsharded run, refusing shards
 // of other inputs, rewritten shards with other results and incomplete sets.
+#include <algorithm>
+#include <climits>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "core/dir_lock.h"
 #include "core/files.h"
 #include "core/input_error.h"
 #include "sweep/sweep.h"
@@ -33,6 +37,92 @@ std::size_t rowIndex(const std::string& row, const std::string& file, int line) 
   return v;
 }
 
+// The line of shard.json where "key" appears (1 when it does not), for one-line errors.
+int lineOf(const std::string& text, const std::string& key) {
+  const auto pos = text.find("\"" + key + "\"");
+  return pos == std::string::npos ? 1 : 1 + int(std::count(text.begin(), text.begin() + long(pos), '\n'));
+}
+
+// shard.json read strictly: an object with these keys of these types and ranges, or a one-line
+// InputError naming the file and the line (never a crash or an "internal error").
+struct ShardMeta {
+  std::string sweep, header, inputs, csvHash;
+  long runs = 0, shard = 0, shards = 0;
+  nlohmann::json writes = nlohmann::json::array();
+};
+
+ShardMeta readShardMeta(const std::string& mp, const std::string& d) {
+  std::ifstream f(mp, std::ios::binary);
+  if (!f) throw InputError(mp, 0, "cannot read file (the shard did not finish, or " + d + " is not a sweep output directory)");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    throw InputError(mp, 1 + int(std::count(text.begin(), text.begin() + long(at), '\n')),
+                     "malformed shard.json (got invalid JSON, expected the file a sweep shard writes)");
+  }
+  if (!m.is_object()) throw InputError(mp, 1, "malformed shard.json (got " + std::string(m.type_name()) + ", expected an object)");
+  auto str = [&](const char* k, bool required) {
+    if (!m.contains(k)) {
+      if (required) throw InputError(mp, 1, std::string("malformed shard.json (missing \"") + k + "\", expected sweep, runs, shard, shards, header)");
+      return std::string();
+    }
+    if (!m[k].is_string())
+      throw InputError(mp, lineOf(text, k), std::string("wrong type of \"") + k + "\" (got " + m[k].type_name() + ", expected a string)");
+    return m[k].get<std::string>();
+  };
+  auto integer = [&](const char* k, long lo, long hi) {
+    if (!m.contains(k)) throw InputError(mp, 1, std::string("malformed shard.json (missing \"") + k + "\", expected sweep, runs, shard, shards, header)");
+    const nlohmann::json& v = m[k];
+    if (!v.is_number_integer())
+      throw InputError(mp, lineOf(text, k), std::string("wrong type of \"") + k + "\" (got " + v.dump() + ", expected an integer)");
+    const long long x = v.is_number_unsigned() && v.get<unsigned long long>() > (unsigned long long)LLONG_MAX ? LLONG_MAX : v.get<long long>();
+    if (x < lo || x > hi)
+      throw InputError(mp, lineOf(text, k), std::string("\"") + k + "\" out of range (got " + v.dump() + ", expected " +
+                                                std::to_string(lo) + " .. " + std::to_string(hi) + ")");
+    return long(x);
+  };
+  ShardMeta s;
+  s.sweep = str("sweep", true);
+  s.header = str("header", true);
+  s.inputs = str("inputs_fnv1a64", false);
+  s.csvHash = str("sweep_csv_fnv1a64", false);
+  s.runs = integer("runs", 1, long(kMaxSweepRuns));
+  s.shards = integer("shards", 1, 1000000);
+  s.shard = integer("shard", 0, s.shards - 1);
+  if (m.contains("writes")) {
+    const nlohmann::json& w = m["writes"];
+    if (!w.is_array()) throw InputError(mp, lineOf(text, "writes"), std::string("wrong type of \"writes\" (got ") + w.type_name() + ", expected an array)");
+    for (const auto& e : w)
+      if (!e.is_object()) throw InputError(mp, lineOf(text, "writes"), std::string("wrong type in \"writes\" (got ") + e.type_name() + ", expected objects)");
+    s.writes = w;
+  }
+  return s;
+}
+
+// The absolute path with symlinks resolved, for a path that may not exist yet: its longest
+// existing prefix resolved, the rest appended as written.
+std::string resolvedPath(const std::string& p) {
+  std::string head = p, tail;
+  for (;;) {
+    char buf[PATH_MAX];
+    if (::realpath(head.empty() ? "." : head.c_str(), buf)) return std::string(buf) + tail;
+    const auto slash = head.find_last_of('/');
+    if (slash == std::string::npos) {
+      tail = "/" + head + tail;
+      head = ".";
+      continue;
+    }
+    tail = head.substr(slash) + tail;
+    head = head.substr(0, slash);
+    if (head.empty()) head = "/";
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const std::string& outDir) {
@@ -42,51 +132,51 @@ std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const
   long total = -1, shards = -1;
   std::set<long> seenShards;
   std::map<std::size_t, std::string> rows, timingRows;
+  // The output folder must not be (or lie inside) an input: writing there would replace the
+  // shard being read.
+  const std::string outAbs = resolvedPath(outDir);
+  for (const std::string& d : dirs) {
+    const std::string in = resolvedPath(d);
+    if (outAbs == in || outAbs.rfind(in + "/", 0) == 0)
+      throw InputError("-o", 0, "output folder inside an input (got " + outDir + ", which is in " + d +
+                                    ", expected a folder outside every shard)");
+  }
   for (const std::string& d : dirs) {
     const std::string mp = d + "/shard.json";
-    std::ifstream f(mp);
-    if (!f) throw InputError(mp, 0, "cannot read file (the shard did not finish, or " + d + " is not a sweep output directory)");
-    nlohmann::json m;
-    try {
-      f >> m;
-    } catch (const std::exception& e) {
-      throw InputError(mp, 1, std::string("malformed shard.json (") + e.what() + ")");
-    }
-    if (!m.contains("sweep") || !m.contains("runs") || !m.contains("shard") || !m.contains("shards") || !m.contains("header"))
-      throw InputError(mp, 1, "malformed shard.json (expected sweep, runs, shard, shards, header)");
+    const ShardMeta m = readShardMeta(mp, d);
     if (total < 0) {
-      name = m["sweep"];
-      header = m["header"];
-      total = m["runs"];
-      shards = m["shards"];
-    } else if (m["sweep"] != name || m["header"] != header || m["runs"] != total || m["shards"] != shards) {
-      throw InputError(mp, 1, "shard of a different sweep (got " + m["sweep"].get<std::string>() + " with " +
-                                  std::to_string(m["runs"].get<long>()) + " runs in " + std::to_string(m["shards"].get<long>()) +
-                                  " shards, expected " + name + " with " + std::to_string(total) + " runs in " + std::to_string(shards) + ")");
+      name = m.sweep;
+      header = m.header;
+      total = m.runs;
+      shards = m.shards;
+    } else if (m.sweep != name || m.header != header || m.runs != total || m.shards != shards) {
+      throw InputError(mp, 1, "shard of a different sweep (got " + m.sweep + " with " + std::to_string(m.runs) + " runs in " +
+                                  std::to_string(m.shards) + " shards, expected " + name + " with " + std::to_string(total) +
+                                  " runs in " + std::to_string(shards) + ")");
     }
-    const long sh = m["shard"];
+    const long sh = m.shard;
     if (!seenShards.insert(sh).second) throw InputError(mp, 1, "shard given twice (got shard " + std::to_string(sh) + " again)");
     // Shards of one sweep come from the same sweep file and base scenario (older shard.json files
     // carry no fingerprint and are not compared).
-    const std::string in = field(m, "inputs_fnv1a64");
+    const std::string& in = m.inputs;
     if (inputs.empty()) inputs = in;
     else if (!in.empty() && in != inputs)
       throw InputError(mp, 1, "shard of a different sweep (got inputs " + in + ", expected " + inputs +
                                   ": the sweep file or its base scenario changed between shards; re-run shard " + std::to_string(sh) + ")");
-    const std::string csvBytes = readBytes(d + "/sweep.csv"), csvHash = field(m, "sweep_csv_fnv1a64");
+    const std::string csvBytes = readBytes(d + "/sweep.csv"), csvHash = m.csvHash;
     if (!csvHash.empty() && csvHash != fnv1a64(csvBytes))
       throw InputError(d + "/sweep.csv", 0, "does not match its shard.json (got fnv1a64 " + fnv1a64(csvBytes) + ", expected " +
                                                 csvHash + ": written by two tasks at once? re-run shard " + std::to_string(sh) + ")");
     // A shard written more than once (a requeued task, a re-run): harmless when every write gave
     // the same rows (runs are deterministic), reported either way.
-    if (m.contains("writes") && m["writes"].is_array() && m["writes"].size() > 1) {
+    if (m.writes.size() > 1) {
       std::set<std::string> results;
       std::string who;
-      for (const auto& w : m["writes"]) {
+      for (const auto& w : m.writes) {
         results.insert(field(w, "sweep_csv_fnv1a64"));
         who += (who.empty() ? "" : ", then ") + describeWriter(w);
       }
-      const std::string what = "shard " + std::to_string(sh) + " written " + std::to_string(m["writes"].size()) + " times (" + who + ")";
+      const std::string what = "shard " + std::to_string(sh) + " written " + std::to_string(m.writes.size()) + " times (" + who + ")";
       if (results.size() > 1)
         throw InputError(mp, 1, what + " with different results (got " + std::to_string(results.size()) +
                                     " different sweep.csv, expected 1); re-run shard " + std::to_string(sh) + " once");
@@ -118,6 +208,9 @@ std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const
                                      std::to_string(total) + (missing.empty() ? "" : "; missing shards " + missing) + ")");
   }
   makeDirs(outDir);
+  const DirLock lock(outDir);
+  // In progress: an older merge's completion mark and rows go first.
+  for (const char* f : {"shard.json", "sweep.csv", "timing.csv"}) removeFile(outDir + "/" + f);
   std::string csv = header + "\n", timing = "run,name,wall_time_s,real_time_factor\n";
   for (const auto& kv : rows) csv += kv.second + "\n";
   for (const auto& kv : timingRows) timing += kv.second + "\n";

@@ -12,14 +12,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <thread>
 
+#include "core/dir_lock.h"
 #include "core/files.h"
 #include "core/input_error.h"
 #include "core/progress.h"
+#include "core/stop_signal.h"
 #include "sim/runner.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_common.h"
@@ -83,6 +86,7 @@ void progressBar(std::size_t done, std::size_t total, double elapsed) {
 struct RowResult {
   std::string row;
   double wall_s = 0, rtf = 0;
+  bool ran = false;     // the run finished (completed or diverged): its row is whole
   bool failed = false;
   std::string error;
 };
@@ -96,6 +100,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   for (const SweepRun& r : all)
     if (static_cast<int>(r.index % opt.shards) == opt.shard) mine.push_back(&r);
   makeDirs(opt.out_dir);
+  const DirLock lock(opt.out_dir);  // one writer per shard folder (exit 2 for a second one)
   makeDirs(opt.out_dir + "/runs");
   // shard.json is written last and marks the shard complete. An earlier write's mark goes first,
   // so a task killed from here on leaves a shard that merge reports missing, not the earlier
@@ -110,15 +115,23 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
         prev.contains("shards") && prev["shards"] == opt.shards && prev.contains("writes") && prev["writes"].is_array())
       writes = prev["writes"];
   }
-  std::remove(metaPath.c_str());
+  // In progress: the completion mark and an older write's results go before any run starts.
+  for (const char* f : {"shard.json", "sweep.csv", "timing.csv", "timing.json"}) removeFile(opt.out_dir + "/" + f);
+  syncDir(opt.out_dir);
 
   std::vector<RowResult> res(mine.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex errMu;
+  // The first output that could not be written stops the sweep (no further run starts): a row
+  // whose files were lost is neither a result nor a divergence. SIGINT/SIGTERM stop it too.
+  std::atomic<bool> abortRuns{false};
+  std::unique_ptr<OutputError> outputError;
+  auto stopping = [&] { return abortRuns.load() || stopRequested() != 0; };
   const char* env = std::getenv("GRADER_SIM_MODELS");
   const std::string modelsDir = !opt.models_dir.empty() ? opt.models_dir : env && *env ? env : GRADER_SIM_MODELS_DIR;
   auto worker = [&] {
     for (;;) {
+      if (stopping()) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= mine.size()) return;
       const SweepRun& run = *mine[i];
@@ -171,6 +184,17 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
           row += "," + (result == "none" ? std::string() : fmtNum(lo)) + "," +
                  (result == "lower_bound" ? std::string() : fmtNum(hi)) + "," + result + "," + std::to_string(nRuns) + "," + std::to_string(nFailed);
         }
+      } catch (const Terminated&) {
+        done.fetch_add(1);  // stopped at the end of a step: no row (its folder says "terminated")
+        continue;
+      } catch (const OutputError& e) {
+        {
+          std::lock_guard<std::mutex> lk(errMu);
+          if (!outputError) outputError = std::make_unique<OutputError>(e);
+        }
+        abortRuns = true;
+        done.fetch_add(1);
+        continue;
       } catch (const std::exception& e) {
         if (sp.bisect.active() && std::count(row.begin(), row.end(), ',') == 1 + long(run.values.size())) row += ",,,error,0,0";
         rr.failed = true;
@@ -183,6 +207,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
       row += rr.failed ? ",0" : ",1";
       for (const std::string& c : sp.outputs) row += "," + (rr.failed ? std::string() : cell(j, c));
       rr.row = row;
+      rr.ran = true;
 #ifdef __GLIBC__
       // Each run compiles and frees a whole model; glibc keeps the freed pages (tools/soak.cpp
       // measured the RSS creeping ~2 MiB per run with a flat heap). Give them back.
@@ -197,7 +222,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   for (int k = 0; k < nThreads; ++k) threads.emplace_back(worker);
   const bool tty = opt.progress && !opt.quiet && isatty(STDERR_FILENO);
   if (tty) {
-    while (done.load() < mine.size()) {
+    while (done.load() < mine.size() && !stopping()) {
       progressBar(done.load(), mine.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
@@ -211,15 +236,35 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   std::string csv = header + "\n", timing = "run,name,wall_time_s,real_time_factor\n";
   SweepOutcome out;
   out.runs_total = all.size();
-  out.runs_done = mine.size();
+  out.runs_done = 0;
   out.wall_s = wall;
+  const int sig = stopRequested();
   for (std::size_t i = 0; i < mine.size(); ++i) {
+    if (!res[i].ran) continue;  // stopped before or during it: left out, the shard is not complete
     csv += res[i].row + "\n";
     char b[128];
     std::snprintf(b, sizeof b, "%zu,%s,%.4f,%.3f\n", mine[i]->index, mine[i]->name.c_str(), res[i].wall_s, res[i].rtf);
     timing += b;
+    ++out.runs_done;
     out.runs_failed += res[i].failed;
     out.run_wall_sum_s += res[i].wall_s;
+  }
+  if (outputError || sig) {
+    // Whole rows of the runs that finished, and no shard.json: merge reports the shard missing.
+    nlohmann::json tj = {{"complete", false}, {"runs", mine.size()}, {"runs_finished", out.runs_done}};
+    if (sig) tj["terminated"] = signalName(sig);
+    if (outputError) tj["output_failure"] = {{"file", outputError->path}, {"reason", std::strerror(outputError->err)}};
+    try {
+      writeFileAtomic(opt.out_dir + "/sweep.csv", csv);
+      writeFileAtomic(opt.out_dir + "/timing.csv", timing);
+      writeFileAtomic(opt.out_dir + "/timing.json", tj.dump(2) + "\n");
+    } catch (const OutputError&) {
+      if (!outputError) throw;  // the first failure is the one reported
+    }
+    if (outputError) throw *outputError;
+    throw Terminated(sig, std::string("terminated by ") + signalName(sig) + ": " + std::to_string(out.runs_done) + " of " +
+                              std::to_string(mine.size()) + " runs finished, their rows in " + opt.out_dir +
+                              "/sweep.csv; no shard.json (the shard is not complete)");
   }
   writeFileAtomic(opt.out_dir + "/sweep.csv", csv);
   writeFileAtomic(opt.out_dir + "/timing.csv", timing);
