@@ -45,6 +45,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "cli/commands.h"
 #include "core/files.h"
 #include "core/input_error.h"
@@ -64,7 +66,11 @@ void write(const std::string& out, const std::string& text) {
     std::cout << text;
     return;
   }
-  writeFileAtomic(out, text);  // a failed write leaves nothing behind
+  // A folder that is not there or not writable is a bad -o (exit 2); a write that fails once
+  // begun is an output failure (OutputError, exit 5). Either way nothing is left behind.
+  if (::access(dirOf(out).c_str(), W_OK) != 0)
+    throw InputError("--out", 0, "cannot write there (got \"" + out + "\", expected a file in a writable directory)");
+  writeFileAtomic(out, text);
 }
 
 std::string ecuReplay(const std::string& path, double fixedDt) {

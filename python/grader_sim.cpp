@@ -185,6 +185,9 @@ PYBIND11_MODULE(grader_sim, m) {
   // SimulationError: the run diverged; .t_s [s] and .cause as well as the CLI's message.
   static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
   static py::exception<SimulationError> simError(m, "SimulationError", PyExc_RuntimeError);
+  // OutputError: an output file of run()/sweep() could not be written whole (disk full, I/O
+  // error): the CLI's exit 5; an OSError with .filename and .errno.
+  static py::exception<OutputError> outputError(m, "OutputError", PyExc_OSError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -195,6 +198,9 @@ PYBIND11_MODULE(grader_sim, m) {
       exc.attr("t_s") = e.t_s;
       exc.attr("cause") = e.cause;
       PyErr_SetObject(simError.ptr(), exc.ptr());
+    } catch (const OutputError& e) {
+      py::object exc = py::handle(outputError.ptr())(e.err, py::str(e.what()), py::str(e.path));
+      PyErr_SetObject(outputError.ptr(), exc.ptr());
     }
   });
 

@@ -58,7 +58,11 @@ case "$ROLE" in
     # derived from the array's size, so a re-submitted --array=2,5 still runs shards 2 and 5 of N.
     "$BIN" sweep "$SWEEP" -j "${SLURM_CPUS_PER_TASK:-$CPUS}" --shard "$SLURM_ARRAY_TASK_ID/$SHARDS" -o "$OUT/shards" && rc=0 || rc=$?
     # 3: some simulations diverged; their rows say so (complete=0) and the shard is complete.
+    # Anything else fails the task, so the merge job never runs on it: 5 an output could not be
+    # written (disk full; no shard.json), 2 bad input or the shard folder held by another writer,
+    # 130/143 stopped by SIGINT/SIGTERM (a time limit: finished rows kept, no shard.json).
     [ "$rc" -eq 3 ] && { echo "sweep.sbatch: shard $SLURM_ARRAY_TASK_ID: some runs failed (complete=0 rows); shard complete"; rc=0; }
+    [ "$rc" -eq 5 ] && echo "sweep.sbatch: shard $SLURM_ARRAY_TASK_ID: an output could not be written (see the line above); shard not complete" >&2
     exit "$rc" ;;
   merge)
     exec "$BIN" merge "$OUT/shards" -o "$OUT" ;;

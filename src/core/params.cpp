@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <dirent.h>
@@ -17,6 +18,29 @@
 
 namespace gs {
 
+bool isDecimal(const std::string& text) {
+  // [+-] digits [. digits] [e [+-] digits], at least one digit before the exponent; spaces around.
+  std::size_t i = 0, n = text.size();
+  while (i < n && text[i] == ' ') ++i;
+  while (n > i && text[n - 1] == ' ') --n;
+  if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t digits = 0;
+  while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++digits;
+  if (i < n && text[i] == '.') {
+    ++i;
+    while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    std::size_t e = 0;
+    while (i < n && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++e;
+    if (e == 0) return false;
+  }
+  return i == n;
+}
+
 double parseNumber(const std::string& text, const std::string& file, int line,
                    const std::string& what) {
   const char* s = text.c_str();
@@ -28,6 +52,9 @@ double parseNumber(const std::string& text, const std::string& file, int line,
     throw InputError(file, line, what + " is not a number (got \"" + text + "\")");
   if (!std::isfinite(v))
     throw InputError(file, line, what + " must be finite (got " + text + ")");
+  // strtod also reads hexadecimal ("0x10" = 16) and other forms nobody means in a scenario.
+  if (!isDecimal(text))
+    throw InputError(file, line, what + " is not a decimal number (got \"" + text + "\", expected e.g. 16, 0.25 or 1e-3)");
   return v;
 }
 

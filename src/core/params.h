@@ -42,7 +42,9 @@ class ParamSet {
   std::map<std::string, Param> params_;
 };
 
-// Parses a finite number; throws InputError naming file/line/what on NaN, Inf or junk.
+// Whether `text` is a plain decimal number: [+-]digits[.digits][e[+-]digits] (no hex, inf, nan).
+bool isDecimal(const std::string& text);
+// Parses a finite decimal number; throws InputError naming file/line/what on NaN, Inf, hex or junk.
 double parseNumber(const std::string& text, const std::string& file, int line,
                    const std::string& what);
 std::vector<double> parseNumbers(const std::string& text, const std::string& file, int line,

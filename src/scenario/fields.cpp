@@ -170,11 +170,34 @@ void checkGrade(const TerrainSpec& t, const std::string& file, int line) {
                                      toString(t.type) + ")");
 }
 
+void checkName(const std::string& name, const std::string& extra, const std::string& file, int line) {
+  bool bad = name.empty() || name.find("..") != std::string::npos || name.find_first_of("/\\ \t\"'" + extra) != std::string::npos;
+  for (unsigned char c : name) bad = bad || c < 0x20 || c == 0x7f;
+  if (bad)
+    throw InputError(file, line, "name must be a non-empty word without spaces, control bytes, quotes, slashes or \"..\"" +
+                                     std::string(extra.empty() ? "" : " or \"" + extra + "\"") + " (got \"" + name + "\")");
+}
+
+void checkTimeMultiples(const Scenario& sc, const std::string& file, int line) {
+  const double dt = sc.timestep_s;
+  auto check = [&](const char* what, double x) {
+    const double k = x / dt, n = std::round(k);
+    if (n >= 1 && std::fabs(k - n) <= 1e-9 * n) return;
+    const double below = std::max(1.0, std::floor(k + 1e-9)) * dt, above = std::ceil(k - 1e-9) * dt;
+    throw InputError(file, line, std::string(what) + " is not a whole multiple of the timestep (got " + fmtNum(x) +
+                                     " with timestep " + fmtNum(dt) + ", expected e.g. " + fmtNum(below) +
+                                     (above != below ? " or " + fmtNum(above) : std::string()) + ")");
+  };
+  check("duration", sc.duration_s);
+  check("output_dt", sc.output_dt_s);
+}
+
 void checkConsistency(const Scenario& sc, const std::string& file, int line) {
   checkGrade(sc.terrain, file, line);
   if (sc.output_dt_s < sc.timestep_s)
     throw InputError(file, line, "output_dt shorter than the timestep (got " + fmtNum(sc.output_dt_s) +
                                      ", expected >= " + fmtNum(sc.timestep_s) + ")");
+  checkTimeMultiples(sc, file, line);
   for (const ScheduleRow& r : sc.schedule.rows()) {
     if (r.t_s > sc.duration_s)
       throw InputError(file, line, "a schedule row lies past the duration (got t=" + fmtNum(r.t_s) +

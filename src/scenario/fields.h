@@ -53,5 +53,11 @@ void checkGrade(const TerrainSpec& t, const std::string& file, int line);
 // them as it goes): grade_percent needs a slope or ramp, output_dt >= timestep, every schedule
 // row within the duration and with one draft channel at most.
 void checkConsistency(const Scenario& sc, const std::string& file, int line);
+// A scenario's or sweep's name becomes a folder and a CSV cell: a non-empty word without
+// whitespace, control bytes, quotes, slashes, `..` or any of `extra` (a sweep adds ',').
+void checkName(const std::string& name, const std::string& extra, const std::string& file, int line);
+// duration and output_dt whole multiples of the timestep (the run steps whole timesteps: 0.01 s
+// rows at 0.003 s would come every 0.009 s), else InputError at file:line.
+void checkTimeMultiples(const Scenario& sc, const std::string& file, int line);
 
 }  // namespace gs

@@ -86,7 +86,7 @@ int parseGear(const std::string& v, const std::string& file, int line, const std
   if (!named) {
     char* end = nullptr;
     x = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end) x = NAN;
+    if (v.empty() || *end || !isDecimal(v)) x = NAN;
   }
   if (!(x == std::floor(x) && x >= -3 && x <= 6))
     throw InputError(file, line, what + " out of range (got " + v + ", expected F1..F6, N, R1..R3 or an integer -3 .. 6)");
@@ -197,14 +197,14 @@ Scenario parseScenario(const XMLElement* root, const std::string& path, const Pa
   sc.file = path;
   xml::allowOnly(root, {"name", "duration", "timestep", "output_dt"}, path);
   sc.name = xml::required(root, "name", path);
-  if (sc.name.empty() || sc.name.find_first_of("/\\ \t\"") != std::string::npos)
-    throw InputError(path, root->GetLineNum(), "name must be a non-empty word without spaces, quotes or slashes (got \"" + sc.name + "\")");
+  checkName(sc.name, "", path, root->GetLineNum());
   if (!xml::hasAttr(root, "duration")) throw InputError(path, root->GetLineNum(), "missing attribute duration of <scenario>");
   setField(sc, root, "duration", "duration", path);
   setField(sc, root, "timestep", "timestep", path);
   // output_dt's range starts at the timestep here (the field's own range and checkConsistency's
   // output_dt >= timestep in one message); default 0.01 s.
   sc.output_dt_s = xml::number(root, "output_dt", path, sc.timestep_s, 10.0, std::max(0.01, sc.timestep_s));
+  checkTimeMultiples(sc, path, root->GetLineNum());
 
   sc.params = defaults;
   const XMLElement* terrain = nullptr;

@@ -157,8 +157,7 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
   const XMLElement* root = xml::loadRoot(doc, path, "sweep");
   xml::allowOnly(root, {"name", "base", "timeseries"}, path);
   sp.name = xml::required(root, "name", path);
-  if (sp.name.empty() || sp.name.find_first_of("/\\ \t\",") != std::string::npos)
-    throw InputError(path, root->GetLineNum(), "name must be a non-empty word without spaces, quotes, commas or slashes (got \"" + sp.name + "\")");
+  checkName(sp.name, ",", path, root->GetLineNum());
   const std::string base = xml::required(root, "base", path);
   sp.base_path = !base.empty() && base[0] == '/' ? base : dirOf(path) + "/" + base;
   if (xml::hasAttr(root, "timeseries"))

@@ -99,6 +99,11 @@ const Case kCases[] = {
   {"scenario_wrong_type_text", "run", "<scenario name=\"s\" duration=\"1\">\n<terrain type=\"slope\" grade_percent=\"steep\"/></scenario>\n", nullptr, false, 2},
   {"scenario_unknown_param", "run", "<scenario name=\"s\" duration=\"1\">\n<param name=\"vehicle.colour\" value=\"1\"/></scenario>\n", nullptr, false, 2},
   {"scenario_referenced_missing", "run", "<scenario name=\"s\" duration=\"1\">\n<params file=\"no_such_params.xml\"/></scenario>\n", nullptr, false, 2},
+  // issue 26: strict decimals, names that stay one folder and one CSV cell, whole timesteps
+  {"scenario_hex_number", "run", "<scenario name=\"s\"\n duration=\"0x10\"/>\n", nullptr, false, 1},
+  {"scenario_name_newline", "run", "<scenario name=\"a&#10;b\" duration=\"1\"/>\n", nullptr, false, 1},
+  {"scenario_name_dotdot", "run", "<scenario name=\"..\" duration=\"1\"/>\n", nullptr, false, 1},
+  {"scenario_output_dt_not_multiple", "run", "<scenario name=\"s\" duration=\"1\" timestep=\"0.003\" output_dt=\"0.009\"/>\n", nullptr, false, 1},
   {"scenario_control_bytes", "run", "<scenario name=\"s\" duration=\"1\">\n<terrain type=\"ramp\x01\nx\"/></scenario>\n", nullptr, false, 2},
   // ---- parameter file (a scenario's <params file="..."/>): the error names the parameter file
   {"params_empty", "run", "<scenario name=\"s\" duration=\"1\"><params file=\"OTHER\"/></scenario>\n", "", true, 1},
@@ -126,6 +131,8 @@ const Case kCases[] = {
   {"sweep_out_of_range", "sweep", "<sweep name=\"w\" base=\"OKSCENARIO\">\n<vary name=\"schedule.throttle\" values=\"50 150\"/>\n</sweep>\n", nullptr, false, 2},
   {"sweep_nan", "sweep", "<sweep name=\"w\" base=\"OKSCENARIO\">\n<vary name=\"param:vehicle.mass_kg\" values=\"nan\"/>\n</sweep>\n", nullptr, false, 2},
   {"sweep_inf", "sweep", "<sweep name=\"w\" base=\"OKSCENARIO\">\n<vary name=\"terrain.grade_percent\" from=\"0\" to=\"inf\" step=\"1\"/>\n</sweep>\n", nullptr, false, 2},
+  {"sweep_name_newline", "sweep", "<sweep name=\"w&#10;x\" base=\"OKSCENARIO\">\n</sweep>\n", nullptr, false, 1},
+  {"sweep_timestep_not_multiple", "sweep", "<sweep name=\"w\" base=\"OKSCENARIO\">\n<vary name=\"timestep\" values=\"0.002 0.003\"/>\n</sweep>\n", nullptr, false, 2},
   {"sweep_wrong_type", "sweep", "<sweep name=\"w\" base=\"OKSCENARIO\">\n<vary name=\"schedule.gear\" values=\"first\"/>\n</sweep>\n", nullptr, false, 2},
   {"sweep_referenced_missing", "sweep", "<sweep name=\"w\" base=\"no_such_base.xml\">\n</sweep>\n", nullptr, false, 1},
   {"sweep_bad_base", "sweep", "<sweep name=\"w\" base=\"OTHER\">\n</sweep>\n", "<scenario name=\"b\">\n</scenario>\n", true, 1},
