@@ -107,6 +107,11 @@ add_test(NAME SlurmSweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm
          $<TARGET_FILE:grader-sim> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/slurm-test)
 set_tests_properties(SlurmSweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm_cluster TIMEOUT 900)
 
+# Outputs under kill -9, SIGTERM, a full disk (a tmpfs: root; skipped with a message otherwise),
+# two writers, planted symlinks, corrupted and foreign shards (tests/cli/chaos.sh, ~10 s).
+add_test(NAME Chaos COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/chaos.sh $<TARGET_FILE:grader-sim>)
+set_tests_properties(Chaos PROPERTIES LABELS chaos TIMEOUT 300)
+
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(BENCH_SOURCES)
   add_executable(benchmarks ${BENCH_SOURCES})
