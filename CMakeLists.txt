@@ -40,6 +40,15 @@ find_package(Threads REQUIRED)
 # Where the CLI and tests find models/ (overridable at run time by GRADER_SIM_MODELS).
 add_compile_definitions(GRADER_SIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
+# The program's version in shard.json and its fingerprint (src/sweep/sweep_common.h): the commit
+# the build was configured at. On that one file only, so a new commit rebuilds nothing else.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE GS_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GS_GIT_VERSION)
+  set(GS_GIT_VERSION unknown)
+endif()
+set_source_files_properties(src/sweep/sweep_common.cpp PROPERTIES COMPILE_DEFINITIONS GRADER_SIM_VERSION="${GS_GIT_VERSION}")
+
 # Pure physics (no MuJoCo): powertrain, tyre, core utilities, scenario and sizing.
 file(GLOB PHYSICS_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/powertrain/*.cpp src/implement/*.cpp src/operator/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp)

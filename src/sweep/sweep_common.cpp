@@ -39,6 +39,13 @@ std::string fnv1a64(const std::string& bytes) {
   return b;
 }
 
+std::string programVersion() {
+#ifndef GRADER_SIM_VERSION
+#define GRADER_SIM_VERSION "unknown"
+#endif
+  return std::string("grader-sim ") + GRADER_SIM_VERSION;
+}
+
 std::string field(const nlohmann::json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
 }

@@ -15,6 +15,9 @@ std::vector<std::string> splitWords(const std::string& s);
 std::string readBytes(const std::string& path);
 // FNV-1a, 64 bit, as 16 hex digits: a stable fingerprint of a file's bytes (not a security hash).
 std::string fnv1a64(const std::string& bytes);
+// "grader-sim <git describe>" of the build (the commit it was configured at; "unknown" outside a
+// git checkout): part of a shard's fingerprint, so shards of two program versions never merge.
+std::string programVersion();
 // A string field of shard.json, or "" when it is absent or not a string (an older or edited file).
 std::string field(const nlohmann::json& j, const char* key);
 

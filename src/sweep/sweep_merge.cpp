@@ -46,7 +46,8 @@ int lineOf(const std::string& text, const std::string& key) {
 // shard.json read strictly: an object with these keys of these types and ranges, or a one-line
 // InputError naming the file and the line (never a crash or an "internal error").
 struct ShardMeta {
-  std::string sweep, header, inputs, csvHash;
+  std::string text;  // the file, for line numbers
+  std::string sweep, header, inputs, csvHash, program;
   long runs = 0, shard = 0, shards = 0;
   nlohmann::json writes = nlohmann::json::array();
 };
@@ -87,6 +88,8 @@ ShardMeta readShardMeta(const std::string& mp, const std::string& d) {
     return long(x);
   };
   ShardMeta s;
+  s.text = text;
+  s.program = str("program", false);
   s.sweep = str("sweep", true);
   s.header = str("header", true);
   s.inputs = str("inputs_fnv1a64", false);
@@ -161,8 +164,11 @@ std::vector<std::string> mergeSweeps(const std::vector<std::string>& dirs, const
     const std::string& in = m.inputs;
     if (inputs.empty()) inputs = in;
     else if (!in.empty() && in != inputs)
-      throw InputError(mp, 1, "shard of a different sweep (got inputs " + in + ", expected " + inputs +
-                                  ": the sweep file or its base scenario changed between shards; re-run shard " + std::to_string(sh) + ")");
+      throw InputError(mp, lineOf(m.text, "inputs_fnv1a64"),
+                       "shard of a different sweep (got inputs " + in + ", expected " + inputs +
+                           ": the sweep file, its base scenario, a params file, the models or the program (" +
+                           (m.program.empty() ? std::string("version not recorded") : m.program) +
+                           ") changed between shards; re-run shard " + std::to_string(sh) + ")");
     const std::string csvBytes = readBytes(d + "/sweep.csv"), csvHash = m.csvHash;
     if (!csvHash.empty() && csvHash != fnv1a64(csvBytes))
       throw InputError(d + "/sweep.csv", 0, "does not match its shard.json (got fnv1a64 " + fnv1a64(csvBytes) + ", expected " +

@@ -1,5 +1,6 @@
 // Runs a sweep's share of runs on threads (bisecting each when asked) and writes sweep.csv,
 // timing.csv and shard.json.
+#include <dirent.h>
 #include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "core/dir_lock.h"
@@ -56,6 +58,30 @@ nlohmann::json shardWriter(const std::string& csvHash) {
       w[key] = e;
     }
   return w;
+}
+
+// What a run of this sweep reads, as one fingerprint: the sweep file, its base scenario, every
+// parameter file a parameter was set from (the models' params/*.xml and the scenario's <params
+// file>s, with those they name), the machine model (grader.xml) and the program's version. Files
+// are hashed by content in a sorted order of their hashes, so the same files at other paths (an
+// other checkout, a cluster's copy) give the same fingerprint.
+std::string inputsFingerprint(const SweepSpec& sp, const std::string& modelsDir) {
+  std::set<std::string> files = {sp.base_path, modelsDir + "/grader.xml"};
+  for (const auto& kv : sp.base.params.all())
+    if (!kv.second.file.empty() && isRegularFile(kv.second.file)) files.insert(kv.second.file);
+  if (DIR* d = opendir((modelsDir + "/params").c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".xml") == 0) files.insert(modelsDir + "/params/" + n);
+    }
+    closedir(d);
+  }
+  std::set<std::string> hashes;
+  for (const std::string& f : files)
+    if (isRegularFile(f)) hashes.insert(fnv1a64(readBytes(f)));
+  std::string all = readBytes(sp.file) + '\0' + programVersion();
+  for (const std::string& h : hashes) all += '\0' + h;
+  return fnv1a64(all);
 }
 
 bool passes(const SweepBisect& b, const nlohmann::json& j) {
@@ -107,7 +133,9 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   // results. The earlier writes of the same shard of the same inputs are kept: a requeued task
   // (or a repeated run) shows in the history, and merge reports it.
   const std::string metaPath = opt.out_dir + "/shard.json";
-  const std::string inputs = fnv1a64(readBytes(sp.file) + '\0' + readBytes(sp.base_path));
+  const char* env = std::getenv("GRADER_SIM_MODELS");
+  const std::string modelsDir = !opt.models_dir.empty() ? opt.models_dir : env && *env ? env : GRADER_SIM_MODELS_DIR;
+  const std::string inputs = inputsFingerprint(sp, modelsDir);
   nlohmann::json writes = nlohmann::json::array();
   if (std::ifstream pf{metaPath}) {
     const nlohmann::json prev = nlohmann::json::parse(pf, nullptr, false);
@@ -127,8 +155,6 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   std::atomic<bool> abortRuns{false};
   std::unique_ptr<OutputError> outputError;
   auto stopping = [&] { return abortRuns.load() || stopRequested() != 0; };
-  const char* env = std::getenv("GRADER_SIM_MODELS");
-  const std::string modelsDir = !opt.models_dir.empty() ? opt.models_dir : env && *env ? env : GRADER_SIM_MODELS_DIR;
   auto worker = [&] {
     for (;;) {
       if (stopping()) return;
@@ -272,7 +298,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   writes.push_back(shardWriter(csvHash));
   nlohmann::json meta = {{"sweep", sp.name}, {"file", sp.file}, {"runs", all.size()},
                          {"shard", opt.shard}, {"shards", opt.shards}, {"header", header},
-                         {"inputs_fnv1a64", inputs}, {"sweep_csv_fnv1a64", csvHash}, {"writes", writes}};
+                         {"inputs_fnv1a64", inputs}, {"program", programVersion()},
+                         {"sweep_csv_fnv1a64", csvHash}, {"writes", writes}};
   nlohmann::json tj = {{"jobs", nThreads}, {"runs", mine.size()}, {"wall_s", wall},
                        {"runs_per_min", wall > 0 ? 60.0 * mine.size() / wall : 0.0},
                        {"failed", out.runs_failed}};

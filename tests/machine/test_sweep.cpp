@@ -256,8 +256,50 @@ TEST(Sweep, MergeRefusesKilledShardsAndReportsRewrites) {
     mergeSweeps(dirs, dir() + "_kmerged3");
     ADD_FAILURE() << "merge accepted shards of different inputs";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("base scenario changed between shards"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("base scenario, a params file, the models or the program"), std::string::npos) << e.what();
   }
+}
+
+// The fingerprint covers every input a run reads (issue 26): a <params file> the base names, and
+// the models (another GRADER_SIM_MODELS with a different grader.xml). Either edited between two
+// shards: merge refuses; nothing edited: it merges.
+TEST(Sweep, FingerprintCoversParamsFilesAndModels) {
+  const std::string params = dir() + "_p.xml", models = dir() + "_models";
+  std::ofstream(params) << "<params><param name=\"vehicle.mass_kg\" value=\"16000\"/></params>\n";
+  const std::string base = dir() + "_fbase.xml", file = dir() + "_fsweep.xml";
+  std::ofstream(base) << "<scenario name=\"b\" duration=\"0.2\"><params file=\"" + params + "\"/></scenario>\n";
+  std::ofstream(file) << "<sweep name=\"f\" base=\"" + base + "\">\n<vary name=\"schedule.throttle\" values=\"40 60\"/>\n</sweep>\n";
+  ASSERT_EQ(std::system(("rm -rf " + dir() + "_f[01] " + models + " && cp -r " GRADER_SIM_MODELS_DIR " " + models).c_str()), 0);
+  SweepOptions o;
+  o.quiet = true;
+  o.shards = 2;
+  o.models_dir = models;
+  const std::vector<std::string> dirs = {dir() + "_f0", dir() + "_f1"};
+  auto shard = [&](int s) {
+    const SweepSpec sp = loadSweep(file, models);
+    o.shard = s;
+    o.out_dir = dirs[s];
+    runSweep(sp, expandSweep(sp), o);
+  };
+  auto refused = [&](const char* what) {
+    try {
+      mergeSweeps(dirs, dir() + "_fmerged");
+      ADD_FAILURE() << "merge accepted shards after " << what << " changed";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("changed between shards"), std::string::npos) << e.what();
+    }
+  };
+  shard(0);
+  shard(1);
+  EXPECT_NO_THROW(mergeSweeps(dirs, dir() + "_fmerged"));
+  std::ofstream(params, std::ios::app) << "<!-- edited -->\n";
+  shard(1);
+  refused("a params file");
+  shard(0);  // both after the edit again
+  EXPECT_NO_THROW(mergeSweeps(dirs, dir() + "_fmerged"));
+  std::ofstream(models + "/grader.xml", std::ios::app) << "<!-- edited -->\n";
+  shard(1);
+  refused("the models");
 }
 
 // <bisect> against an analytic boundary: in neutral the engine settles at the governor's desired
