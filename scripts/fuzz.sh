@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SECS=${1:-60}
 shift || true
-ALL=(scenario scene params sizing catalogue sweep ecu_log hydro_log)
+ALL=(scenario scene params sizing catalogue sweep shard ecu_log hydro_log)
 TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=("${ALL[@]}")
 
@@ -28,6 +28,7 @@ seed() {  # target -> files of its format
     sizing) ls scenarios/sizing/*.xml ;;
     catalogue) ls models/catalogue/pumps.xml models/catalogue/motors.xml ;;
     sweep) grep -l "<sweep" scenarios/experiments/*.xml ;;
+    shard) ls fuzz/seeds/shard/* ;;
     ecu_log) ls fuzz/seeds/ecu_log/* ;;
     hydro_log) ls fuzz/seeds/hydro_log/* ;;
   esac
