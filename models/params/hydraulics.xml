@@ -10,7 +10,7 @@
   <param name="fluid.cavitation_floor_bar" value="-0.9" min="-1.0" max="0" source="[est] gauge floor ~0.1 bar abs (air release / vapour); no line goes below it"/>
   <param name="line.volume_m3" value="1.5e-3" min="1e-5" max="0.1" source="docs/design.md 6: [est] hose 19-25 mm x 5-6 m per side"/>
   <param name="line.pump_port_fraction" value="0.34" min="0.05" max="0.9" source="[est] single pump: share of the A side at the pump/divider inlet; the rest splits equally between the two motor branches"/>
-  <param name="charge.line_volume_m3" value="2e-4" min="1e-6" max="0.01" source="[est] charge gallery, filter and hoses"/>
+  <param name="charge.line_volume_m3" value="2e-4" min="1e-4" max="0.01" source="[est] charge gallery, filter and hoses; min: below ~5e-5 the implicit solve fails at the 2 ms step (dual_pump_pto, issue 26)"/>
 
   <!-- Variable-displacement pump, eq. 2.8, 2.11-2.15, 3.19; Fig 2.6-2.7 -->
   <param name="pump.max_displacement_cc" value="56" min="1" max="1000" source="docs/design.md 6: A4VG 56 class, Rexroth RE 92003"/>
@@ -91,6 +91,6 @@
   <param name="hub.clutch_sync_radps" value="0.5" min="0.001" max="100" source="[est] motor-side slip under which the clutch locks"/>
 
   <!-- Numerics -->
-  <param name="hydro.newton_max_iterations" value="30" min="2" max="200" source="[est] implicit pressure solve; 2-4 are typical"/>
+  <param name="hydro.newton_max_iterations" value="30" min="15" max="200" source="[est] implicit pressure solve; min: 12 was the fewest every shipped scenario converged with, 8 failed (issue 26)"/>
   <param name="hydro.newton_tolerance_Pa" value="1e-3" min="1e-9" max="1e3" source="[est] pressure update at convergence (volume error C*tol per step)"/>
 </params>

@@ -2,10 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "hydrostatic/hydro_units.h"
 
 namespace gs::hyd {
+
+namespace {
+std::string fmtBar(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+}  // namespace
 
 VariablePumpParams VariablePumpParams::from(const ParamSet& ps) {
   VariablePumpParams p;
@@ -24,6 +34,12 @@ VariablePumpParams VariablePumpParams::from(const ParamSet& ps) {
   p.solenoid_end_mA = ps.get("pump.solenoid_end_current_mA");
   p.fill_zero_Pa = ps.get("pump.fill_zero_bar") * kPaPerBar;
   p.fill_full_Pa = ps.get("pump.fill_full_bar") * kPaPerBar;
+  // Reversed edges would make a pump that never fills (delivers nothing at any inlet pressure):
+  // both inside their ranges, wrong together (issue 26).
+  if (!(p.fill_zero_Pa < p.fill_full_Pa))
+    crossParamError(ps, {"pump.fill_zero_bar", "pump.fill_full_bar"},
+                    "parameter pump.fill_zero_bar must be below pump.fill_full_bar (got " + fmtBar(ps.get("pump.fill_zero_bar")) + " and " +
+                        fmtBar(ps.get("pump.fill_full_bar")) + " bar)");
   return p;
 }
 

@@ -140,8 +140,21 @@ void ParamSet::set(const std::string& name, const std::string& text, const std::
                                      std::to_string(p.value.size()) + ")");
   p.file = file;
   p.line = line;
+  p.overridden = true;
   checkRange(name, p, file, line);
   it->second = std::move(p);
+}
+
+void crossParamError(const ParamSet& ps, const std::vector<std::string>& names, const std::string& what) {
+  const std::string* pick = &names.front();
+  for (const std::string& n : names)
+    if (ps.all().count(n) && ps.all().at(n).overridden) {
+      pick = &n;
+      break;
+    }
+  const auto it = ps.all().find(*pick);
+  if (it == ps.all().end()) throw std::logic_error("parameter " + *pick + " is not declared");
+  throw InputError(it->second.file, it->second.line, what);
 }
 
 void ParamSet::overrideFromFile(const std::string& path) {

@@ -20,6 +20,7 @@ struct Param {
   std::string source;         // one-line provenance
   std::string file;           // where it was last set
   int line = 0;
+  bool overridden = false;    // set by a scenario or params file after its declaration
 };
 
 class ParamSet {
@@ -41,6 +42,12 @@ class ParamSet {
  private:
   std::map<std::string, Param> params_;
 };
+
+class ParamSet;
+// A check across parameters failed: InputError("WHAT", naming them all) at the line a user
+// wrote, that of the first of `names` a scenario or params file overrode (else where the first
+// is declared: a models file that contradicts itself).
+[[noreturn]] void crossParamError(const ParamSet& ps, const std::vector<std::string>& names, const std::string& what);
 
 // Whether `text` is a plain decimal number: [+-]digits[.digits][e[+-]digits] (no hex, inf, nan).
 bool isDecimal(const std::string& text);

@@ -59,3 +59,26 @@ TEST(Cli, EveryShippedScenarioParses) {
     EXPECT_EQ(r.rc, 0) << s << ": " << r.err;
   }
 }
+
+// The four parameter values the issue found failing inside their declared ranges (issue 26): at
+// the ends of the ranges as they are now, the shipped hydraulic scenarios run (exit 0); the pump's
+// filling edges reversed (fill_zero at its maximum, above fill_full) are refused at the user's line.
+TEST(Cli, ParameterRangeEndsRunOrAreRefusedAtTheUsersLine) {
+  const std::string ends =
+      "<param name=\"charge.line_volume_m3\" value=\"1e-4\"/><param name=\"hydro.newton_max_iterations\" value=\"15\"/>"
+      "<param name=\"divider.loss_b_bar_per_lpm\" value=\"0\"/><hydraulics";
+  for (const char* s : {"hydro_dual_pump", "hydro_platform_single", "sim1"}) {
+    std::string xml = readAll(std::string(GRADER_SIM_SCENARIOS_DIR) + "/" + s + ".xml");
+    const auto at = xml.find("<hydraulics");
+    ASSERT_NE(at, std::string::npos) << s;
+    xml.replace(at, std::string("<hydraulics").size(), ends);
+    const std::string sc = write(std::string(s) + "_ends.xml", xml);
+    const auto r = runCli("run " + sc + " -q -o " + ::testing::TempDir() + testTag() + "_" + s);
+    EXPECT_EQ(r.rc, 0) << s << ": " << r.err;
+  }
+  const std::string bad = write("fill.xml", "<scenario name=\"f\" duration=\"0.1\">\n<hydraulics config=\"single_pump_divider\"/>\n"
+                                            "<param name=\"pump.fill_zero_bar\" value=\"50\"/>\n</scenario>\n");
+  const auto r = runCli("run " + bad + " -q -o " + ::testing::TempDir() + testTag() + "_fill");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err.rfind(bad + ":3: parameter pump.fill_zero_bar must be below pump.fill_full_bar", 0), 0u) << r.err;
+}

@@ -188,6 +188,17 @@ TEST(EcuLogic, ParametersLoadFromTheModelsFolder) {
   ParamSet bad2 = ps;
   bad2.set("ecu.front_torque_share", "0.5", "test", 1);  // outside share_min..share_max
   EXPECT_THROW(loadEcuParams(bad2), InputError);
+  // A cross-parameter error names the line the user wrote, whichever of the two it set (issue
+  // 26), not the models file's declaration of the other.
+  ParamSet bad3 = ps;
+  bad3.set("ecu.share_max", "0.05", "user.xml", 7);  // below share_min (0.10), inside its own range
+  try {
+    loadEcuParams(bad3);
+    ADD_FAILURE() << "share_max below share_min accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("user.xml:7: parameter ecu.share_min must be below ecu.share_max (got 0.1 and 0.05)", 0), 0u)
+        << e.what();
+  }
 }
 
 TEST(EcuLogic, ModesAndButton) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/input_error.h"
 #include "core/params.h"
 #include "hydrostatic/circuit.h"
 #include "hydrostatic/hydro_units.h"
@@ -55,6 +56,23 @@ TEST(HydroPump, CalibrationReproducesStatedEfficiencies) {
   // eta_hm = T_ideal / (T_ideal + T_fric) at full stroke (eq. 2.13, 2.15); tanh(4 w/w_th) = 1.
   const double ti = D * dp, tf = pump.frictionTorque(1.0, dp, w);
   EXPECT_NEAR(ti / (ti + tf), p.hydromechanical_efficiency, 1e-9);
+}
+
+// pump.fill_zero_bar at its declared maximum (50) with the default fill_full_bar (3) reversed the
+// filling curve: a pump that never fills. Refused, at the user's line (issue 26).
+TEST(HydroPump, ReversedFillingEdgesAreRefusedAtTheUsersLine) {
+  ParamSet ps = defaults();
+  ps.set("pump.fill_zero_bar", "50", "user.xml", 3);
+  try {
+    VariablePumpParams::from(ps);
+    ADD_FAILURE() << "fill_zero above fill_full accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("user.xml:3: parameter pump.fill_zero_bar must be below pump.fill_full_bar", 0), 0u)
+        << e.what();
+  }
+  ps = defaults();
+  ps.set("pump.fill_full_bar", "-1", "user.xml", 4);
+  EXPECT_THROW(VariablePumpParams::from(ps), InputError);
 }
 
 TEST(HydroPump, SolenoidDeadBandAndLag) {

@@ -1,5 +1,6 @@
 #include "hydrostatic/ecu/ecu_params.h"
 
+#include <cstdio>
 #include <string>
 
 #include "core/input_error.h"
@@ -128,18 +129,30 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   table(ps, "ecu.motor_cmd_forward", p.motor_cmd_forward);
   table(ps, "ecu.motor_cmd_reverse", p.motor_cmd_reverse);
 
-  // Cross-checks the XML ranges cannot express.
+  // Cross-checks the XML ranges cannot express; the error names the line a user wrote (the
+  // override of either parameter), not the models file's declaration.
+  auto num = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", x);
+    return std::string(b);
+  };
+  auto cross = [&](const char* a, const char* b, const std::string& what, double va, double vb) {
+    crossParamError(ps, {a, b}, "parameter " + std::string(a) + " " + what + " (got " + num(va) + " and " + num(vb) + ")");
+  };
   if (p.motor_min_displacement_cc > p.motor_max_displacement_cc)
-    fail(ps, "ecu.motor_min_displacement_cc", "exceeds ecu.motor_max_displacement_cc");
+    cross("ecu.motor_min_displacement_cc", "ecu.motor_max_displacement_cc", "exceeds ecu.motor_max_displacement_cc",
+          p.motor_min_displacement_cc, p.motor_max_displacement_cc);
   if (p.skid_off_ratio > p.skid_on_ratio)
-    fail(ps, "ecu.skid_off_ratio", "exceeds ecu.skid_on_ratio (no hysteresis)");
+    cross("ecu.skid_off_ratio", "ecu.skid_on_ratio", "exceeds ecu.skid_on_ratio (no hysteresis)", p.skid_off_ratio, p.skid_on_ratio);
   if (p.decel_off_mps2 > p.decel_on_mps2)
-    fail(ps, "ecu.decel_off_mps2", "exceeds ecu.decel_on_mps2 (no hysteresis)");
-  if (p.share_min >= p.share_max) fail(ps, "ecu.share_min", "must be below ecu.share_max");
+    cross("ecu.decel_off_mps2", "ecu.decel_on_mps2", "exceeds ecu.decel_on_mps2 (no hysteresis)", p.decel_off_mps2, p.decel_on_mps2);
+  if (p.share_min >= p.share_max) cross("ecu.share_min", "ecu.share_max", "must be below ecu.share_max", p.share_min, p.share_max);
   if (p.front_torque_share < p.share_min || p.front_torque_share > p.share_max)
-    fail(ps, "ecu.front_torque_share", "must lie within ecu.share_min .. ecu.share_max");
+    crossParamError(ps, {"ecu.front_torque_share", "ecu.share_min", "ecu.share_max"},
+                    "parameter ecu.front_torque_share must lie within ecu.share_min .. ecu.share_max (got " + num(p.front_torque_share) + ", expected " +
+                        num(p.share_min) + " .. " + num(p.share_max) + ")");
   if (p.speed_hysteresis_kmh >= p.max_speed_kmh)
-    fail(ps, "ecu.speed_hysteresis_kmh", "must be below ecu.max_speed_kmh");
+    cross("ecu.speed_hysteresis_kmh", "ecu.max_speed_kmh", "must be below ecu.max_speed_kmh", p.speed_hysteresis_kmh, p.max_speed_kmh);
   return p;
 }
 
