@@ -214,7 +214,8 @@ if(NOT GS_SANITIZE)
   set(PYTEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR};GRADER_SIM_BIN=$<TARGET_FILE:grader-sim>;GRADER_SIM_SCENARIOS=${CMAKE_SOURCE_DIR}/scenarios")
   # Each pytest run in its own --basetemp: ctest -j runs them side by side.
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-           --basetemp=${CMAKE_BINARY_DIR}/pytest_module ${CMAKE_SOURCE_DIR}/tests/python/test_module.py)
+           --basetemp=${CMAKE_BINARY_DIR}/pytest_module ${CMAKE_SOURCE_DIR}/tests/python/test_module.py
+           ${CMAKE_SOURCE_DIR}/tests/python/test_robustness.py)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
   # `grader-sim drive` in a window on a virtual display (Xvfb, Mesa's software GL), checked with
   # pytest like the module; "Render" in the name groups it with the other GL tests.

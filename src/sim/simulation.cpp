@@ -54,7 +54,14 @@ void Simulation::settle() {
   hold.brake_pct = 100;
   const double settle = sc_.params.get("sim.settle_time_s");
   const double dt = model_->opt.timestep;
-  for (double t = 0; t < settle; t += dt) step(hold);
+  double t = 0;
+  try {
+    for (; t < settle; t += dt) step(hold);
+  } catch (const SimulationError& e) {
+    // Labelled as settle time: the schedule's clock has not started, so the time is given
+    // before t = 0 (t - settle_time_s), and the cause says so.
+    throw SimulationError(t + dt - settle, "while settling before t = 0 (sim.settle_time_s " + formatTime(settle) + " s, brakes on): " + e.cause);
+  }
   // The schedule starts at t = 0 with the machine resting on its tyres; states carry over.
   data_->time = 0;
   steps_ = 0;
