@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <memory>
 #include <mutex>
@@ -14,6 +15,7 @@
 #include <thread>
 
 #include "core/input_error.h"
+#include "core/stop_signal.h"
 #include "scenario/scenario.h"
 #include "sim/runner.h"
 #include "sim/simulation.h"
@@ -250,6 +252,17 @@ long recordArg(const py::object& r) {
   throw py::type_error("record: expected True, False or an int (got " + std::string(py::str(r.get_type().attr("__name__"))) + ")");
 }
 
+// run() and sweep() step with the GIL released; this, called from their loops, takes it back
+// for a moment to run Python's signal handlers: Ctrl-C stops them as SIGINT stops the CLI
+// (whole rows, "terminated" in summary.json), then raises KeyboardInterrupt.
+void checkPythonSignals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) {
+    PyErr_Clear();  // raised again, as KeyboardInterrupt, once the run has written its files
+    requestStop(SIGINT);
+  }
+}
+
 py::object runScenarioPy(const py::object& pathObj, const py::object& outObj) {
   const std::string path = pathArg(pathObj, "scenario");
   const std::optional<std::string> outDir = optPathArg(outObj, "out_dir");
@@ -259,6 +272,8 @@ py::object runScenarioPy(const py::object& pathObj, const py::object& outObj) {
     const Scenario sc = loadScenario(path, modelsDir());
     RunOptions opt;
     opt.out_dir = outDir ? *outDir : "out/" + sc.name;  // the CLI's default
+    opt.poll = checkPythonSignals;
+    clearStop();
     summary = runScenario(sc, modelsDir(), opt);
   }
   return toPython(summary);
@@ -279,6 +294,8 @@ py::dict sweepPy(const py::object& fileObj, const py::object& jobsObj, const py:
     o.jobs = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());  // as the CLI
     o.out_dir = out = outDir ? *outDir : "out/sweep_" + spec.name;
     o.quiet = true;
+    o.poll = checkPythonSignals;
+    clearStop();
     r = runSweep(spec, runs, o);
   }
   py::dict d;
@@ -318,6 +335,8 @@ PYBIND11_MODULE(grader_sim, m) {
     } catch (const OutputError& e) {
       py::object exc = py::handle(outputError.ptr())(e.err, py::str(e.what()), py::str(e.path));
       PyErr_SetObject(outputError.ptr(), exc.ptr());
+    } catch (const Terminated& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }
   });
 

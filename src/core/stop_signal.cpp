@@ -27,6 +27,12 @@ void installStopHandlers() {
 
 int stopRequested() { return g_stop; }
 
+void requestStop(int sig) {
+  if (!g_stop) g_stop = sig;
+}
+
+void clearStop() { g_stop = 0; }
+
 const char* signalName(int sig) {
   if (sig == SIGINT) return "SIGINT";
   if (sig == SIGTERM) return "SIGTERM";

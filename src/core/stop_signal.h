@@ -9,6 +9,10 @@ namespace gs {
 void installStopHandlers();
 // 0, or the number of the first stop signal received.
 int stopRequested();
+// As if `sig` had arrived (the Python module, when its own Ctrl-C check fires during run()/sweep());
+// clearStop() forgets it, before the next run of a process that goes on (a Python session).
+void requestStop(int sig);
+void clearStop();
 // "SIGINT", "SIGTERM", else "signal N".
 const char* signalName(int sig);
 

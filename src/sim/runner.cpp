@@ -126,6 +126,7 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
     log.begin(sim);
     for (StepObserver* o : opt.observers) o->begin(sim);
     for (long k = 1; k <= nSteps; ++k) {
+      if (opt.poll && k % 500 == 0) opt.poll();
       if ((stopped = stopRequested()) != 0) break;
       sim.step();
       for (StepObserver* o : opt.observers) o->onStep(sim);

@@ -2,6 +2,7 @@
 // `grader-sim run`: simulates a scenario and writes DIR/timeseries.csv and DIR/summary.json.
 #include <nlohmann/json.hpp>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,9 @@ struct RunOptions {
   bool write_csv = true;   // sweeps keep only the summary
   bool metrics = false;    // the summary returned also carries the per-run metrics (run_metrics.h)
   std::vector<StepObserver*> observers;
+  // Called every few hundred steps (the Python module checks Ctrl-C there and calls requestStop,
+  // core/stop_signal.h); the run then stops as on SIGINT.
+  std::function<void()> poll;
 };
 
 class DirLock;

@@ -19,6 +19,7 @@
 // geom_condim and body masses into the mjModel at load, so models are never shared.
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,9 @@ struct SweepOptions {
   bool progress = false;            // progress bar with ETA on stderr (only when it is a tty)
   bool quiet = false;
   std::string models_dir;           // empty: $GRADER_SIM_MODELS or the source tree's models/
+  // Called by the waiting thread about every 50 ms (the Python module's Ctrl-C check, which may
+  // call requestStop: the sweep then stops as on SIGINT).
+  std::function<void()> poll;
 };
 
 struct SweepOutcome {

@@ -254,6 +254,11 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
     }
     progressBar(mine.size(), mine.size(), 0);
     std::fprintf(stderr, "\n");
+  } else if (opt.poll) {
+    while (done.load() < mine.size() && !stopping()) {
+      opt.poll();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
   }
   for (std::thread& t : threads) t.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,6 +6,7 @@ import os
 import pathlib
 import signal
 import threading
+import time
 
 import pytest
 
@@ -136,3 +137,31 @@ def test_a_long_step_is_interruptible():
     assert 0 < n < 10**8
     s.step(1)
     assert s.steps == n + 1
+
+
+def test_run_and_sweep_stop_on_ctrl_c_as_the_cli_does(write, tmp_path):
+    # Ctrl-C during run() / sweep(): the files say "terminated" (whole rows, no shard.json), then
+    # KeyboardInterrupt; the next call in the same session is not stopped by the old signal.
+    long = write("long.xml", SHORT.replace('duration="3"', 'duration="100000"'))
+    sweep = write("sw.xml", f'<sweep name="w" base="{long}">\n<vary name="schedule.throttle" values="40 60"/>\n</sweep>\n')
+    for call, folder, pattern in (
+        (lambda: grader_sim.run(long, tmp_path / "run"), tmp_path / "run", "timeseries.csv"),
+        (lambda: grader_sim.sweep(sweep, 2, tmp_path / "sweep"), tmp_path / "sweep", "runs/*/summary.json"),
+    ):
+        def interrupt():  # once the run has begun writing
+            while not any(f.stat().st_size > 0 for f in folder.glob(pattern)):
+                time.sleep(0.01)
+            os.kill(os.getpid(), signal.SIGINT)
+
+        timer = threading.Thread(target=interrupt)
+        timer.start()
+        with pytest.raises(KeyboardInterrupt, match="terminated by SIGINT"):
+            call()
+        timer.join()
+        if folder.name == "run":
+            text = (folder / "summary.json").read_text()
+            assert '"terminated": "SIGINT"' in text and '"complete": false' in text
+        else:
+            assert not (folder / "shard.json").exists()
+    summary = grader_sim.run(write("short.xml", SHORT), tmp_path / "after")
+    assert summary["complete"] is True
