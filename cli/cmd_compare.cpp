@@ -72,6 +72,18 @@ int compare(const CompareArgs& a) {
     sums.push_back(readSummary(r));
     labels.push_back(baseName(r));
   }
+  // A run that is not complete (in progress, killed, stopped, failed, an output lost) is still
+  // compared, but says so: its figures cover only what it ran.
+  for (std::size_t i = 0; i < sums.size(); ++i) {
+    const nlohmann::json& j = sums[i];
+    if (j.value("complete", false) == true) continue;
+    std::string why = j.contains("terminated") && j["terminated"].is_string() ? "stopped by " + j["terminated"].get<std::string>()
+                      : j.contains("output_failure")                        ? std::string("an output could not be written")
+                      : j.contains("failure")                               ? std::string("the simulation failed")
+                      : j.value("in_progress", false) == true               ? std::string("in progress, or killed")
+                                                                            : std::string("not marked complete");
+    std::fprintf(stderr, "warning: %s is not a complete run (%s): its figures cover only what it ran\n", a.runs[i].c_str(), why.c_str());
+  }
   // Same directory names (out/a/sim1, out/b/sim1): the full paths tell them apart.
   if (std::set<std::string>(labels.begin(), labels.end()).size() != labels.size()) labels = a.runs;
   // Keys in the first run's order (nlohmann sorts them), then any only the others have.

@@ -1,6 +1,7 @@
 // Runs a sweep's share of runs on threads (bisecting each when asked) and writes sweep.csv,
 // timing.csv and shard.json.
 #include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -10,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -84,6 +86,11 @@ std::string inputsFingerprint(const SweepSpec& sp, const std::string& modelsDir)
   return fnv1a64(all);
 }
 
+bool isSymlink(const std::string& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+}
+
 bool passes(const SweepBisect& b, const nlohmann::json& j) {
   for (const SweepBisect::Condition& c : b.pass) {
     if (!j.contains(c.column)) return false;
@@ -127,6 +134,10 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
     if (static_cast<int>(r.index % opt.shards) == opt.shard) mine.push_back(&r);
   makeDirs(opt.out_dir);
   const DirLock lock(opt.out_dir);  // one writer per shard folder (exit 2 for a second one)
+  // The sweep makes runs/ and the folders in it: one planted there as a symlink would send the
+  // runs' files through it, so it is refused (a link the user gave as -o itself is theirs).
+  if (isSymlink(opt.out_dir + "/runs"))
+    throw InputError(opt.out_dir + "/runs", 0, "a symbolic link (got a link, expected a folder the sweep makes: remove it)");
   makeDirs(opt.out_dir + "/runs");
   // shard.json is written last and marks the shard complete. An earlier write's mark goes first,
   // so a task killed from here on leaves a shard that merge reports missing, not the earlier
@@ -168,6 +179,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
       nlohmann::json j;
       // One simulation: the run's scenario, with the bisected field at `x` when there is one.
       auto simulate = [&](const std::string& outDir, const std::string* x) {
+        if (isSymlink(outDir) || isSymlink(dirOf(outDir)))
+          throw OutputError(outDir, "a symbolic link is in the way (a sweep writes only into folders it makes)", ELOOP);
         RunOptions ro;
         ro.out_dir = outDir;
         ro.write_csv = sp.timeseries;

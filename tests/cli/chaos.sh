@@ -10,6 +10,7 @@
 #   kill -9 over an older complete run        -> the old "complete": true is gone
 #   two writers into one folder               -> the second exits 2 naming the first's pid
 #   planted symlinks                          -> their targets are never written
+#   compare over those folders                -> a warning for each run that is not complete
 #   corrupted and foreign shards, merge -o into a shard -> exit 2, one line, the shard untouched
 # Usage: chaos.sh GRADER_SIM. Without root the tmpfs cases are skipped with a message.
 set -u
@@ -113,6 +114,28 @@ for f in timeseries.csv summary.json summary.json.tmp; do ln -s "$work/victim" "
 [ "$(cat "$work/victim")" = precious ] || fail "a planted symlink's target was written"
 [ -L "$d/timeseries.csv" ] && fail "timeseries.csv is still a symlink"
 ok "planted symlinks replaced, their target untouched"
+
+# ---- a symlink planted inside a sweep's folders
+d=$work/sweeplinks
+mkdir -p "$d/runs" "$work/elsewhere"
+ln -s "$work/elsewhere" "$d/runs/chaos_0001"
+"$bin" sweep "$work/sweep.xml" -q -j 1 -o "$d" 2> "$work/err"
+rc=$?
+[ $rc -eq 5 ] && grep -q "chaos_0001: a symbolic link is in the way" "$work/err" || fail "sweep through a planted run link: exit $rc: $(cat "$work/err")"
+[ -z "$(ls "$work/elsewhere")" ] || fail "sweep wrote through a planted link"
+rm -rf "$d/runs" && ln -s "$work/elsewhere" "$d/runs"
+"$bin" sweep "$work/sweep.xml" -q -j 1 -o "$d" 2> "$work/err"
+rc=$?
+[ $rc -eq 2 ] || fail "sweep with runs/ a planted link: exit $rc (expected 2): $(cat "$work/err")"
+[ -z "$(ls "$work/elsewhere")" ] || fail "sweep wrote through a planted runs/ link"
+ok "sweep refuses symlinks planted in its folders"
+
+# ---- compare says which runs are not complete (and why), the complete one not
+"$bin" compare "$work/links" "$work/kill9" "$work/term1" > /dev/null 2> "$work/err" || fail "compare failed: $(cat "$work/err")"
+grep -q "kill9 is not a complete run (in progress, or killed)" "$work/err" || fail "compare: the killed run not flagged: $(cat "$work/err")"
+grep -q "term1 is not a complete run (stopped by SIGTERM)" "$work/err" || fail "compare: the stopped run not flagged: $(cat "$work/err")"
+grep -q "links is not" "$work/err" && fail "compare: a complete run flagged"
+ok "compare flags the runs that are not complete"
 
 # ---- SIGTERM during a sweep
 d=$work/sweepterm
