@@ -113,7 +113,10 @@ std::string resolvedPath(const std::string& p) {
   std::string head = p, tail;
   for (;;) {
     char buf[PATH_MAX];
-    if (::realpath(head.empty() ? "." : head.c_str(), buf)) return (std::string(buf) == "/" ? "" : std::string(buf)) + tail;
+    if (::realpath(head.empty() ? "." : head.c_str(), buf)) {
+      const std::string r = buf;
+      return (r == "/" && !tail.empty() ? std::string() : r) + tail;
+    }
     const auto slash = head.find_last_of('/');
     if (slash == std::string::npos) {
       tail = "/" + head + tail;
