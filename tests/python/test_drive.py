@@ -135,3 +135,31 @@ def test_drive_without_a_display_fails_in_one_line(write, tmp_path):
     assert rc == 2, err
     assert err.startswith("drive: cannot open a window") and err.count("\n") == 1, err
     assert not (tmp_path / "out").exists()
+
+
+def test_drive_stops_on_sigterm_with_whole_rows(write, tmp_path):
+    # SIGTERM (a session's end, a batch system) ends the drive at the end of a step (issue 26):
+    # exit 143, whole rows, summary.json "complete": false, "terminated": "SIGTERM".
+    import signal
+    import subprocess
+    import time
+
+    from conftest import BIN
+
+    path = write("drive_term.xml", SCENARIO.replace('duration="60"', 'duration="100000"'))
+    out = tmp_path / "term"
+    p = subprocess.Popen([BIN, "drive", path, "--speed", "0", "--size", "320x180", "-q", "-o", str(out)],
+                         stderr=subprocess.PIPE, text=True)
+    while not (out / "timeseries.csv").exists() or (out / "timeseries.csv").stat().st_size == 0:
+        assert p.poll() is None, p.stderr.read()
+        time.sleep(0.05)
+    p.send_signal(signal.SIGTERM)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 143, err
+    assert err.startswith("terminated by SIGTERM at t=") and err.count("\n") == 1, err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is False and summary["terminated"] == "SIGTERM"
+    text = (out / "timeseries.csv").read_text()
+    assert text.endswith("\n")
+    rows = list(csv.reader(text.splitlines()))
+    assert len(rows) > 1 and all(len(r) == len(rows[0]) for r in rows)
