@@ -7,6 +7,7 @@
 // written (temporary names, renamed at the end).
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -167,16 +168,19 @@ class Staged {
     const std::string tmp = path + ".tmp" + std::to_string(::getpid());
     std::ofstream o(tmp, std::ios::binary);
     files_.push_back({tmp, path});
+    // Not opened: a bad path (exit 2). Opened but not written whole (disk full): exit 5.
+    if (!o) throw InputError(path, 0, "cannot write file (got " + path + ", expected a writable path)");
+    errno = 0;
     o << text;
     o.close();
-    if (!o) throw InputError(path, 0, "cannot write file (got " + path + ", expected a writable path)");
+    if (!o) throw OutputError(path, "cannot write the output file", errno ? errno : EIO);
     return tmp;
   }
   // A temporary file someone else writes (gnuplot's PNG): removed on failure, renamed on commit.
   void adopt(const std::string& tmp, const std::string& path) { files_.push_back({tmp, path}); }
   void commit() {
     for (const auto& [tmp, fin] : files_)
-      if (std::rename(tmp.c_str(), fin.c_str()) != 0) throw InputError(fin, 0, "cannot write file (got " + fin + ", expected a writable path)");
+      if (std::rename(tmp.c_str(), fin.c_str()) != 0) throw OutputError(fin, "cannot write the output file", errno);
     committed_ = true;
   }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cerrno>
 #include <cstdio>
 
 #include "core/input_error.h"
@@ -77,10 +78,15 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgb, in
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw InputError(path, 0, "cannot write the screenshot");
+  // Opened but not written whole (disk full), or not renamed: an output failure (exit 5).
+  errno = 0;
   const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+  int err = ok ? 0 : (errno ? errno : EIO);
+  if (std::fclose(f) != 0 && !err) err = errno ? errno : EIO;
+  if (!err && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
+  if (err) {
     std::remove(tmp.c_str());
-    throw InputError(path, 0, "cannot write the screenshot");
+    throw OutputError(path, "cannot write the screenshot", err);
   }
 }
 

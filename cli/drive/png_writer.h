@@ -6,7 +6,8 @@
 
 namespace gs::drive {
 
-// rgb: width*height*3 bytes, rows top-down. Throws InputError(path) when it cannot write.
+// rgb: width*height*3 bytes, rows top-down. Throws InputError(path) when it cannot create the
+// file, OutputError when it cannot write it whole.
 void writePng(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);
 
 }  // namespace gs::drive
