@@ -11,6 +11,7 @@
 #   two writers into one folder               -> the second exits 2 naming the first's pid
 #   planted symlinks                          -> their targets are never written
 #   compare over those folders                -> a warning for each run that is not complete
+#   a symlink planted as runs/ or a run folder of a sweep -> refused (exit 2 / 5), nothing written through it
 #   corrupted and foreign shards, merge -o into a shard -> exit 2, one line, the shard untouched
 # Usage: chaos.sh GRADER_SIM. Without root the tmpfs cases are skipped with a message.
 set -u
