@@ -73,8 +73,13 @@ void RunLog::writeIncomplete(const Simulation& sim) {
 }
 
 void RunLog::fail(const Simulation& sim, const SimulationError& e) {
-  if (csv_) csv_->close();
   j_["failure"] = {{"t_s", e.t_s}, {"cause", e.what()}};
+  try {
+    if (csv_) csv_->close();
+  } catch (const OutputError& oe) {
+    outputFailed(sim, oe);  // both said in the summary; the lost rows are the exit code (5)
+    throw;
+  }
   writeIncomplete(sim);
 }
 
