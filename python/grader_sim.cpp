@@ -176,6 +176,35 @@ class PySimulation {
   }
   const Simulation& sim() const { return *sim_; }  // immutable parts only (scenario, model options)
 
+  // A warm state to branch from (settle once, then try inputs from there): the whole simulation
+  // state (Simulation::saveState) and the record so far.
+  struct State {
+    std::shared_ptr<const Simulation::State> sim;
+    const PySimulation* owner;
+    bool settled;
+    std::vector<double> rec;
+    std::size_t recFirst;
+    double t_s;
+  };
+  State saveState() const {
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lk(mu_);
+    checkHealthy();
+    return State{sim_->saveState(), this, settled_, rec_, recFirst_, sim_->time()};
+  }
+  // Back to a saved state: a failure since then is forgotten (the state is the healthy one).
+  void loadState(const State& st) {
+    if (st.owner != this)
+      throw std::invalid_argument("load_state: a state saved by another Simulation (expected one of this Simulation's)");
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lk(mu_);
+    sim_->loadState(*st.sim);
+    settled_ = st.settled;
+    rec_ = st.rec;
+    recFirst_ = st.recFirst;
+    failed_.reset();
+  }
+
  private:
   // The first failure sticks: the state it left is not a machine to step again.
   void checkHealthy() const {
@@ -351,6 +380,9 @@ PYBIND11_MODULE(grader_sim, m) {
     return d;
   }, "the printf format timeseries.csv prints each column with");
 
+  py::class_<PySimulation::State>(m, "State",
+                                  "a Simulation's whole state, from save_state(); only load_state() of the same Simulation takes it")
+      .def_property_readonly("time", [](const PySimulation::State& s) { return s.t_s; }, "simulated time it was saved at [s]");
   py::class_<PySimulation>(m, "Simulation")
       .def(py::init([](const py::object& path, const py::object& record) {
              return new PySimulation(loadScenario(pathArg(path, "scenario_path"), modelsDir()), recordArg(record));
@@ -407,6 +439,11 @@ PYBIND11_MODULE(grader_sim, m) {
            "the schedule's units and ranges: throttle/brake/inching %, steer_deg, blade_force_N; "
            "ValueError when out of range, TypeError for a wrong type: gear an int, awd/diff_lock a bool or 0/1)")
       .def("clear_inputs", &PySimulation::clearInputs, "hand every channel back to the schedule")
+      .def("save_state", &PySimulation::saveState,
+           "the whole state now (MuJoCo's data with the front drive's, powertrain, tyres, brakes, schedule position, "
+           "inputs, record): load_state() puts it back, and stepping on gives the same bytes as from the start")
+      .def("load_state", &PySimulation::loadState, py::arg("state"),
+           "back to a state save_state() of this Simulation returned (ValueError for another's)")
       .def("params", &PySimulation::params, "every resolved parameter (grader-sim params SCENARIO)");
 
   m.def("run", &runScenarioPy, py::arg("scenario"), py::arg("out_dir") = py::none(),

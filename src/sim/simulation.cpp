@@ -44,6 +44,59 @@ mjModel* Simulation::compileVisualModel() const {
   return m;
 }
 
+class Simulation::State {
+ public:
+  State(const mjModel* m, const HillStart& h) : model(m), data(mj_makeData(m)), hillStart(h) {}
+  ~State() { mj_deleteData(data); }
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+  const mjModel* model;
+  mjData* data;
+  std::unique_ptr<Vehicle> vehicle;
+  std::vector<mjtNum> posedQpos;
+  HillStart hillStart;
+  bool hillStartOn = false;
+  FrontDriveSignals hyd;
+  std::array<double, kMaxDriveColumns> driveDetail{};
+  Signals signals;
+  std::size_t scheduleHint = 0;
+  InputOverride override_;
+  long steps = 0;
+  double stepEndTime = 0;
+};
+
+std::shared_ptr<const Simulation::State> Simulation::saveState() const {
+  auto s = std::make_shared<State>(model_, hillStart_);
+  mj_copyData(s->data, model_, data_);
+  s->vehicle = std::make_unique<Vehicle>(*vehicle_);
+  s->posedQpos = posedQpos_;
+  s->hillStartOn = hillStartOn_;
+  s->hyd = hyd_;
+  s->driveDetail = driveDetail_;
+  s->signals = signals_;
+  s->scheduleHint = scheduleHint_;
+  s->override_ = override_;
+  s->steps = steps_;
+  s->stepEndTime = stepEndTime_;
+  return s;
+}
+
+void Simulation::loadState(const State& s) {
+  if (s.model != model_) throw std::invalid_argument("load_state: a state of another Simulation (expected one this Simulation saved)");
+  mj_copyData(data_, model_, s.data);
+  *vehicle_ = *s.vehicle;
+  posedQpos_ = s.posedQpos;
+  hillStart_ = s.hillStart;
+  hillStartOn_ = s.hillStartOn;
+  hyd_ = s.hyd;
+  driveDetail_ = s.driveDetail;
+  signals_ = s.signals;
+  scheduleHint_ = s.scheduleHint;
+  override_ = s.override_;
+  steps_ = s.steps;
+  stepEndTime_ = s.stepEndTime;
+}
+
 Simulation::~Simulation() {
   mj_deleteData(data_);
   mj_deleteModel(model_);

@@ -55,6 +55,15 @@ class Simulation {
   const Scenario& scenario() const { return sc_; }
   long steps() const { return steps_; }
 
+  // Everything that evolves, copied (issue 26): MuJoCo's data (the front drive keeps its whole
+  // state in d->userdata), the vehicle (powertrain, tyres, brakes, load car), the hill start, the
+  // schedule's position, the input override, the signals and the step count. loadState() of a
+  // state this Simulation saved puts it back exactly: stepping on gives the same bytes as the run
+  // it was taken from (a warm start to branch from). std::invalid_argument for another model's.
+  class State;
+  std::shared_ptr<const State> saveState() const;
+  void loadState(const State& s);
+
  private:
   void checkHealth();
   OperatorInputs inputsAt(std::size_t* scheduleHint) const;

@@ -340,4 +340,39 @@ void Vehicle::afterStep(const mjModel* m, mjData* d) {
   sig_.articulation_deg = d->qpos[m->jnt_qposadr[ids_.articulation_jnt]] * 180.0 / kPi;
 }
 
+Vehicle::Vehicle(const Vehicle& o)
+    : ids_(o.ids_), terrain_(o.terrain_), initial_(o.initial_), tyreParams_(o.tyreParams_), surfLeft_(o.surfLeft_),
+      surfRight_(o.surfRight_), tyres_(o.tyres_), brakes_(o.brakes_), dyno_(o.dyno_),
+      powertrain_(std::make_unique<Powertrain>(*o.powertrain_)), fuel_(o.fuel_), loadCar_(o.loadCar_),
+      draftRegSpeed_(o.draftRegSpeed_), airDensity_(o.airDensity_), dragArea_(o.dragArea_), windSpeed_(o.windSpeed_),
+      geomWheel_(o.geomWheel_), contact_(o.contact_), normalPrev_(o.normalPrev_), onLeftTrack_(o.onLeftTrack_),
+      sig_(o.sig_) {}
+
+Vehicle& Vehicle::operator=(const Vehicle& o) {
+  if (this != &o) {
+    powertrain_ = std::make_unique<Powertrain>(*o.powertrain_);
+    ids_ = o.ids_;
+    terrain_ = o.terrain_;
+    initial_ = o.initial_;
+    tyreParams_ = o.tyreParams_;
+    surfLeft_ = o.surfLeft_;
+    surfRight_ = o.surfRight_;
+    tyres_ = o.tyres_;
+    brakes_ = o.brakes_;
+    dyno_ = o.dyno_;
+    fuel_ = o.fuel_;
+    loadCar_ = o.loadCar_;
+    draftRegSpeed_ = o.draftRegSpeed_;
+    airDensity_ = o.airDensity_;
+    dragArea_ = o.dragArea_;
+    windSpeed_ = o.windSpeed_;
+    geomWheel_ = o.geomWheel_;
+    contact_ = o.contact_;
+    normalPrev_ = o.normalPrev_;
+    onLeftTrack_ = o.onLeftTrack_;
+    sig_ = o.sig_;
+  }
+  return *this;
+}
+
 }  // namespace gs

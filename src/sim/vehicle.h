@@ -39,6 +39,10 @@ class Vehicle {
   // `modelFile` names the MJCF in errors (a body or joint the binding needs is missing).
   Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain, const InitialState& init,
           const std::string& modelFile);
+  // A copy of every state it carries (powertrain, tyres, brakes, load car, last contacts): what
+  // Simulation::saveState keeps. Everything in it is a value; the powertrain is copied deep.
+  Vehicle(const Vehicle& o);
+  Vehicle& operator=(const Vehicle& o);
   // Puts the machine at the start of the terrain (mjData only; the vehicle's own states start
   // fresh when it is constructed).
   void reset(const mjModel* m, mjData* d) const;

@@ -165,3 +165,39 @@ def test_run_and_sweep_stop_on_ctrl_c_as_the_cli_does(write, tmp_path):
             assert not (folder / "shard.json").exists()
     summary = grader_sim.run(write("short.xml", SHORT), tmp_path / "after")
     assert summary["complete"] is True
+
+
+@pytest.mark.parametrize("config", ["single_pump_divider", "dual_pump_pto"])
+def test_save_and_load_state_branch_from_a_warm_state_with_the_same_bytes(config):
+    # Settle once, then try throttle steps from that warm state (issue 26): each branch gives
+    # exactly the record a fresh Simulation gives with the same inputs from the start, and a
+    # branch tried twice gives the same record twice. The ECU and circuit states (in MuJoCo's
+    # userdata), powertrain, tyres and schedule position all come back; both configurations.
+    xml = SHORT.replace("single_pump_divider", config)
+    warm = grader_sim.Simulation.from_string(xml)
+    warm.settle()
+    warm.run_until(0.5)
+    state = warm.save_state()
+    assert state.time == pytest.approx(0.5)
+    branches = {}
+    for throttle in (30, 90, 30):
+        warm.load_state(state)
+        assert warm.time == pytest.approx(0.5)
+        warm.set_inputs(throttle=throttle)
+        warm.run_until(1.5)
+        rec = warm.record()
+        if throttle in branches:
+            assert all(list(rec[k]) == list(branches[throttle][k]) for k in rec)
+        branches[throttle] = rec
+    for throttle, rec in branches.items():
+        fresh = grader_sim.Simulation.from_string(xml)
+        fresh.run_until(0.5)
+        fresh.set_inputs(throttle=throttle)
+        fresh.run_until(1.5)
+        ref = fresh.record()
+        for k in ref:
+            assert list(rec[k]) == list(ref[k]), (throttle, k)
+    assert branches[90]["engine_speed_rpm"][-1] > branches[30]["engine_speed_rpm"][-1]
+    other = grader_sim.Simulation.from_string(xml)
+    with pytest.raises(ValueError, match="another Simulation"):
+        other.load_state(state)
