@@ -40,6 +40,15 @@ find_package(Threads REQUIRED)
 # Where the CLI and tests find models/ (overridable at run time by GRADER_SIM_MODELS).
 add_compile_definitions(GRADER_SIM_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
+# The program's version in shard.json and its fingerprint (src/sweep/sweep_common.h): the commit
+# the build was configured at. On that one file only, so a new commit rebuilds nothing else.
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE GS_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GS_GIT_VERSION)
+  set(GS_GIT_VERSION unknown)
+endif()
+set_source_files_properties(src/sweep/sweep_common.cpp PROPERTIES COMPILE_DEFINITIONS GRADER_SIM_VERSION="${GS_GIT_VERSION}")
+
 # Pure physics (no MuJoCo): powertrain, tyre, core utilities, scenario and sizing.
 file(GLOB PHYSICS_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/powertrain/*.cpp src/implement/*.cpp src/operator/*.cpp src/tyre/*.cpp src/scenario/*.cpp src/sizing/*.cpp)
@@ -114,6 +123,11 @@ set_tests_properties(Envelope PROPERTIES LABELS envelope TIMEOUT 600)
 add_test(NAME SlurmSweep COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm_sweep.sh
          $<TARGET_FILE:grader-sim> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/slurm-test)
 set_tests_properties(SlurmSweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm_cluster TIMEOUT 900)
+
+# Outputs under kill -9, SIGTERM, a full disk (a tmpfs: root; skipped with a message otherwise),
+# two writers, planted symlinks, corrupted and foreign shards (tests/cli/chaos.sh, ~10 s).
+add_test(NAME Chaos COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/chaos.sh $<TARGET_FILE:grader-sim>)
+set_tests_properties(Chaos PROPERTIES LABELS chaos TIMEOUT 300)
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(BENCH_SOURCES)
@@ -213,7 +227,8 @@ if(NOT GS_SANITIZE)
   set(PYTEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR};GRADER_SIM_BIN=$<TARGET_FILE:grader-sim>;GRADER_SIM_SCENARIOS=${CMAKE_SOURCE_DIR}/scenarios")
   # Each pytest run in its own --basetemp: ctest -j runs them side by side.
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-           --basetemp=${CMAKE_BINARY_DIR}/pytest_module ${CMAKE_SOURCE_DIR}/tests/python/test_module.py)
+           --basetemp=${CMAKE_BINARY_DIR}/pytest_module ${CMAKE_SOURCE_DIR}/tests/python/test_module.py
+           ${CMAKE_SOURCE_DIR}/tests/python/test_robustness.py)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTEST_ENV}")
   # `grader-sim drive` in a window on a virtual display (Xvfb, Mesa's software GL), checked with
   # pytest like the module; "Render" in the name groups it with the other GL tests.

@@ -50,7 +50,15 @@ class ParamSet {
   std::map<std::string, Param> params_;
 };
 
-// Parses a finite number; throws InputError naming file/line/what on NaN, Inf or junk.
+class ParamSet;
+// A check across parameters failed: InputError("WHAT", naming them all) at the line a user
+// wrote, that of the first of `names` a scenario or params file overrode (else where the first
+// is declared: a models file that contradicts itself).
+[[noreturn]] void crossParamError(const ParamSet& ps, const std::vector<std::string>& names, const std::string& what);
+
+// Whether `text` is a plain decimal number: [+-]digits[.digits][e[+-]digits] (no hex, inf, nan).
+bool isDecimal(const std::string& text);
+// Parses a finite decimal number; throws InputError naming file/line/what on NaN, Inf, hex or junk.
 double parseNumber(const std::string& text, const std::string& file, int line,
                    const std::string& what);
 std::vector<double> parseNumbers(const std::string& text, const std::string& file, int line,

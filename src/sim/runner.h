@@ -2,6 +2,7 @@
 // `grader-sim run`: simulates a scenario and writes DIR/timeseries.csv and DIR/summary.json.
 #include <nlohmann/json.hpp>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,8 +32,13 @@ struct RunOptions {
   bool metrics = false;    // the summary returned also carries the per-run metrics (run_metrics.h)
   std::vector<StepObserver*> observers;
   std::vector<Event>* events = nullptr;  // if set: the run's events (also in DIR/events.csv)
+  // Called every few hundred steps (the Python module checks Ctrl-C there and calls requestStop,
+  // core/stop_signal.h); the run then stops as on SIGINT.
+  std::function<void()> poll;
 };
 
+class DirLock;
+class OutputError;
 class SimulationError;
 class TimeseriesWriter;
 
@@ -43,7 +49,10 @@ class RunMetrics;
 
 class RunLog {
  public:
-  // Makes the directory and opens timeseries.csv (InputError when it cannot).
+  // Makes the directory (InputError when it cannot), locks it (InputError naming the holder when
+  // another writer has it), marks it in progress (summary.json replaced by one that says
+  // "complete": false, "in_progress": true, so no older complete summary sits beside new rows)
+  // and creates timeseries.csv (OutputError when it cannot).
   RunLog(const Simulation& sim, const RunOptions& opt);
   ~RunLog();
   void begin(const Simulation& sim);   // after settle(): the t = 0 row
@@ -54,9 +63,18 @@ class RunLog {
   const std::vector<Event>& events() const { return events_; }  // after finish() or fail()
   // The run failed: closes the CSV, writes the summary with "complete": false.
   void fail(const Simulation& sim, const SimulationError& e);
+  // An output could not be written: the CSV is left on its last whole row and the summary says
+  // "complete": false with "output_failure" (file, reason), when it can still be written.
+  void outputFailed(const Simulation& sim, const OutputError& e);
+  // Stopped by a signal at the end of a step: closes the CSV (checked: OutputError) and writes
+  // the summary with "complete": false and "terminated": "SIGTERM" (or "SIGINT").
+  void terminated(const Simulation& sim, int sig);
+  const std::string& dir() const { return dir_; }
 
  private:
+  void writeIncomplete(const Simulation& sim);
   std::string dir_;
+  std::unique_ptr<DirLock> lock_;
   std::unique_ptr<TimeseriesWriter> csv_;
   std::unique_ptr<RunMetrics> metrics_;
   std::unique_ptr<EnergyLedger> ledger_;
@@ -69,7 +87,9 @@ class RunLog {
 
 // Runs the scenario; returns the summary (also written to DIR/summary.json). Throws InputError
 // before anything is written; on SimulationError the files written so far are closed and the
-// summary says "complete": false with the time and cause, then the error is rethrown.
+// summary says "complete": false with the time and cause, then the error is rethrown. A failed
+// write throws OutputError (summary: "output_failure"); SIGINT/SIGTERM (core/stop_signal.h)
+// stop it at the end of a step and throw Terminated (summary: "terminated").
 nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt);
 
 }  // namespace gs

@@ -1,5 +1,7 @@
 // Runs a sweep's share of runs on threads (bisecting each when asked) and writes sweep.csv,
 // timing.csv and shard.json.
+#include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -9,17 +11,22 @@
 #include <atomic>
 #include <chrono>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
+#include "core/dir_lock.h"
 #include "core/files.h"
 #include "core/input_error.h"
 #include "core/progress.h"
+#include "core/stop_signal.h"
 #include "sim/runner.h"
 #include "sweep/sweep.h"
 #include "sim/event_log.h"
@@ -56,6 +63,40 @@ nlohmann::json shardWriter(const std::string& csvHash) {
   return w;
 }
 
+// What a run of this sweep reads, as one fingerprint: the sweep file, its base scenario, every
+// parameter file a parameter was set from (the models' params/*.xml and the scenario's <params
+// file>s, with those they name), the machine model (grader.xml) and the program's version. Files
+// are hashed by content in a sorted order of their hashes, so the same files at other paths (an
+// other checkout, a cluster's copy) give the same fingerprint.
+std::string inputsFingerprint(const SweepSpec& sp, const std::string& modelsDir) {
+  std::set<std::string> files = {sp.base_path, modelsDir + "/grader.xml"};
+  for (const auto& kv : sp.base.params.all())
+    if (!kv.second.file.empty() && isRegularFile(kv.second.file)) files.insert(kv.second.file);
+  for (const auto& [name, sc] : sp.scenarios) {  // <vary name="scenario">: each file and what it sets
+    files.insert(sc.file);
+    for (const auto& kv : sc.params.all())
+      if (!kv.second.file.empty() && isRegularFile(kv.second.file)) files.insert(kv.second.file);
+  }
+  if (DIR* d = opendir((modelsDir + "/params").c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".xml") == 0) files.insert(modelsDir + "/params/" + n);
+    }
+    closedir(d);
+  }
+  std::set<std::string> hashes;
+  for (const std::string& f : files)
+    if (isRegularFile(f)) hashes.insert(fnv1a64(readBytes(f)));
+  std::string all = readBytes(sp.file) + '\0' + programVersion();
+  for (const std::string& h : hashes) all += '\0' + h;
+  return fnv1a64(all);
+}
+
+bool isSymlink(const std::string& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+}
+
 bool passes(const SweepBisect& b, const nlohmann::json& j) {
   for (const SweepBisect::Condition& c : b.pass) {
     if (!j.contains(c.column)) return false;
@@ -85,6 +126,7 @@ void progressBar(std::size_t done, std::size_t total, double elapsed) {
 struct RowResult {
   std::string row;
   double wall_s = 0, rtf = 0;
+  bool ran = false;     // the run finished (completed or diverged): its row is whole
   bool failed = false;
   std::string error;
 };
@@ -98,15 +140,22 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   for (const SweepRun& r : all)
     if (static_cast<int>(r.index % opt.shards) == opt.shard) mine.push_back(&r);
   makeDirs(opt.out_dir);
+  const DirLock lock(opt.out_dir);  // one writer per shard folder (exit 2 for a second one)
+  // The sweep makes runs/ and the folders in it: one planted there as a symlink would send the
+  // runs' files through it, so it is refused (a link the user gave as -o itself is theirs).
+  if (isSymlink(opt.out_dir + "/runs"))
+    throw InputError(opt.out_dir + "/runs", 0, "a symbolic link (got a link, expected a folder the sweep makes: remove it)");
   makeDirs(opt.out_dir + "/runs");
   // shard.json is written last and marks the shard complete. An earlier write's mark goes first,
   // so a task killed from here on leaves a shard that merge reports missing, not the earlier
   // results. The earlier writes of the same shard of the same inputs are kept: a requeued task
   // (or a repeated run) shows in the history, and merge reports it.
   const std::string metaPath = opt.out_dir + "/shard.json";
-  std::string settings;
+  const char* env = std::getenv("GRADER_SIM_MODELS");
+  const std::string modelsDir = !opt.models_dir.empty() ? opt.models_dir : env && *env ? env : GRADER_SIM_MODELS_DIR;
+  std::string settings;  // sweep --set: shards of other settings do not merge
   for (const std::string& x : sp.settings) settings += '\0' + x;
-  const std::string inputs = fnv1a64(readBytes(sp.file) + '\0' + readBytes(sp.base_path) + settings);
+  const std::string inputs = settings.empty() ? inputsFingerprint(sp, modelsDir) : fnv1a64(inputsFingerprint(sp, modelsDir) + settings);
   nlohmann::json writes = nlohmann::json::array();
   if (std::ifstream pf{metaPath}) {
     const nlohmann::json prev = nlohmann::json::parse(pf, nullptr, false);
@@ -114,15 +163,21 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
         prev.contains("shards") && prev["shards"] == opt.shards && prev.contains("writes") && prev["writes"].is_array())
       writes = prev["writes"];
   }
-  std::remove(metaPath.c_str());
+  // In progress: the completion mark and an older write's results go before any run starts.
+  for (const char* f : {"shard.json", "sweep.csv", "timing.csv", "timing.json"}) removeFile(opt.out_dir + "/" + f);
+  syncDir(opt.out_dir);
 
   std::vector<RowResult> res(mine.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex errMu;
-  const char* env = std::getenv("GRADER_SIM_MODELS");
-  const std::string modelsDir = !opt.models_dir.empty() ? opt.models_dir : env && *env ? env : GRADER_SIM_MODELS_DIR;
+  // The first output that could not be written stops the sweep (no further run starts): a row
+  // whose files were lost is neither a result nor a divergence. SIGINT/SIGTERM stop it too.
+  std::atomic<bool> abortRuns{false};
+  std::unique_ptr<OutputError> outputError;
+  auto stopping = [&] { return abortRuns.load() || stopRequested() != 0; };
   auto worker = [&] {
     for (;;) {
+      if (stopping()) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= mine.size()) return;
       const SweepRun& run = *mine[i];
@@ -133,6 +188,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
       nlohmann::json j;
       // One simulation: the run's scenario, with the bisected field at `x` when there is one.
       auto simulate = [&](const std::string& outDir, const std::string* x) {
+        if (isSymlink(outDir) || isSymlink(dirOf(outDir)))
+          throw OutputError(outDir, "a symbolic link is in the way (a sweep writes only into folders it makes)", ELOOP);
         RunOptions ro;
         ro.out_dir = outDir;
         ro.write_csv = sp.timeseries;
@@ -175,6 +232,17 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
           row += "," + (result == "none" ? std::string() : fmtNum(lo)) + "," +
                  (result == "lower_bound" ? std::string() : fmtNum(hi)) + "," + result + "," + std::to_string(nRuns) + "," + std::to_string(nFailed);
         }
+      } catch (const Terminated&) {
+        done.fetch_add(1);  // stopped at the end of a step: no row (its folder says "terminated")
+        continue;
+      } catch (const OutputError& e) {
+        {
+          std::lock_guard<std::mutex> lk(errMu);
+          if (!outputError) outputError = std::make_unique<OutputError>(e);
+        }
+        abortRuns = true;
+        done.fetch_add(1);
+        continue;
       } catch (const std::exception& e) {
         if (sp.bisect.active() && std::count(row.begin(), row.end(), ',') == 1 + long(run.values.size())) row += ",,,error,0,0";
         rr.failed = true;
@@ -188,6 +256,7 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
       for (const std::string& c : sp.outputs) row += "," + (rr.failed ? std::string() : cell(j, c));
       row += rr.failed ? std::string(eventColumns().size(), ',') : eventCells(j);
       rr.row = row;
+      rr.ran = true;
 #ifdef __GLIBC__
       // Each run compiles and frees a whole model; glibc keeps the freed pages (tools/soak.cpp
       // measured the RSS creeping ~2 MiB per run with a flat heap). Give them back.
@@ -202,12 +271,17 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   for (int k = 0; k < nThreads; ++k) threads.emplace_back(worker);
   const bool tty = opt.progress && !opt.quiet && isatty(STDERR_FILENO);
   if (tty) {
-    while (done.load() < mine.size()) {
+    while (done.load() < mine.size() && !stopping()) {
       progressBar(done.load(), mine.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
     progressBar(mine.size(), mine.size(), 0);
     std::fprintf(stderr, "\n");
+  } else if (opt.poll) {
+    while (done.load() < mine.size() && !stopping()) {
+      opt.poll();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
   }
   for (std::thread& t : threads) t.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -216,15 +290,35 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   std::string csv = header + "\n", timing = "run,name,wall_time_s,real_time_factor\n";
   SweepOutcome out;
   out.runs_total = all.size();
-  out.runs_done = mine.size();
+  out.runs_done = 0;
   out.wall_s = wall;
+  const int sig = stopRequested();
   for (std::size_t i = 0; i < mine.size(); ++i) {
+    if (!res[i].ran) continue;  // stopped before or during it: left out, the shard is not complete
     csv += res[i].row + "\n";
     char b[128];
     std::snprintf(b, sizeof b, "%zu,%s,%.4f,%.3f\n", mine[i]->index, mine[i]->name.c_str(), res[i].wall_s, res[i].rtf);
     timing += b;
+    ++out.runs_done;
     out.runs_failed += res[i].failed;
     out.run_wall_sum_s += res[i].wall_s;
+  }
+  if (outputError || sig) {
+    // Whole rows of the runs that finished, and no shard.json: merge reports the shard missing.
+    nlohmann::json tj = {{"complete", false}, {"runs", mine.size()}, {"runs_finished", out.runs_done}};
+    if (sig) tj["terminated"] = signalName(sig);
+    if (outputError) tj["output_failure"] = {{"file", outputError->path}, {"reason", std::strerror(outputError->err)}};
+    try {
+      writeFileAtomic(opt.out_dir + "/sweep.csv", csv);
+      writeFileAtomic(opt.out_dir + "/timing.csv", timing);
+      writeFileAtomic(opt.out_dir + "/timing.json", tj.dump(2) + "\n");
+    } catch (const OutputError&) {
+      if (!outputError) throw;  // the first failure is the one reported
+    }
+    if (outputError) throw *outputError;
+    throw Terminated(sig, std::string("terminated by ") + signalName(sig) + ": " + std::to_string(out.runs_done) + " of " +
+                              std::to_string(mine.size()) + " runs finished, their rows in " + opt.out_dir +
+                              "/sweep.csv; no shard.json (the shard is not complete)");
   }
   writeFileAtomic(opt.out_dir + "/sweep.csv", csv);
   writeFileAtomic(opt.out_dir + "/timing.csv", timing);
@@ -232,7 +326,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   writes.push_back(shardWriter(csvHash));
   nlohmann::json meta = {{"sweep", sp.name}, {"file", sp.file}, {"runs", all.size()},
                          {"shard", opt.shard}, {"shards", opt.shards}, {"header", header},
-                         {"inputs_fnv1a64", inputs}, {"sweep_csv_fnv1a64", csvHash}, {"writes", writes}};
+                         {"inputs_fnv1a64", inputs}, {"program", programVersion()},
+                         {"sweep_csv_fnv1a64", csvHash}, {"writes", writes}};
   nlohmann::json tj = {{"jobs", nThreads}, {"runs", mine.size()}, {"wall_s", wall},
                        {"runs_per_min", wall > 0 ? 60.0 * mine.size() / wall : 0.0},
                        {"failed", out.runs_failed}};

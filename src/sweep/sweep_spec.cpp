@@ -160,8 +160,7 @@ SweepSpec loadSweep(const std::string& path, const std::string& modelsDir) {
   const XMLElement* root = xml::loadRoot(doc, path, "sweep");
   xml::allowOnly(root, {"name", "base", "timeseries"}, path);
   sp.name = xml::required(root, "name", path);
-  if (sp.name.empty() || sp.name.find_first_of("/\\ \t\",") != std::string::npos)
-    throw InputError(path, root->GetLineNum(), "name must be a non-empty word without spaces, quotes, commas or slashes (got \"" + sp.name + "\")");
+  checkName(sp.name, ",", path, root->GetLineNum());
   auto resolve = [&](const std::string& f) { return !f.empty() && f[0] == '/' ? f : dirOf(path) + "/" + f; };
   // A <vary name="scenario"> gives each run its own scenario file, and the base is optional.
   const XMLElement* scenarioVary = nullptr;
