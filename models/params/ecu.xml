@@ -225,8 +225,6 @@
   <param name="ecu.sync_rollback_limit_rpm" value="300" min="0" max="2000"
          source="[est] creep mode (the front the only drive): Sync closes the clutches, motors at rest and pump at zero, onto front wheels rolling against the drive slower than this (motor side; 10 wheel rpm, 2.5 km/h): the locked motors at minimum displacement then pump at most 2 x 18 cc x 300 rpm = 10.8 L/min into the stopped pump, which its and the motors' leakage (0.0123 + 2 x 0.0117 L/min/bar) settle at 300 bar with no overshoot (first order, V / (B k) = 0.25 s), below ecu.max_pressure_bar (400 bar: 397 rpm); faster, they stay open"/>
   <!-- issue 25: power circulation at take-up ends and shifts -->
-  <param name="ecu.torque_integral_band" value="0.2" min="0" max="100"
-         source="[est] conditional integration: the torque loop's integral trim (a steady offset: motor friction, leakage) integrates only while the error is within 20 % of the target (or of 1 kNm); through a launch's ramp it wound up 5 cc (9 % of stroke) and held the front at 3-8 kNm for 0.3 s after the target fell to 0 at the take-up's end, driving against an engine-braked rear"/>
   <param name="ecu.engine_inertia_kgm2" from="engine.inertia_kgm2" value="1.2" min="0" max="100"
          source="= engine.inertia_kgm2: the torque the clutch passes on is the engine's net torque less J dw/dt (thesis eq. 3.2's engine balance); in F1 J reflects to 17 700 kg m2 at the wheels, so a 2 Hz swing of +-20 rpm moves the rear's torque +-4 kNm that EEC1 does not show"/>
   <param name="ecu.engine_accel_filter_time_s" value="0.02" min="0.001" max="1"

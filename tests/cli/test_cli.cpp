@@ -143,6 +143,7 @@ TEST(Cli, OptionTyposGetDidYouMean) {
   r = runCli("run " + sc);
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("did you mean single_pump_divider?"), std::string::npos) << r.err;
+}
 
 // The four parameter values the issue found failing inside their declared ranges (issue 26): at
 // the ends of the ranges as they are now, the shipped hydraulic scenarios run (exit 0); the pump's

@@ -181,7 +181,6 @@ struct EcuParams {
   // issue 25: direction and shifts
   double sync_rollback_limit_rpm = 0;  // Sync may close onto wheels rolling back slower than this (motor side)
   // issue 25: power circulation at take-up ends and shifts
-  double torque_integral_band = 0;       // the integral trim integrates only within this error fraction of T*
   double engine_inertia_kgm2 = 0;        // the rear's torque is the engine's less what its inertia takes
   double engine_accel_filter_time_s = 0;  //   (J dw_e/dt, the engine speed's rate filtered over this)
 };

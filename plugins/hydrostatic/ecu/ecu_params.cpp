@@ -126,7 +126,6 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   // issue 25: direction and shifts
   GS_ECU_SCALAR(sync_rollback_limit_rpm);
   // issue 25: power circulation at take-up ends and shifts
-  GS_ECU_SCALAR(torque_integral_band);
   GS_ECU_SCALAR(engine_inertia_kgm2);
   GS_ECU_SCALAR(engine_accel_filter_time_s);
 #undef GS_ECU_SCALAR

@@ -9,10 +9,6 @@ namespace gs::ecu::cycle {
 
 namespace {
 
-// The integral band's floor [Nm]: at a target near zero the band is a fraction of this, not of
-// nothing (a fixed scale, not a tuning: 1 kNm is 10 % of a launch's front torque).
-constexpr double kIntegralBandFloorNm = 1000.0;
-
 // Flow a loop's motors draw at speed w and pressure difference dp [m^3/s]: displacement flow
 // plus the pump's and motors' leakage, linear in dp (eq. 2.11; the circuit's own leakage law,
 // calibrated as (1 - eta_v) of the flow at the nominal point). The pump delivers u w_e.
@@ -43,11 +39,7 @@ double torqueLaw(const EcuParams& p, const Loop& l, int motors, double c, double
   const double u_fb = u_err + u_per_Nm_s * l.T_rate + u_vm;
   const double u_pi = u_ff + u_fb + *integ;
   const bool saturated = (u_pi >= Vp_max && u_fb > 0) || (u_pi <= 0 && u_fb < 0);
-  // Conditional integration: the trim is for a steady offset, not a transient's error (a ramp's
-  // lag wound it up and it held the front's torque after the target fell).
-  const double e = l.T_target - l.T_est;
-  const bool near = std::fabs(e) <= p.torque_integral_band * std::fmax(std::fabs(l.T_target), kIntegralBandFloorNm);
-  if (!freeze && !saturated && near) {
+  if (!freeze && !saturated) {
     const double lim = p.torque_integral_limit * Vp_max;
     *integ = clamp(*integ + dt * p.torque_integral_gain_per_s * u_err, -lim, lim);
   }
