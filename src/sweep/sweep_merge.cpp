@@ -65,6 +65,9 @@ ShardMeta readShardMeta(const std::string& mp, const std::string& d) {
     const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
     throw InputError(mp, 1 + int(std::count(text.begin(), text.begin() + long(at), '\n')),
                      "malformed shard.json (got invalid JSON, expected the file a sweep shard writes)");
+  } catch (const nlohmann::json::exception&) {
+    // A number too large for a double (1e400) is out_of_range, not a parse error; no position.
+    throw InputError(mp, 1, "malformed shard.json (got a number out of range, expected the file a sweep shard writes)");
   }
   if (!m.is_object()) throw InputError(mp, 1, "malformed shard.json (got " + std::string(m.type_name()) + ", expected an object)");
   auto str = [&](const char* k, bool required) {
