@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/files.h"
 #include "sim/event_log.h"
 
 namespace gs::render {
@@ -221,8 +222,7 @@ void drawStaged(const std::string& what, const std::string& dir, const std::stri
 // shaded red, the rest grey, an instant as a dashed line; the controller's state changes left
 // out (the operator figure shows the AWD state). Nothing when the run has no events.csv.
 std::string eventMarkers(const std::string& csvPath) {
-  const std::string dir = csvPath.substr(0, csvPath.find_last_of('/') == std::string::npos ? 0 : csvPath.find_last_of('/'));
-  const std::string path = (dir.empty() ? "." : dir) + "/events.csv";
+  const std::string path = dirOf(csvPath) + "/events.csv";
   if (!std::ifstream(path)) return "";
   std::ostringstream s;
   int n = 0;

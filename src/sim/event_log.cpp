@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -85,7 +84,6 @@ std::vector<Event> readEventsCsv(const std::string& path) {
   if (!std::getline(in, line) || line != kHeader)
     throw InputError(path, 1, "not an events.csv (expected the header \"" + std::string(kHeader) + "\")");
   std::vector<Event> out;
-  static std::set<std::string> units;  // peak units live as long as the program (set nodes do not move)
   for (int n = 2; std::getline(in, line); ++n) {
     bool ok = false;
     const std::vector<std::string> f = splitCsv(line, &ok);
@@ -104,7 +102,7 @@ std::vector<Event> readEventsCsv(const std::string& path) {
     e.kind = static_cast<EventKind>(k);
     e.where = f[4];
     e.tag = f[5];
-    e.unit = units.insert(f[7]).first->c_str();
+    e.unit = f[7];
     e.defect = f[8] == "1";
     e.text = f[9];
     out.push_back(std::move(e));
@@ -144,7 +142,7 @@ std::string eventsLine(const std::vector<Event>& events) {
     std::string label;
     int n = 0;
     double peak = 0;
-    const char* unit = "";
+    std::string unit;
     bool low = false;
   };
   std::vector<Group> bad, info;
@@ -170,7 +168,7 @@ std::string eventsLine(const std::vector<Event>& events) {
       char b[64];
       std::snprintf(b, sizeof b, "%.3g", g.peak);
       s += (s.empty() ? "" : ", ") + std::to_string(g.n) + " " + g.label + " (" + (g.low ? "lowest " : "peak ") + b +
-           (*g.unit ? std::string(" ") + g.unit : std::string()) + ")";
+           (g.unit.empty() ? std::string() : " " + g.unit) + ")";
     }
     return s;
   };
@@ -192,7 +190,7 @@ std::string eventsTable(const std::vector<Event>& events) {
   o << b;
   for (const Event& e : events) {
     char peak[48];
-    std::snprintf(peak, sizeof peak, "%.4g %s", e.peak, e.unit);
+    std::snprintf(peak, sizeof peak, "%.4g %s", e.peak, e.unit.c_str());
     std::snprintf(b, sizeof b, "%9.3f %9.3f %s%-22s %-24s %-12s %12s  ", e.start_s, e.end_s, e.defect ? "!" : " ",
                   toString(e.kind), e.where.c_str(), e.tag.c_str(), peak);
     o << b << e.text << "\n";

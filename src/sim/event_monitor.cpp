@@ -80,11 +80,9 @@ bool Episode::update(bool cond, double t, double value, double gap, bool minimum
       on = true;
       start = t;
       peak = value;
-      peak_t = t;
       aux = 0;
     } else if (minimum ? value < peak : value > peak) {
       peak = value;
-      peak_t = t;
     }
     last = t;
     return false;
@@ -113,6 +111,7 @@ void EventMonitor::begin(const Signals& s) {
 }
 
 void EventMonitor::step(const Signals& s) {
+  dt_ = s.t_s - t_;  // the step just taken
   t_ = s.t_s;
   axleFight(s);
   divider(s);
@@ -123,8 +122,6 @@ void EventMonitor::step(const Signals& s) {
   controller(s);
   speedDip(s);
   ranges(s);
-  lastDt_ = t_ - lastT_;
-  lastT_ = t_;
 }
 
 double EventMonitor::movingKmh(const Signals& s) const {
@@ -146,7 +143,7 @@ void EventMonitor::axleFight(const Signals& s) {
   if (fight_.update(on, t_, circ / 1e3, p_.merge_gap_s)) emitFight();
   if (starting) fight_J_ = fight_front_brakes_ = 0;
   if (on) {
-    fight_J_ += circ * lastDt_;
+    fight_J_ += circ * dt_;
     fight_front_brakes_ += Pf < 0 ? 1 : -1;
   }
 }
@@ -179,7 +176,7 @@ void EventMonitor::divider(const Signals& s) {
     lock_diff0_ = diff;
   } else if (lockNow) {
     lock_peak_ = std::max(lock_peak_, diff);
-    if (skid) skid_in_lock_s_ += lastDt_;
+    if (skid) skid_in_lock_s_ += dt_;
     if (t_ - std::max(lock_start_, last_skid_) > p_.divider_hold_s) held_unwarranted_ = true;
   } else if (locked_) {
     emitLock(t_);
@@ -344,7 +341,7 @@ void EventMonitor::speedDip(const Signals& s) {
     dipRef_ = v;
     dipThrottle_ = throttle;
   } else {
-    dipRef_ = std::max(v, dipRef_ - p_.speed_dip_decay_kmh_per_s * lastDt_);
+    dipRef_ = std::max(v, dipRef_ - p_.speed_dip_decay_kmh_per_s * dt_);
     if (v >= dipRef_) dipThrottle_ = throttle;
   }
   const double dip = dipRef_ - v;

@@ -40,7 +40,7 @@ struct Event {
   std::string where;  // axle, wheel, valve, component
   std::string tag;    // warranted / unwarranted, matched / opposite, stall / moving, a state
   double peak = 0;    // the extreme value, in `unit`
-  const char* unit = "";
+  std::string unit;
   bool defect = false;  // one of the defect rules (docs/events.md)
   std::string text;     // one line
 };
@@ -59,7 +59,7 @@ struct EventParams {
 // merge gap, with its extreme value.
 struct Episode {
   bool on = false;
-  double start = 0, last = 0, peak = 0, peak_t = 0, aux = 0;
+  double start = 0, last = 0, peak = 0, aux = 0;
   // Starts or extends the episode when `cond`; returns true when an episode has just ended
   // (cond false for longer than `gap`): then start..last and peak describe it.
   bool update(bool cond, double t, double value, double gap, bool minimum = false);
@@ -140,7 +140,7 @@ class EventMonitor {
   Episode tyreLoad_[kWheels], drive_[FrontDriveSignals::kMaxRangeChecks];
   const char* driveWhat_[FrontDriveSignals::kMaxRangeChecks] = {};
   double driveMax_[FrontDriveSignals::kMaxRangeChecks] = {};
-  double lastDt_ = 0, lastT_ = 0;
+  double dt_ = 0;  // the last step's length
 };
 
 }  // namespace gs

@@ -170,12 +170,12 @@ void motion(const EcuParams& p, EcuState& s, Cycle& c, EcuOutput& o) {
     s.speed_init = true;
   }
   const double tau = p.decel_filter_time_s;
-  s.speed_filt_mps += dt / (tau + dt) * (c.v - s.speed_filt_mps);
+  lowPass(s.speed_filt_mps, c.v, tau, dt);
   c.accel = (c.v - s.speed_filt_mps) / tau;
   o.accel_mps2 = c.accel;
   // The engine speed's rate, filtered the same way (the pump lead, step 13).
   if (s.we_filt <= 0) s.we_filt = c.we;
-  s.we_filt += dt / (tau + dt) * (c.we - s.we_filt);
+  lowPass(s.we_filt, c.we, tau, dt);
   c.we_dot = (c.we - s.we_filt) / tau;
   // Deceleration in overrun (thesis simulation 3: no pump displacement while the machine slows);
   // a machine slowed by a load keeps a high engine torque and stays driven. Debounced, and not
@@ -437,7 +437,7 @@ void skid(const EcuParams& p, EcuState& s, const EcuInput& in, const Cycle& c, E
     s.art_init = true;
   }
   const double tau = p.articulation_rate_filter_time_s;
-  s.art_filt_rad += dt / (tau + dt) * (gam - s.art_filt_rad);
+  lowPass(s.art_filt_rad, gam, tau, dt);
   const double gam_rate = (gam - s.art_filt_rad) / tau;
   const double mean = 0.5 * (c.nL + c.nR);
   const double floor = p.skid_min_speed_rpm * kRadpsPerRpm;

@@ -115,7 +115,7 @@ void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, Ec
   // the net torque the frames report does not, and a front following the frames pushed against
   // a rear that was braking.
   const double we_raw = s.we_prev > 0 ? (cy.we - s.we_prev) / dt : 0.0;
-  s.we_accel += dt / (p.engine_accel_filter_time_s + dt) * (we_raw - s.we_accel);
+  lowPass(s.we_accel, we_raw, p.engine_accel_filter_time_s, dt);
   s.we_prev = cy.we;
   const double inertia_Nm = p.engine_inertia_kgm2 * s.we_accel;
   if (!shifting && g > 0) {

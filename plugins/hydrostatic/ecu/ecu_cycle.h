@@ -23,6 +23,8 @@ constexpr double kG = 9.81;  // standard gravity
 
 inline double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
 inline double rampToward(double x, double target, double max_step) { return x + clamp(target - x, -max_step, max_step); }
+// First-order low pass, backward Euler: y follows x with time constant tau over a step dt.
+inline void lowPass(double& y, double x, double tau, double dt) { y += dt / (tau + dt) * (x - y); }
 
 // States in which the hub clutches are commanded closed.
 inline bool clutched(AwdState s) {

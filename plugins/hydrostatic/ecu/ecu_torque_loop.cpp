@@ -81,7 +81,7 @@ double slipFactor(const EcuParams& p, const Loop& l, double* rel) {
 double cutoffFactor(const EcuParams& p, EcuState& s, const Loop& l, int k, double dt) {
   const double tau = p.pressure_cutoff_rate_time_s, dp = l.dp_pump;
   if (!s.dp_init) s.dp_filt_Pa[k] = dp;
-  s.dp_filt_Pa[k] += dt / (tau + dt) * (dp - s.dp_filt_Pa[k]);
+  lowPass(s.dp_filt_Pa[k], dp, tau, dt);
   const double dp_pred = dp + (tau > 0 ? std::fmax(0.0, dp - s.dp_filt_Pa[k]) : 0.0);
   const double band = p.pressure_cutoff_band_bar * kPaPerBar;
   return clamp(1.0 - (dp_pred - (p.max_pressure_bar * kPaPerBar - band)) / band, 0, 1);
@@ -162,7 +162,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
     if (cut_now > s.lug_cut)
       s.lug_cut = cut_now;
     else
-      s.lug_cut += dt / (p.slip_recovery_time_s + dt) * (cut_now - s.lug_cut);
+      lowPass(s.lug_cut, cut_now, p.slip_recovery_time_s, dt);
   }
   const double lug_factor = 1.0 - s.lug_cut;
   double slip_min_factor = 1;
@@ -174,7 +174,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
     if (cut_now > s.slip_cut[k])
       s.slip_cut[k] = cut_now;
     else
-      s.slip_cut[k] += dt / (p.slip_recovery_time_s + dt) * (cut_now - s.slip_cut[k]);
+      lowPass(s.slip_cut[k], cut_now, p.slip_recovery_time_s, dt);
     const double f = 1.0 - s.slip_cut[k];
     if (k == 0 || rel > o.slip_relative) o.slip_relative = rel;
     slip_min_factor = std::fmin(slip_min_factor, f);
@@ -185,7 +185,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
     // A filter time of 0 turns the rate feedforward off (the pure eq. 4.24 law).
     const double tf = p.torque_rate_filter_time_s;
     if (!clutched(st) || tf <= 0) s.target_filt_Nm[k] = L[k].T_target;
-    s.target_filt_Nm[k] += dt / (tf + dt) * (L[k].T_target - s.target_filt_Nm[k]);
+    lowPass(s.target_filt_Nm[k], L[k].T_target, tf, dt);
     L[k].T_rate = tf > 0 ? (L[k].T_target - s.target_filt_Nm[k]) / tf : 0.0;
   }
   o.slip_factor = slip_min_factor * lug_factor;
