@@ -49,6 +49,7 @@ RunLog::RunLog(const Simulation& sim, const RunOptions& opt)
   writeJson(dir_ + "/summary.json", {{"scenario", sc.name}, {"complete", false}, {"in_progress", true}});
   if (opt.write_csv) csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv");
   else removeFile(dir_ + "/timeseries.csv");  // an older run's rows are not this run's
+  removeFile(dir_ + "/events.csv");  // nor its events: this run's are written at its end
   const double dt = sim.model()->opt.timestep;
   every_ = std::max(1L, std::lround(sc.output_dt_s / dt));
   dt_ = dt;

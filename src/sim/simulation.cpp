@@ -47,7 +47,8 @@ mjModel* Simulation::compileVisualModel() const {
 
 class Simulation::State {
  public:
-  State(const mjModel* m, const HillStart& h) : model(m), data(mj_makeData(m)), hillStart(h) {}
+  State(const mjModel* m, const HillStart& h, const EventMonitor& e)
+      : model(m), data(mj_makeData(m)), hillStart(h), monitor(e) {}
   ~State() { mj_deleteData(data); }
   State(const State&) = delete;
   State& operator=(const State&) = delete;
@@ -63,11 +64,13 @@ class Simulation::State {
   std::size_t scheduleHint = 0;
   InputOverride override_;
   long steps = 0;
+  EventMonitor monitor;
+  bool settled = false;
   double stepEndTime = 0;
 };
 
 std::shared_ptr<const Simulation::State> Simulation::saveState() const {
-  auto s = std::make_shared<State>(model_, hillStart_);
+  auto s = std::make_shared<State>(model_, hillStart_, monitor_);
   mj_copyData(s->data, model_, data_);
   s->vehicle = std::make_unique<Vehicle>(*vehicle_);
   s->posedQpos = posedQpos_;
@@ -78,6 +81,7 @@ std::shared_ptr<const Simulation::State> Simulation::saveState() const {
   s->scheduleHint = scheduleHint_;
   s->override_ = override_;
   s->steps = steps_;
+  s->settled = settled_;
   s->stepEndTime = stepEndTime_;
   return s;
 }
@@ -95,6 +99,8 @@ void Simulation::loadState(const State& s) {
   scheduleHint_ = s.scheduleHint;
   override_ = s.override_;
   steps_ = s.steps;
+  monitor_ = s.monitor;
+  settled_ = s.settled;
   stepEndTime_ = s.stepEndTime;
 }
 

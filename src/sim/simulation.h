@@ -62,7 +62,7 @@ class Simulation {
 
   // Everything that evolves, copied (issue 26): MuJoCo's data (the front drive keeps its whole
   // state in d->userdata), the vehicle (powertrain, tyres, brakes, load car), the hill start, the
-  // schedule's position, the input override, the signals and the step count. loadState() of a
+  // schedule's position, the input override, the signals, the step count and the run monitor. loadState() of a
   // state this Simulation saved puts it back exactly: stepping on gives the same bytes as the run
   // it was taken from (a warm start to branch from). std::invalid_argument for another model's.
   class State;

@@ -179,7 +179,7 @@ def test_save_and_load_state_branch_from_a_warm_state_with_the_same_bytes(config
     warm.run_until(0.5)
     state = warm.save_state()
     assert state.time == pytest.approx(0.5)
-    branches = {}
+    branches, events = {}, {}
     for throttle in (30, 90, 30):
         warm.load_state(state)
         assert warm.time == pytest.approx(0.5)
@@ -189,6 +189,7 @@ def test_save_and_load_state_branch_from_a_warm_state_with_the_same_bytes(config
         if throttle in branches:
             assert all(list(rec[k]) == list(branches[throttle][k]) for k in rec)
         branches[throttle] = rec
+        events[throttle] = warm.events()  # the run monitor comes back with the state too
     for throttle, rec in branches.items():
         fresh = grader_sim.Simulation.from_string(xml)
         fresh.run_until(0.5)
@@ -197,6 +198,7 @@ def test_save_and_load_state_branch_from_a_warm_state_with_the_same_bytes(config
         ref = fresh.record()
         for k in ref:
             assert list(rec[k]) == list(ref[k]), (throttle, k)
+        assert events[throttle] == fresh.events(), throttle
     assert branches[90]["engine_speed_rpm"][-1] > branches[30]["engine_speed_rpm"][-1]
     other = grader_sim.Simulation.from_string(xml)
     with pytest.raises(ValueError, match="another Simulation"):
