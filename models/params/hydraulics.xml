@@ -65,6 +65,7 @@
   <param name="divider.loss_a_bar" value="0" min="0" max="50" source="[est] eq. 4.12 a (Fig 3.18 supplier curve, no offset)"/>
   <param name="divider.loss_b_bar_per_lpm" value="0.03" min="0" max="10" source="[est] eq. 4.12 b; ~12 bar at 120 L/min with c"/>
   <param name="divider.loss_c_bar_per_lpm2" value="6e-4" min="1e-8" max="1" source="[est] eq. 4.12 c; ~12 bar at 120 L/min with b"/>
+  <param name="divider.switch_time_s" value="0.04" min="0.001" max="1" source="[est] switching time of the lock's solenoid directional valve, 25-45 ms for DC solenoid valves of this size (e.g. Bosch Rexroth 4WE 6 data sheet RE 23178): the split goes from open to locked (and back) as a ramp over it, not in one step"/>
   <param name="divider.balance_orifice_diameter_mm" value="2.5" min="0.1" max="50" source="[est] sized for the inner/outer wheel difference at full steer"/>
 
   <!-- Wheel motors, eq. 2.27, 3.23-3.25 -->

@@ -81,7 +81,7 @@ struct Circuit::Work {
   int speed_index[2] = {-1, -1};    // unknown index of a free motor's speed, -1 = locked
   double clutch_torque[2] = {};     // on the motor shaft, explicit in the step
   double slip0[2] = {};             // wheel-side minus motor speed at the step's start (free motors)
-  int divider_pos = 1;
+  double divider_lock = 0;          // the valve between drive (0) and locked (1)
   double cav_fixed[kMaxNodes] = {};  // 1 = node pinned at the cavitation floor
   // evaluation results
   double F[kMaxNodes] = {};                       // net inflow per node
@@ -181,7 +181,17 @@ void Circuit::evaluate(Work& w, bool book) const {
   // --- differential-lock valve (single pump)
   if (layout_ == Layout::SinglePumpDivider) {
     const int idx[3] = {topo_.pumpA[0], topo_.motorA[0], topo_.motorA[1]};
-    const DividerFlows d = dividerModel_.flows(w.divider_pos, x[idx[0]], x[idx[1]], x[idx[2]]);
+    // Between its positions (switching) the valve passes the blend of the two splits.
+    const double f = w.divider_lock;
+    DividerFlows d = dividerModel_.flows(f < 1 ? 1 : 2, x[idx[0]], x[idx[1]], x[idx[2]]);
+    if (f > 0 && f < 1) {
+      const DividerFlows l = dividerModel_.flows(2, x[idx[0]], x[idx[1]], x[idx[2]]);
+      for (int i = 0; i < 3; ++i) {
+        d.q[i] += f * (l.q[i] - d.q[i]);
+        for (int j = 0; j < 3; ++j) d.dq[i][j] += f * (l.dq[i][j] - d.dq[i][j]);
+      }
+      d.balance *= 1 - f;
+    }
     for (int i = 0; i < 3; ++i) {
       w.F[idx[i]] += d.q[i];
       for (int j = 0; j < 3; ++j) w.dF[idx[i]][idx[j]] += d.dq[i][j];
@@ -257,6 +267,9 @@ void Circuit::advanceActuators(CircuitState& s, const DriveCommand& cmd, double 
     s.flush_s[k] = flushModel_.advance(s.flush_s[k], s.p[t.pumpA[k]] - s.p[t.pumpB[k]], dt);
   }
   for (int m = 0; m < 2; ++m) s.motor_disp[m] = motorModel_.advanceDisplacement(s.motor_disp[m], cmd.motor_cmd[m], dt);
+  const double lock = cmd.divider_position == 2 ? 1.0 : 0.0;  // the first step starts where it is asked
+  const double step = dt / p_.divider.switch_time_s;
+  s.divider_lock = s.steps == 0 ? lock : std::fmin(std::fmax(lock, s.divider_lock - step), s.divider_lock + step);
   const double supply = ControlBlock::supplyPa(cmd.direction, s.p[t.pumpA[0]], s.p[t.pumpB[0]]);
   s.clutch_p = controlBlock_.advanceClutch(s.clutch_p, cmd.clutch_valve, supply, dt);
 }
@@ -465,7 +478,7 @@ CircuitReport Circuit::step(CircuitState& s, const DriveCommand& cmd, const Circ
   Work w;
   w.dt = in.dt_s;
   w.w_pump = in.pump_speed_radps;
-  w.divider_pos = cmd.divider_position;
+  w.divider_lock = s.divider_lock;
   for (int k = 0; k < 2; ++k) {
     w.stroke[k] = s.stroke[k];
     w.flush[k] = s.flush_s[k];

@@ -71,6 +71,7 @@ struct CircuitState {
   double locked[2];               // hub clutch locked (0/1)
   double clutch_p;                // Pa
   double flush_s[2];              // flushing shuttle position, -1..1
+  double divider_lock;            // divider valve: 0 = drive (position 1) .. 1 = locked (position 2)
   double p_start[kMaxNodes];      // pressures when the ledger started
   double net_inflow_m3[kMaxNodes];
   double energy_J[kEnergyKinds];

@@ -18,6 +18,7 @@ DividerValveParams DividerValveParams::from(const ParamSet& ps) {
   p.c_Pa_per_m3ps2 = ps.get("divider.loss_c_bar_per_lpm2") * kPaPerBar * kLpmPerM3ps * kLpmPerM3ps;
   p.balance_area_m2 = Orifice::areaFromDiameter(ps.get("divider.balance_orifice_diameter_mm") * 1e-3);
   p.smoothing_Pa = ps.get("valve.smoothing_bar") * kPaPerBar;
+  p.switch_time_s = ps.get("divider.switch_time_s");
   return p;
 }
 

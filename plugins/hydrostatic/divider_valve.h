@@ -25,6 +25,7 @@ struct DividerValveParams {
   double division_error = 0.02, error_pressure_ref_Pa = 100e5;
   double a_Pa = 0, b_Pa_per_m3ps = 0, c_Pa_per_m3ps2 = 0;  // eq. 4.12 in SI
   double balance_area_m2 = 0, smoothing_Pa = 0.2e5;
+  double switch_time_s = 0.04;  // the lock's solenoid valve goes over (a ramp of the split)
   static DividerValveParams from(const ParamSet& ps);
 };
 

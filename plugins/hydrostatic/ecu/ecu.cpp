@@ -173,10 +173,17 @@ void motion(const EcuParams& p, EcuState& s, Cycle& c, EcuOutput& o) {
   lowPass(s.speed_filt_mps, c.v, tau, dt);
   c.accel = (c.v - s.speed_filt_mps) / tau;
   o.accel_mps2 = c.accel;
-  // The engine speed's rate, filtered the same way (the pump lead, step 13).
+  // The pump lead (step 13) makes up the swashplate's 0.08 s lag: on rates filtered over 0.2 s it
+  // went on stroking for the launch's acceleration 0.15 s after a take-up's end, and held the front's
+  // torque at 5 kNm with its target at 0. Its own, faster filter, for the ground's and the engine's.
+  const double tl = p.pump_lead_filter_time_s;
   if (s.we_filt <= 0) s.we_filt = c.we;
-  lowPass(s.we_filt, c.we, tau, dt);
-  c.we_dot = (c.we - s.we_filt) / tau;
+  if (!s.lead_init) s.speed_lead_mps = c.v;
+  s.lead_init = true;
+  lowPass(s.we_filt, c.we, tl, dt);
+  lowPass(s.speed_lead_mps, c.v, tl, dt);
+  c.we_dot = (c.we - s.we_filt) / tl;
+  c.accel_lead = (c.v - s.speed_lead_mps) / tl;
   // Deceleration in overrun (thesis simulation 3: no pump displacement while the machine slows);
   // a machine slowed by a load keeps a high engine torque and stays driven. Debounced, and not
   // counted while the drive engages, so the engagement's own transient cannot trip it; nor while

@@ -183,6 +183,11 @@ struct EcuParams {
   // issue 25: power circulation at take-up ends and shifts
   double engine_inertia_kgm2 = 0;        // the rear's torque is the engine's less what its inertia takes
   double engine_accel_filter_time_s = 0;  //   (J dw_e/dt, the engine speed's rate filtered over this)
+  double torque_landing_time_s = 0;       // the torque falls no faster than T / this (no retarding),
+  double torque_landing_lead_s = 0;       //   T taken this far ahead along its rate
+  double pump_lead_filter_time_s = 0;     // the pump lead's rates are filtered over this
+  double rear_torque_lead_s = 0;          // a falling rear torque is taken this far ahead
+  double rear_torque_rate_filter_time_s = 0;  //   along its rate filtered over this
 };
 
 // Inputs of one cycle: the latest J1939 frames and the ECU's own I/O.
@@ -294,6 +299,15 @@ struct EcuState {
   // issue 25: power circulation at take-up ends and shifts
   double we_prev = 0;           // last cycle's engine speed [rad/s] (0 = not started)
   double we_accel = 0;          // its filtered rate [rad/s^2]
+  bool lead_init = false;
+  double speed_lead_mps = 0;    // ground speed low-passed for the pump lead's rate [m/s]
+  bool test_init = false;
+  double test_filt_Nm[2] = {0, 0};  // each loop's torque estimate low-passed (its rate) [Nm]
+  bool slip_init = false;
+  double slip_filt_radps = 0;   // transmission clutch slip, low-passed (its rate) [rad/s]
+  double takeup_w = 0;          // how near the clutch is to locking, 0..1 (the take-up's end)
+  bool rear_init = false;
+  double rear_filt_Nm = 0;      // low-passed rear torque estimate (its rate for the lead) [Nm]
 };
 
 // One control cycle of dt seconds (dt > 0). Pure: output from (params, state, input) only.

@@ -77,8 +77,14 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
     const double w_floor = p.skid_speed_floor_rpm * kRadpsPerRpm;
     const double turning = std::fabs(l.w_meas) > w_floor ? (l.w_meas > 0 ? 1.0 : -1.0) : l.w_meas / w_floor;
     l.T_est = c * l.VM * dp_motor_bar * kPaPerBar - turning * p.front_friction_torque_Nm / nloops;
+    // Where the torque is heading (the landing, ecu_torque_loop.cpp): its filtered rate.
+    if (!s.test_init) s.test_filt_Nm[k] = l.T_est;
+    const double T_before = s.test_filt_Nm[k];
+    lowPass(s.test_filt_Nm[k], l.T_est, p.torque_rate_filter_time_s, dt);
+    l.T_ahead = l.T_est + p.torque_landing_lead_s * (s.test_filt_Nm[k] - T_before) / dt;
     T_est_total += l.T_est;
   }
+  s.test_init = true;
   o.front_torque_estimate_Nm = T_est_total;
   o.motor_speed_ref_rpm = w_ref_centre * kRpmPerRadps;
 }
@@ -92,6 +98,59 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
 // cycle's front torque; the motors' pressure does (dp = T_f / (c V_M) per loop, T_p = |u| dp /
 // eta_hm). Solved with the allocation below as one fixed point, not fed back from the last
 // cycle: that loop (gain ~0.5 in F1) rang with the engine governor at ~2 Hz.
+namespace {
+// The front's torque answers its target with the swashplate's lag and the torque loop's 1/k
+// (0.08 + 0.067 s): where the rear's torque falls (a take-up's end as the engine reaches its
+// governed speed, the driveline's swing at light load) a front following the present value
+// still pushed 4-9 kNm a moment later against a rear that was already braking: power
+// circulated. So a falling rear torque is taken rear_torque_lead_s ahead along its filtered
+// rate (a rising one as it is: a late rise only costs traction, not power).
+double leadFalling(const EcuParams& p, EcuState& s, double T_rear, double dt) {
+  if (!s.rear_init) s.rear_filt_Nm = T_rear;
+  s.rear_init = true;
+  const double tf = p.rear_torque_rate_filter_time_s;
+  const double before = s.rear_filt_Nm;
+  lowPass(s.rear_filt_Nm, T_rear, tf, dt);
+  const double rate = (s.rear_filt_Nm - before) / dt;
+  return T_rear + p.rear_torque_lead_s * std::fmin(0.0, rate);
+}
+
+// The take-up's end (issue 25, defect 6): while the transmission clutch slips it passes its
+// capacity; once it locks, the engine must accelerate with the machine, and its inertia (J g^2 /
+// r^2 at the wheels: 16-40 t in F2-F1, more than the machine) takes most of the torque: the
+// rear's torque collapses within ~0.1 s, faster than the front can follow. The lock is seen
+// coming: the slip (engine speed less the wheels' x the gear) closes at its rate. When it will
+// close within rear_torque_lead_s, the rear's torque is taken toward what it will be locked:
+// T_e G m / (m + m_e) + F_res r m_e / (m + m_e), with m_e = J g^2 / (eta r^2) the engine's
+// equivalent mass (a rigid engine-machine system sharing the engine's net torque).
+double takeUpEnd(const EcuParams& p, EcuState& s, const Cycle& cy, double T_rear, double net, double g, double incl_rad) {
+  if (!cy.has_wheel_speed || g <= 0) {
+    s.slip_init = false;
+    return T_rear;
+  }
+  const double slip = cy.we - cy.v / p.wheel_radius_m * g;  // engine side [rad/s]
+  if (!s.slip_init) s.slip_filt_radps = slip;
+  s.slip_init = true;
+  const double before = s.slip_filt_radps;
+  lowPass(s.slip_filt_radps, slip, p.rear_torque_rate_filter_time_s, cy.dt);
+  const double rate = (s.slip_filt_radps - before) / cy.dt;
+  const double band = p.sync_band_rpm * kRadpsPerRpm;
+  // How far into the last rear_torque_lead_s before the lock (0..1), held while the slip keeps
+  // closing (its rate's counts flicker), dropped once it locks or opens again.
+  const double ttl = rate < 0 ? slip / -rate : INFINITY;
+  if (slip <= band || rate > 0)
+    s.takeup_w = 0;
+  else
+    s.takeup_w = std::fmax(s.takeup_w, 1.0 - std::fmin(1.0, ttl / p.rear_torque_lead_s));
+  if (s.takeup_w <= 0) return T_rear;
+  const double r = p.wheel_radius_m, m = p.machine_mass_kg;
+  const double m_e = p.engine_inertia_kgm2 * g * g / (p.driveline_efficiency * r * r);
+  const double F_res = m * kG * (std::sin(incl_rad) + p.rolling_resistance * std::cos(incl_rad));
+  const double T_locked = (net * g * p.driveline_efficiency * m + F_res * r * m_e) / (m + m_e);
+  return std::fmin(T_rear, T_rear + s.takeup_w * (T_locked - T_rear));
+}
+}  // namespace
+
 void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, EcuOutput& o) {
   const double dt = cy.dt, c = cy.c, accel = cy.accel, net_Nm = cy.net_Nm, T_est_total = cy.T_est_total;
   const double Vm_each = cy.Vm_each, w_ref_centre = cy.w_ref_centre;
@@ -153,7 +212,9 @@ void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, Ec
   }
   o.front_load_share = s.share;
   double& T_alloc = cy.T_alloc;
-  T_alloc = T_rear * s.share / (1.0 - s.share);
+  const double T_ahead = std::fmin(leadFalling(p, s, T_rear, dt),
+                                   takeUpEnd(p, s, cy, T_rear, net_Nm - T0, g, in.inclination_deg * kRadPerDeg));
+  T_alloc = T_ahead * s.share / (1.0 - s.share);
   if (!p.hydrostatic_retarding && T_alloc < 0) T_alloc = 0;  // no hydrostatic braking unless asked
   // Caps: maximum pressure, and maximum hydraulic power P = dp Q (dp Q / 600 in bar, L/min).
   {

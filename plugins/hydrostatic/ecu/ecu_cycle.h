@@ -52,6 +52,7 @@ struct Loop {
   double VM_rate = 0;   // rate of VM [m^3/rad/s] (the displacement model's)
   double swash = 0;     // measured stroke, -1..1
   double T_est = 0;     // wheel torque from the pressures (eq. 4.3, 4.13) [Nm]
+  double T_ahead = 0;   // the same, pump_time_constant_s ahead along its filtered rate [Nm]
   double T_target = 0;  // torque target this cycle [Nm]
   double T_rate = 0;    // its rate, a filtered derivative [Nm/s]
 };
@@ -68,7 +69,8 @@ struct Cycle {
   bool has_wheel_speed = false;  // CCVS1 wheel-based speed valid (then v is it)
   // 2-3. motion
   double v = 0, kmh = 0;        // rear reference speed [m/s, km/h]
-  double accel = 0, we_dot = 0;  // its filtered derivative, the engine speed's
+  double accel = 0;              // its filtered derivative
+  double accel_lead = 0, we_dot = 0;  // the ground's and the engine's rates for the pump lead
   // 4-5. what is asked
   std::uint32_t reasons = 0;
   int want_dir = 0;

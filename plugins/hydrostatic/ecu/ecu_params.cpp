@@ -128,6 +128,11 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   // issue 25: power circulation at take-up ends and shifts
   GS_ECU_SCALAR(engine_inertia_kgm2);
   GS_ECU_SCALAR(engine_accel_filter_time_s);
+  GS_ECU_SCALAR(torque_landing_time_s);
+  GS_ECU_SCALAR(torque_landing_lead_s);
+  GS_ECU_SCALAR(pump_lead_filter_time_s);
+  GS_ECU_SCALAR(rear_torque_lead_s);
+  GS_ECU_SCALAR(rear_torque_rate_filter_time_s);
 #undef GS_ECU_SCALAR
   p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
   p.geometry.articulation_to_front_axle_m = get("articulation_to_front_axle_m");

@@ -36,7 +36,13 @@ double torqueLaw(const EcuParams& p, const Loop& l, int motors, double c, double
   // (a shift's motor ramp takes V_M x 4 in F1); without this term the torque overshoots by the
   // ramp's rate / k.
   const double u_vm = -p.line_volume_m3 / p.bulk_modulus_Pa * l.VM_rate / l.VM * l.dp_motor / we;
-  const double u_fb = u_err + u_per_Nm_s * l.T_rate + u_vm;
+  double u_fb = u_err + u_per_Nm_s * l.T_rate + u_vm;
+  // Landing (issue 25, defect 6): with no hydrostatic braking asked for, the torque is never
+  // brought down faster than T / torque_landing_time_s, so it settles onto zero instead of
+  // overshooting through it (a take-up's end dropped the target 15 kNm in 0.15 s and the front
+  // swung to -5 kNm, braking against a rear still driving: 13 kW circulated).
+  if (!p.hydrostatic_retarding && l.T_target >= 0)
+    u_fb = std::fmax(u_fb, u_per_Nm_s * -l.T_ahead / p.torque_landing_time_s + u_vm - *integ);
   const double u_pi = u_ff + u_fb + *integ;
   const bool saturated = (u_pi >= Vp_max && u_fb > 0) || (u_pi <= 0 && u_fb < 0);
   if (!freeze && !saturated) {
@@ -193,7 +199,7 @@ void torqueTargets(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
 
 // ---- 13. Pump displacement per loop -----------------------------------------------------------
 void pumpCommands(const EcuParams& p, EcuState& s, Cycle& cy, EcuOutput& o) {
-  const double dt = cy.dt, we = cy.we, we_dot = cy.we_dot, accel = cy.accel, c = cy.c;
+  const double dt = cy.dt, we = cy.we, we_dot = cy.we_dot, accel = cy.accel_lead, c = cy.c;
   const double w_scale = cy.w_scale, Vm_rate = cy.Vm_rate;
   const int nloops = cy.nloops;
   const bool shifting = cy.shifting;
