@@ -1,11 +1,16 @@
 // grader-sim run SCENARIO.xml [-o DIR] [--video FILE.mp4 [--camera C] [--size WxH] [--fps N]
-// [--quality draft|high]] [--plots]: simulate; write DIR/timeseries.csv and DIR/summary.json,
-// and optionally an MP4 rendered off-screen and PNG plots of the run.
+// [--quality draft|high]] [--plots] [--checkpoint-every S]: simulate; write DIR/timeseries.csv and
+// DIR/summary.json, and optionally an MP4 rendered off-screen and PNG plots of the run.
+// grader-sim run --resume DIR: go on with a killed run from DIR/checkpoint.gsck (sim/checkpoint.h).
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "cli/commands.h"
+#include "core/files.h"
 #include "core/input_error.h"
+#include "core/params.h"
 #include "core/stop_signal.h"
 #include "render/camera.h"
 #include "render/hud.h"
@@ -28,7 +33,21 @@ struct RunArgs {
   std::string plots_format = "png";
   std::vector<std::string> sets;  // --set NAME=VALUE
   std::string duration;           // --duration S
+  std::string checkpoint_every;   // --checkpoint-every S
+  std::string resume;             // --resume DIR
 };
+
+// The checkpoint's context besides the files: the run's settings, which change what it computes.
+std::string settingsContext(const std::vector<std::string>& sets) {
+  std::string c = "run";
+  for (const std::string& s : sets) c += '\0' + s;
+  return c;
+}
+
+std::string absolutePath(const std::string& p) {
+  char buf[PATH_MAX];
+  return ::realpath(p.c_str(), buf) ? std::string(buf) : p;
+}
 
 // Checks the camera name against the compiled scene before anything is written, so a typo is a
 // clean exit 2 rather than a failure after the first frames.
@@ -52,10 +71,23 @@ int run(const RunArgs& a) {
     ro.video.quality = render::parseQuality(a.quality);
     ro.video.camera = a.camera;
   }
-  Scenario sc = loadScenario(a.file, modelsDir());
-  std::vector<std::string> sets = a.sets;
+  // --resume: the scenario, its settings and the interval are the checkpoint's (nothing to repeat
+  // or to get wrong), read from its absolute path; the fingerprint then says the inputs are the same.
+  Checkpoint resume;
+  if (!a.resume.empty()) {
+    resume = readCheckpoint(a.resume);
+    if (!isRegularFile(resume.header.scenario_path))
+      throw InputError(resume.header.scenario_path, 0, "the checkpoint's scenario cannot be read (expected the file the run was started with)");
+  }
+  const std::string file = a.resume.empty() ? a.file : resume.header.scenario_path;
+  if (file.empty()) throw InputError("run", 0, "a scenario file is required (expected grader-sim run SCENARIO.xml, or run --resume DIR)");
+  Scenario sc = loadScenario(file, modelsDir());
+  std::vector<std::string> sets = a.resume.empty() ? a.sets : resume.header.settings;
   if (!a.duration.empty()) sets.push_back("duration=" + a.duration);
   if (!sets.empty()) applySettings(sc, sets);
+  if (!a.resume.empty()) sc.file = resume.header.scenario_file;  // summary.json says what the run was given
+  const std::string fingerprint = checkpointFingerprint(sc, modelsDir(), settingsContext(sets));
+  if (!a.resume.empty()) checkFingerprint(a.resume, resume, fingerprint);
   // Before the run, so a missing gnuplot costs no simulation time.
   render::PlotFormat plotFormat;
   try {
@@ -66,8 +98,21 @@ int run(const RunArgs& a) {
   if (a.plots && !render::haveGnuplot())
     throw InputError("--plots", 0, "gnuplot not found on PATH (install it with scripts/setup.sh, or leave out --plots)");
   RunOptions opt;
-  opt.out_dir = a.out.empty() ? "out/" + sc.name : a.out;
+  opt.out_dir = !a.resume.empty() ? a.resume : a.out.empty() ? "out/" + sc.name : a.out;
   opt.progress = !a.quiet;
+  if (!a.checkpoint_every.empty()) {
+    opt.checkpoint_every_s = parseNumber(a.checkpoint_every, "--checkpoint-every", 0, "checkpoint interval [s]");
+    if (!(opt.checkpoint_every_s > 0))
+      throw InputError("--checkpoint-every", 0, "not a positive interval (got " + a.checkpoint_every + " s, expected S > 0)");
+  }
+  if (!a.resume.empty()) {
+    opt.checkpoint_every_s = resume.header.every_s;
+    opt.resume = &resume;
+  }
+  opt.checkpoint.fingerprint = fingerprint;
+  opt.checkpoint.scenario_file = sc.file;
+  opt.checkpoint.scenario_path = absolutePath(sc.file);
+  opt.checkpoint.settings = sets;
   std::unique_ptr<render::VideoRecorder> rec;
   if (!a.video.empty()) {
     checkCamera(sc, a.camera);
@@ -124,7 +169,7 @@ int run(const RunArgs& a) {
 Command addRunCommand(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "simulate a scenario; writes DIR/timeseries.csv and DIR/summary.json");
-  sub->add_option("scenario", a->file, "scenario XML file")->required();
+  CLI::Option* scenario = sub->add_option("scenario", a->file, "scenario XML file (not with --resume)");
   sub->add_option("-o,--out", a->out, "output directory (default out/<scenario name>)");
   sub->add_flag("-q,--quiet", a->quiet, "no progress bar or summary");
   CLI::Option* video = sub->add_option("--video", a->video, "render an H.264 MP4 of the run (off-screen, OSMesa)");
@@ -140,7 +185,15 @@ Command addRunCommand(CLI::App& app) {
                   "what-if without editing the file: NAME=VALUE, NAME a parameter (grader-sim params), a scenario "
                   "field (terrain.grade_percent, hydraulics.config, ...) or schedule.CHANNEL (every row); repeatable")
       ->take_first();
-  sub->add_option("--duration", a->duration, "simulated time [s] instead of the file's (the same as --set duration=S)");
+  CLI::Option* duration = sub->add_option("--duration", a->duration, "simulated time [s] instead of the file's (the same as --set duration=S)");
+  CLI::Option* every = sub->add_option("--checkpoint-every", a->checkpoint_every,
+                  "every S simulated seconds (a whole multiple of the output interval) keep the run's whole state in "
+                  "DIR/checkpoint.gsck (format 1; also on SIGINT/SIGTERM; removed when the run is complete)");
+  CLI::Option* resume = sub->add_option("--resume", a->resume,
+                  "go on with a killed run from DIR/checkpoint.gsck: its scenario, settings and interval; timeseries.csv "
+                  "cut back to the checkpoint; the same bytes as a run never stopped");
+  resume->excludes(scenario)->excludes(duration)->excludes(every)->excludes(video)->excludes("--set")->excludes("--out");
+  every->excludes(video);
   return {sub, [a] { return run(*a); }};
 }
 

@@ -101,6 +101,21 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
   buf_.reserve(1 << 16);
 }
 
+OutputFile::OutputFile(const std::string& path, long long keep) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+  struct stat st {};
+  int err = fd_ < 0 ? errno : 0;
+  if (!err && (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode))) err = S_ISREG(st.st_mode) ? errno : EINVAL;
+  if (!err && (::ftruncate(fd_, keep) != 0 || ::lseek(fd_, keep, SEEK_SET) != keep)) err = errno;
+  if (err) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw OutputError(path, "cannot reopen the output file to resume it", err);
+  }
+  whole_ = keep;
+  buf_.reserve(1 << 16);
+}
+
 OutputFile::~OutputFile() {
   if (fd_ >= 0) ::close(fd_);
 }
@@ -124,6 +139,12 @@ void OutputFile::flush() {
   }
   whole_ += static_cast<long long>(buf_.size());
   buf_.clear();
+}
+
+void OutputFile::sync() {
+  if (fd_ < 0) throw OutputError(path_, "sync after close", EBADF);
+  flush();
+  if (::fsync(fd_) != 0) throw OutputError(path_, "cannot write the output file", errno);
 }
 
 void OutputFile::close() {

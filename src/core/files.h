@@ -35,12 +35,19 @@ void syncDir(const std::string& dir);
 class OutputFile {
  public:
   explicit OutputFile(const std::string& path);  // OutputError when it cannot be created
+  // Resumes a file this program wrote (run --resume): opens the regular file at `path` (a
+  // symlink there is refused, never followed), cuts it to its first `keep` bytes and appends from
+  // there. OutputError when it cannot.
+  OutputFile(const std::string& path, long long keep);
   ~OutputFile();                                 // closes quietly (after an error: as it is)
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
   // Appends one whole record (a row); flushed when the buffer is full.
   void write(const char* p, std::size_t n);
   void close();
+  // Flushes and fsyncs (a checkpoint then records bytes() as the file's length on disk).
+  void sync();
+  long long bytes() const { return whole_ + static_cast<long long>(buf_.size()); }
   const std::string& path() const { return path_; }
 
  private:

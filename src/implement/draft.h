@@ -37,6 +37,10 @@ class LoadCar {
   void reset() { integral_N_ = 0; }
   // Demanded draft [N] for this step; set speed and speed in m/s.
   double step(double set_speed_mps, double speed_mps, double dt_s);
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(integral_N_);
+  }
 
  private:
   LoadCarParams p_;

@@ -29,6 +29,10 @@ class HillStart {
   void apply(double rear_brake_torque_Nm, double rear_slip, double dt_s, double* brake_pct,
              double* inching_pct);
   bool released() const { return released_; }
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(released_, inching_, brake_);
+  }
 
  private:
   HillStartParams p_;

@@ -34,6 +34,10 @@ class ServiceBrake {
   double torque(double wheel_speed_radps, double brake_pct, double dt_s);
   bool slipping() const { return e_.slipping(); }
   double windupRad() const { return e_.windupRad(); }
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(e_);
+  }
 
  private:
   BrakeParams p_;

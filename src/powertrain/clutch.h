@@ -55,6 +55,10 @@ class Clutch {
 
   bool slipping() const { return engaged_ && e_.slipping(); }
   double windupRad() const { return e_.windupRad(); }
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(e_, engaged_, last_dt_s_, since_engage_s_, ratio_, w_out_, cap_out_);
+  }
 
  private:
   ClutchParams p_;

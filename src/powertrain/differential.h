@@ -48,6 +48,10 @@ class Differential {
   }
   double lockTorqueNm() const { return last_lock_Nm_; }
   bool lockSlipping() const { return lock_.slipping(); }
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(lock_, last_lock_Nm_);
+  }
 
  private:
   DifferentialParams p_;

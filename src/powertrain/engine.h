@@ -58,6 +58,10 @@ class Engine {
   // Root of the monotone piecewise-linear residual described above (exposed for tests).
   static double solveImplicit(double inertia, double w0, double dt, double t_const,
                               const ClampedAffine& drive, const ClampedAffine& load);
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(w_, stalled_);
+  }
 
  private:
   EngineParams p_;

@@ -47,6 +47,11 @@ class FrictionElement {
   bool slipping() const { return slipping_; }
   double stiffness() const { return k_; }
   double damping() const { return c_; }
+  // The evolving state (core/archive.h); the stiffness and damping come from the parameters.
+  template <class Ar>
+  void visit(Ar& ar) {
+    ar(phi_, slipping_);
+  }
 
  private:
   double k_ = 0, c_ = 0;

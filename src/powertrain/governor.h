@@ -33,6 +33,10 @@ class Governor {
 
   // Integrates the error at the new speed (backward Euler) with anti-windup.
   void update(int gear, double desired_radps, double speed_radps, double tmax_Nm, double dt_s);
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(i_);
+  }
 
  private:
   size_t index(int gear) const;

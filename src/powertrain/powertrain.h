@@ -72,6 +72,11 @@ class Powertrain {
   const PowertrainParams& params() const { return p_; }
   const Engine& engine() const { return engine_; }
   const Transmission& transmission() const { return transmission_; }
+  // Every evolving state of the driveline (core/archive.h); the parameters are the scenario's.
+  template <class Ar>
+  void visit(Ar& ar) {
+    ar(engine_, governor_, transmission_, clutch_, differential_);
+  }
 
  private:
   PowertrainParams p_;

@@ -46,6 +46,10 @@ class Transmission {
 
   // h in T_in = T_out h / i for an output power T_out * w_out [W] (1/eta driving, eta overrun).
   double inputTorqueFactor(double output_power_W) const;
+  template <class Ar>
+  void visit(Ar& ar) {  // the evolving state (core/archive.h)
+    ar(engaged_, target_, shifting_, elapsed_s_);
+  }
 
  private:
   TransmissionParams p_;

@@ -32,6 +32,13 @@ struct OperatorInputs {
   Mode mode = Mode::Work;
 };
 
+// Every channel, for checkpoints (core/archive.h): listed once, beside the fields.
+template <class Ar>
+void visit(Ar& ar, OperatorInputs& x) {
+  ar(x.throttle_pct, x.brake_pct, x.inching_pct, x.steer_deg, x.blade_force_N, x.load_speed_kmh, x.pump_cmd_pct,
+     x.motor_cmd_pct, x.front_load_Nm, x.gear, x.awd, x.hill_start, x.diff_lock, x.direction, x.divider_pos, x.mode);
+}
+
 struct ScheduleRow {
   double t_s = 0;
   OperatorInputs in;           // the full state after applying this row

@@ -15,6 +15,11 @@ class EnergyLedger {
   void add(const Signals& s, double dt_s);
   // distance_m: path length of the run (for l/km); duration_s for the mean rates.
   nlohmann::json json(double distance_m, double duration_s) const;
+  template <class Ar>
+  void visit(Ar& ar) {  // the integrals, for checkpoints (core/archive.h)
+    ar(fuel_l_, engine_kJ_, friction_kJ_, hyd_in_kJ_, hyd_out_kJ_, pump_shaft_kJ_, motor_shaft_kJ_, stored_kJ_,
+       drawbar_kJ_, loss_kJ_, hyd_supplied_kJ_, hyd_delivered_kJ_);
+  }
 
  private:
   double rho_, lhv_;

@@ -43,6 +43,10 @@ struct Event {
   std::string unit;
   bool defect = false;  // one of the defect rules (docs/events.md)
   std::string text;     // one line
+  template <class Ar>
+  void visit(Ar& ar) {  // for checkpoints (core/archive.h)
+    ar(start_s, end_s, kind, where, tag, peak, unit, defect, text);
+  }
 };
 
 struct EventParams {
@@ -63,6 +67,10 @@ struct Episode {
   // Starts or extends the episode when `cond`; returns true when an episode has just ended
   // (cond false for longer than `gap`): then start..last and peak describe it.
   bool update(bool cond, double t, double value, double gap, bool minimum = false);
+  template <class Ar>
+  void visit(Ar& ar) {  // for checkpoints (core/archive.h)
+    ar(on, start, last, peak, aux);
+  }
 };
 
 // Counts by kind and the number of defects of a list of events.
@@ -85,6 +93,17 @@ class EventMonitor {
   // For a HUD: the open episodes' kinds (defects first), else the last event if it ended within
   // `recent_s`; empty when nothing is going on.
   std::string current(double t_s, double recent_s = 2.0) const;
+  // Everything that evolves: the clock, the events so far and every open episode (core/archive.h);
+  // the thresholds are the scenario's.
+  template <class Ar>
+  void visit(Ar& ar) {
+    ar(t_, events_, fight_, fight_J_, fight_front_brakes_);
+    ar(locked_, held_unwarranted_, lock_warranted_, lock_start_, last_skid_, skid_in_lock_s_, lock_peak_, lock_diff0_);
+    ar(closing_, wasCapacity_, close_start_, close_mismatch_, close_peak_, close_opposite_, close_wheel_rpm_,
+       close_rotor_rpm_);
+    ar(relief_, cavitation_, cutoff_, lug_, stall_, cutoffLimit_, prevWe_, lock_, overspin_, state_);
+    ar(dipRef_, dipThrottle_, dip_, tyreLoad_, drive_, driveWhat_, driveMax_, dt_);
+  }
 
  private:
   void emit(Event e);

@@ -20,6 +20,10 @@ struct InputOverride {
   // Throws std::invalid_argument "steer_deg out of range (got 40, expected -25 .. 25)" when a
   // value is outside the range a schedule row accepts.
   void check() const;
+  template <class Ar>
+  void visit(Ar& ar) {  // for checkpoints (core/archive.h)
+    ar(throttle_pct, brake_pct, inching_pct, steer_deg, blade_force_N, gear, direction, awd, diff_lock, mode);
+  }
 };
 
 }  // namespace gs

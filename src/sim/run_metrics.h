@@ -22,6 +22,13 @@ class RunMetrics {
   void summary(const Scenario& sc, const Signals& s, nlohmann::json& j) const;
   // The per-run metrics (sweep.csv's mean_*, max_slip_*, sync_error, ... columns).
   nlohmann::json metrics() const;
+  template <class Ar>
+  void visit(Ar& ar) {  // the accumulators, for checkpoints (core/archive.h)
+    ar(sampled_, max_speed_kmh_, max_pressure_bar_, max_engine_rpm_, min_engine_rpm_, x0_, z0_, path_m_, last_x_,
+       last_y_, max_x_, max_z_, min_x_, n_);
+    ar(sum_speed_, sum_trac_f_, sum_trac_r_, sum_slip_f_, sum_slip_r_, sum_sync_err_, n_sync_, max_demand_, max_draft_,
+       max_slip_r_, max_slip_f_, pull_moving_, steady_from_s_, n_steady_, st_draft_, st_speed_, st_slip_f_, st_slip_r_);
+  }
 
  private:
   // At the output rate.

@@ -1,5 +1,7 @@
 #include "sim/runner.h"
 
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -7,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/archive.h"
 #include "core/dir_lock.h"
 #include "core/files.h"
 #include "core/input_error.h"
@@ -40,21 +43,27 @@ std::vector<Event> writeEvents(const Simulation& sim, const std::string& dir, nl
 
 }  // namespace
 
-RunLog::RunLog(const Simulation& sim, const RunOptions& opt)
+RunLog::RunLog(const Simulation& sim, const RunOptions& opt, ArchiveReader* resume)
     : dir_(opt.out_dir), metrics_(std::make_unique<RunMetrics>()) {
   const Scenario& sc = sim.scenario();
+  ledger_ = std::make_unique<EnergyLedger>(sc.params.get("fuel.density_kg_per_l"),
+                                           sc.params.get("fuel.lower_heating_value_MJ_per_kg") * 1e6);
   makeDirs(dir_);
   lock_ = std::make_unique<DirLock>(dir_);
+  if (resume) load(*resume, opt);  // checked before anything is written
   // In progress first: from here on a kill leaves a summary that says the run is not complete.
   writeJson(dir_ + "/summary.json", {{"scenario", sc.name}, {"complete", false}, {"in_progress", true}});
-  if (opt.write_csv) csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv");
-  else removeFile(dir_ + "/timeseries.csv");  // an older run's rows are not this run's
+  if (!resume) {
+    removeFile(dir_ + "/" + kCheckpointFile);  // an older run's state is not this run's
+    if (opt.write_csv) csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv");
+    else removeFile(dir_ + "/timeseries.csv");  // an older run's rows are not this run's
+  } else if (opt.write_csv) {
+    csv_ = std::make_unique<TimeseriesWriter>(dir_ + "/timeseries.csv", csvBytes_);  // rows after the checkpoint go
+  }
   removeFile(dir_ + "/events.csv");  // nor its events: this run's are written at its end
   const double dt = sim.model()->opt.timestep;
   every_ = std::max(1L, std::lround(sc.output_dt_s / dt));
   dt_ = dt;
-  ledger_ = std::make_unique<EnergyLedger>(sc.params.get("fuel.density_kg_per_l"),
-                                           sc.params.get("fuel.lower_heating_value_MJ_per_kg") * 1e6);
   j_["scenario"] = sc.name;
   j_["file"] = sc.file;
   j_["duration_s"] = sc.duration_s;
@@ -69,6 +78,35 @@ RunLog::RunLog(const Simulation& sim, const RunOptions& opt)
 }
 
 RunLog::~RunLog() = default;
+
+void RunLog::save(ArchiveWriter& ar) {
+  long long bytes = -1;  // no timeseries.csv (a sweep's run without rows)
+  if (csv_) {
+    csv_->sync();
+    bytes = csv_->bytes();
+  }
+  ar(bytes, *metrics_, *ledger_);
+}
+
+void RunLog::load(ArchiveReader& ar, const RunOptions& opt) {
+  const std::string ck = dir_ + "/" + kCheckpointFile;
+  try {
+    ar(csvBytes_, *metrics_, *ledger_);
+  } catch (const ArchiveError& e) {
+    throw InputError(ck, 0, std::string("damaged checkpoint: it ") + e.what());
+  }
+  if (ar.left() != 0) throw InputError(ck, 0, "damaged checkpoint: bytes left after its state");
+  if ((csvBytes_ >= 0) != opt.write_csv)
+    throw InputError(ck, 0, std::string("checkpoint of a run ") + (opt.write_csv ? "without" : "with") +
+                                " timeseries.csv (expected one " + (opt.write_csv ? "with" : "without") + ")");
+  if (!opt.write_csv) return;
+  const std::string csv = dir_ + "/timeseries.csv";
+  struct stat st {};
+  if (::lstat(csv.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_size < csvBytes_)
+    throw InputError(csv, 0, "shorter than the checkpoint says (got " + std::to_string(S_ISREG(st.st_mode) ? st.st_size : 0) +
+                                 " bytes, expected at least " + std::to_string(csvBytes_) +
+                                 "): cut or replaced after it was written; rerun it from the start");
+}
 
 void RunLog::begin(const Simulation& sim) {
   if (csv_) csv_->write(sim.signals());
@@ -137,24 +175,75 @@ nlohmann::json RunLog::finish(const Simulation& sim, double duration_s) {
   return j;
 }
 
+namespace {
+
+// The checkpoint interval in steps: a whole multiple of the output interval, so a resumed run's
+// rows fall where the uninterrupted run's do. 0 for none; InputError otherwise.
+long checkpointSteps(const Scenario& sc, double dt, double every_s) {
+  if (every_s == 0) return 0;
+  const long out = std::max(1L, std::lround(sc.output_dt_s / dt));
+  const double k = every_s / (out * dt);
+  // Relative to the count: every_s is a decimal, the output interval a product of two.
+  constexpr double kWhole = 1e-9;
+  if (!std::isfinite(every_s) || every_s < 0 || std::lround(k) < 1 || std::fabs(k - std::lround(k)) > kWhole * k)
+    throw InputError("--checkpoint-every", 0, "not a whole multiple of the output interval (got " + formatTime(every_s) +
+                                                  " s, expected a multiple of output_dt " + formatTime(out * dt) + " s)");
+  return std::lround(k) * out;
+}
+
+// Test-only (tests/cli/test_checkpoint.sh): GRADER_SIM_TEST_KILL_AT_STEP=N kills the process
+// with SIGKILL after step N, the way a node failure or Slurm's kill -9 ends a run. 0: never.
+long testKillStep() {
+  const char* e = std::getenv("GRADER_SIM_TEST_KILL_AT_STEP");
+  return e && *e ? std::atol(e) : 0;
+}
+
+void saveCheckpoint(Simulation& sim, RunLog& log, const RunOptions& opt) {
+  ArchiveWriter w;
+  sim.visit(w);
+  log.save(w);
+  CheckpointHeader h = opt.checkpoint;
+  h.every_s = opt.checkpoint_every_s;
+  h.steps = sim.steps();
+  h.t_s = sim.time();
+  writeCheckpoint(log.dir(), h, w.data());
+}
+
+}  // namespace
+
 nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt) {
   Simulation sim(sc, modelsDir);  // all input errors surface here, before any file is written
-  RunLog log(sim, opt);
   const double dt = sim.model()->opt.timestep;
+  const long ckSteps = checkpointSteps(sc, dt, opt.checkpoint_every_s);
+  std::unique_ptr<ArchiveReader> resume;
+  if (opt.resume) {
+    resume = std::make_unique<ArchiveReader>(opt.resume->payload.data(), opt.resume->payload.size());
+    try {
+      sim.visit(*resume);
+    } catch (const ArchiveError& e) {
+      throw InputError(opt.out_dir + "/" + kCheckpointFile, 0, std::string("damaged checkpoint: it ") + e.what());
+    }
+  }
+  RunLog log(sim, opt, resume.get());
   const long nSteps = std::lround(sc.duration_s / dt);
+  const long killAt = testKillStep();
   const auto t0 = std::chrono::steady_clock::now();
   const bool tty = opt.progress && isatty(STDERR_FILENO);
   int stopped = 0;  // the signal that stopped the run at the end of a step
   try {
-    sim.settle();
-    log.begin(sim);
+    if (!opt.resume) {
+      sim.settle();
+      log.begin(sim);
+    }
     for (StepObserver* o : opt.observers) o->begin(sim);
-    for (long k = 1; k <= nSteps; ++k) {
+    for (long k = sim.steps() + 1; k <= nSteps; ++k) {
       if (opt.poll && k % 500 == 0) opt.poll();
       if ((stopped = stopRequested()) != 0) break;
       sim.step();
       for (StepObserver* o : opt.observers) o->onStep(sim);
       log.onStep(sim);
+      if (ckSteps > 0 && k % ckSteps == 0 && k < nSteps) saveCheckpoint(sim, log, opt);
+      if (k == killAt) ::raise(SIGKILL);
       if (tty && k % 2500 == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         char detail[48];
@@ -178,6 +267,8 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   if (const int sig = stopped) {
     for (StepObserver* o : opt.observers) o->end(sim, false);
     try {
+      // Stopped at the end of a step: a checkpoint there loses nothing (a requeued task resumes).
+      if (ckSteps > 0) saveCheckpoint(sim, log, opt);
       log.terminated(sim, sig);
     } catch (const OutputError& e) {
       log.outputFailed(sim, e);
@@ -190,6 +281,7 @@ nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, con
   nlohmann::json j;
   try {
     j = log.finish(sim, sc.duration_s);
+    if (ckSteps > 0 || opt.resume) removeFile(log.dir() + "/" + kCheckpointFile);  // complete: nothing to resume
   } catch (const OutputError& e) {
     log.outputFailed(sim, e);
     throw;

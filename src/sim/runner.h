@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenario/scenario.h"
+#include "sim/checkpoint.h"
 #include "sim/event_monitor.h"
 
 namespace gs {
@@ -35,8 +36,20 @@ struct RunOptions {
   // Called every few hundred steps (the Python module checks Ctrl-C there and calls requestStop,
   // core/stop_signal.h); the run then stops as on SIGINT.
   std::function<void()> poll;
+  // Checkpoints (sim/checkpoint.h): every checkpoint_every_s simulated seconds (a whole multiple
+  // of the output interval, else InputError "--checkpoint-every"; 0: none) and when SIGINT/SIGTERM
+  // stops the run, DIR/checkpoint.gsck holds the whole state; it is removed when the run is
+  // complete. `checkpoint` is what the file records besides the state (fingerprint, scenario,
+  // settings); the runner fills in the step and time.
+  double checkpoint_every_s = 0;
+  CheckpointHeader checkpoint;
+  // Go on from this checkpoint (its fingerprint already checked against the scenario): the state
+  // is loaded instead of settling, timeseries.csv is cut back to the checkpoint's length.
+  const Checkpoint* resume = nullptr;
 };
 
+class ArchiveReader;
+class ArchiveWriter;
 class DirLock;
 class OutputError;
 class SimulationError;
@@ -53,7 +66,10 @@ class RunLog {
   // another writer has it), marks it in progress (summary.json replaced by one that says
   // "complete": false, "in_progress": true, so no older complete summary sits beside new rows)
   // and creates timeseries.csv (OutputError when it cannot).
-  RunLog(const Simulation& sim, const RunOptions& opt);
+  // With `resume` (a checkpoint's payload, after the Simulation's part): the log's state is read
+  // from it first, timeseries.csv checked (InputError when it is shorter than the checkpoint says)
+  // and reopened at the checkpoint's length. Without: an older run's checkpoint is removed.
+  RunLog(const Simulation& sim, const RunOptions& opt, ArchiveReader* resume = nullptr);
   ~RunLog();
   void begin(const Simulation& sim);   // after settle(): the t = 0 row
   void onStep(const Simulation& sim);  // after every step: a row every output_dt
@@ -70,8 +86,11 @@ class RunLog {
   // the summary with "complete": false and "terminated": "SIGTERM" (or "SIGINT").
   void terminated(const Simulation& sim, int sig);
   const std::string& dir() const { return dir_; }
+  // Appends the log's state to a checkpoint (timeseries.csv synced first: its length is part of it).
+  void save(ArchiveWriter& ar);
 
  private:
+  void load(ArchiveReader& ar, const RunOptions& opt);
   void writeIncomplete(const Simulation& sim);
   std::string dir_;
   std::unique_ptr<DirLock> lock_;
@@ -83,6 +102,7 @@ class RunLog {
   nlohmann::json j_;
   std::vector<Event> events_;
   std::chrono::steady_clock::time_point t0_;
+  long long csvBytes_ = -1;  // timeseries.csv's length at the checkpoint resumed from
 };
 
 // Runs the scenario; returns the summary (also written to DIR/summary.json). Throws InputError

@@ -52,6 +52,24 @@ struct FrontDriveSignals {
   int range_checks = 0;
 };
 
+// Every field, for checkpoints (core/archive.h): listed once, beside the fields.
+template <class Ar>
+void visit(Ar& ar, FrontDriveSignals::RangeCheck& x) {
+  ar(x.what, x.value, x.max);
+}
+template <class Ar>
+void visit(Ar& ar, FrontDriveSignals& x) {
+  ar(x.awd_active, x.pump_displacement_cc, x.motor_displacement_left_cc, x.motor_displacement_right_cc,
+     x.pressure_high_bar, x.pressure_low_bar, x.front_torque_desired_Nm, x.front_torque_actual_Nm, x.diff_lock,
+     x.pump_flow_lpm, x.relief_flow_lpm, x.flushing_flow_lpm, x.hydraulic_power_in_kW, x.hydraulic_power_out_kW);
+  ar(x.pump_shaft_power_kW, x.motor_shaft_power_kW, x.stored_power_kW, x.loss_leakage_kW, x.loss_relief_kW,
+     x.loss_charge_relief_kW, x.loss_makeup_kW, x.loss_flushing_kW, x.loss_divider_kW, x.loss_friction_kW,
+     x.loss_hub_kW);
+  ar(x.wheel_torque_Nm, x.wheel_joint_speed_radps, x.motor_speed_rpm, x.hub_ratio, x.clutch_capacity_Nm,
+     x.clutch_locked, x.cavitation_flow_lpm, x.pressure_limit_bar, x.controller_state, x.controller_reasons,
+     x.range, x.range_checks);
+}
+
 // Room for a drive plugin's own columns (its DriveColumn table, drive_registry.h).
 constexpr int kMaxDriveColumns = 48;
 
@@ -80,5 +98,15 @@ struct Signals {
   double x_m = 0, y_m = 0, z_m = 0, pitch_deg = 0, heading_deg = 0;
   double articulation_deg = 0;
 };
+
+template <class Ar>
+void visit(Ar& ar, Signals& x) {
+  ar(x.t_s, x.in, x.gear_engaged, x.shifting, x.clutch_slipping, x.engine_speed_rpm, x.engine_desired_rpm,
+     x.engine_torque_Nm, x.engine_friction_Nm, x.clutch_torque_Nm, x.pump_load_torque_Nm);
+  ar(x.sprocket_torque_left_Nm, x.sprocket_torque_right_Nm, x.sprocket_speed_left_radps, x.sprocket_speed_right_radps,
+     x.vehicle_speed_kmh, x.fuel_rate_lph, x.draft_demand_N, x.draft_force_N, x.draft_power_kW);
+  ar(x.wheel_speed_rpm, x.normal_N, x.traction_N, x.lateral_N, x.slip, x.brake_torque_Nm, x.hyd, x.drive_detail);
+  ar(x.x_m, x.y_m, x.z_m, x.pitch_deg, x.heading_deg, x.articulation_deg);
+}
 
 }  // namespace gs

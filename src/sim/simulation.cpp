@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/archive.h"
 #include "core/input_error.h"
+#include "sim/checkpoint.h"
 #include "sim/scene_builder.h"
 
 namespace gs {
@@ -103,6 +105,16 @@ void Simulation::loadState(const State& s) {
   settled_ = s.settled;
   stepEndTime_ = s.stepEndTime;
 }
+
+// Every field saveState() copies, in one list.
+template <class Ar>
+void Simulation::visit(Ar& ar) {
+  visitData(ar, model_, data_);
+  ar(*vehicle_, posedQpos_, hillStart_, hillStartOn_, hyd_, driveDetail_, signals_, scheduleHint_, override_, steps_,
+     monitor_, settled_, stepEndTime_);
+}
+template void Simulation::visit(ArchiveWriter&);
+template void Simulation::visit(ArchiveReader&);
 
 Simulation::~Simulation() {
   mj_deleteData(data_);

@@ -68,6 +68,10 @@ class Simulation {
   class State;
   std::shared_ptr<const State> saveState() const;
   void loadState(const State& s);
+  // The same state, field by field, for a checkpoint file (sim/checkpoint.h, core/archive.h):
+  // saved with ArchiveWriter, loaded with ArchiveReader into a Simulation of the same scenario.
+  template <class Ar>
+  void visit(Ar& ar);
 
  private:
   void checkHealth();

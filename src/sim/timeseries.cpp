@@ -134,6 +134,15 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path) : f_(std::make_uniqu
   f_->write(h.data(), h.size());
 }
 
+TimeseriesWriter::TimeseriesWriter(const std::string& path, long long keep)
+    : f_(std::make_unique<OutputFile>(path, keep)) {}
+
+void TimeseriesWriter::sync() {
+  if (f_) f_->sync();
+}
+
+long long TimeseriesWriter::bytes() const { return f_ ? f_->bytes() : 0; }
+
 // Quietly: a destructor runs on the way out of an error already being reported.
 TimeseriesWriter::~TimeseriesWriter() = default;
 

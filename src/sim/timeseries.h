@@ -28,9 +28,14 @@ class OutputFile;
 class TimeseriesWriter {
  public:
   explicit TimeseriesWriter(const std::string& path);  // OutputError if it cannot be created
+  // Goes on with a file it wrote (run --resume): cut to its first `keep` bytes, no new header.
+  TimeseriesWriter(const std::string& path, long long keep);
   ~TimeseriesWriter();
   void write(const Signals& s);
   void close();
+  // Every row so far on disk (flushed, fsynced); bytes() is then the file's length.
+  void sync();
+  long long bytes() const;
   static std::string header();
 
  private:

@@ -55,6 +55,12 @@ class Vehicle {
   const VehicleIds& ids() const { return ids_; }
   double engineSpeedRadps() const { return powertrain_->engine().speedRadps(); }
   double wheelRadius() const { return tyreParams_.rolling_radius_m; }
+  // Every state that evolves (core/archive.h): tyres, brakes, the rig's dynamometer, the
+  // powertrain, the load car, the last contacts and signals. The rest is the scenario's.
+  template <class Ar>
+  void visit(Ar& ar) {
+    ar(tyres_, brakes_, dyno_, *powertrain_, loadCar_, contact_, normalPrev_, onLeftTrack_, sig_);
+  }
 
  private:
   void resetStates();
@@ -62,6 +68,10 @@ class Vehicle {
     int n = 0;
     mjtNum pos[3] = {0, 0, 0};
     mjtNum normal[3] = {0, 0, 0};  // from terrain into the tyre
+    template <class Ar>
+    void visit(Ar& ar) {
+      ar(n, pos, normal);
+    }
   };
   int wheelOf(const mjContact& con, mjtNum* sign) const;  // wheel index of a contact, -1 if none
   void collectContacts(const mjData* d);

@@ -1,10 +1,13 @@
 #include "sweep/sweep_common.h"
 
+#include <dirent.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "core/files.h"
 #include "core/input_error.h"
 
 namespace gs::sweep_detail {
@@ -44,6 +47,26 @@ std::string programVersion() {
 #define GRADER_SIM_VERSION "unknown"
 #endif
   return std::string("grader-sim ") + GRADER_SIM_VERSION;
+}
+
+void addInputFiles(std::set<std::string>& files, const ParamSet& params, const std::string& modelsDir) {
+  files.insert(modelsDir + "/grader.xml");
+  for (const auto& kv : params.all())
+    if (!kv.second.file.empty() && isRegularFile(kv.second.file)) files.insert(kv.second.file);
+  if (DIR* d = opendir((modelsDir + "/params").c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".xml") == 0) files.insert(modelsDir + "/params/" + n);
+    }
+    closedir(d);
+  }
+}
+
+std::set<std::string> fileHashes(const std::set<std::string>& files) {
+  std::set<std::string> hashes;
+  for (const std::string& f : files)
+    if (isRegularFile(f)) hashes.insert(fnv1a64(readBytes(f)));
+  return hashes;
 }
 
 std::string field(const nlohmann::json& j, const char* key) {

@@ -69,24 +69,13 @@ nlohmann::json shardWriter(const std::string& csvHash) {
 // are hashed by content in a sorted order of their hashes, so the same files at other paths (an
 // other checkout, a cluster's copy) give the same fingerprint.
 std::string inputsFingerprint(const SweepSpec& sp, const std::string& modelsDir) {
-  std::set<std::string> files = {sp.base_path, modelsDir + "/grader.xml"};
-  for (const auto& kv : sp.base.params.all())
-    if (!kv.second.file.empty() && isRegularFile(kv.second.file)) files.insert(kv.second.file);
+  std::set<std::string> files = {sp.base_path};
+  addInputFiles(files, sp.base.params, modelsDir);
   for (const auto& [name, sc] : sp.scenarios) {  // <vary name="scenario">: each file and what it sets
     files.insert(sc.file);
-    for (const auto& kv : sc.params.all())
-      if (!kv.second.file.empty() && isRegularFile(kv.second.file)) files.insert(kv.second.file);
+    addInputFiles(files, sc.params, modelsDir);
   }
-  if (DIR* d = opendir((modelsDir + "/params").c_str())) {
-    while (dirent* e = readdir(d)) {
-      const std::string n = e->d_name;
-      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".xml") == 0) files.insert(modelsDir + "/params/" + n);
-    }
-    closedir(d);
-  }
-  std::set<std::string> hashes;
-  for (const std::string& f : files)
-    if (isRegularFile(f)) hashes.insert(fnv1a64(readBytes(f)));
+  const std::set<std::string> hashes = fileHashes(files);
   std::string all = readBytes(sp.file) + '\0' + programVersion();
   for (const std::string& h : hashes) all += '\0' + h;
   return fnv1a64(all);

@@ -82,6 +82,11 @@ class TyreModel {
   void setState(const TyreState& s) { state_ = s; }
   const TyreParams& tyre() const { return tyre_; }
   const SurfaceParams& surface() const { return surface_; }
+  // The deflection and the surface under the tyre (a split-mu track changes it) (core/archive.h).
+  template <class Ar>
+  void visit(Ar& ar) {
+    ar(surface_.mu, surface_.rolling_resistance, surface_.slip_peak, surface_.slide_ratio, state_.u_x_m, state_.u_y_m);
+  }
 
  private:
   TyreParams tyre_;
