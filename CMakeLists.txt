@@ -128,6 +128,10 @@ set_tests_properties(SlurmSweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 RESO
 # two writers, planted symlinks, corrupted and foreign shards (tests/cli/chaos.sh, ~10 s).
 add_test(NAME Chaos COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/chaos.sh $<TARGET_FILE:grader-sim>)
 set_tests_properties(Chaos PROPERTIES LABELS chaos TIMEOUT 300)
+# Checkpoints and resume: runs killed at several steps, by kill -9 and SIGTERM, resumed to the
+# same bytes in both drive configurations; refused checkpoints; a resumed sweep (~20 s).
+add_test(NAME Checkpoint COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_checkpoint.sh $<TARGET_FILE:grader-sim> ${CMAKE_SOURCE_DIR})
+set_tests_properties(Checkpoint PROPERTIES LABELS "cli;chaos" TIMEOUT 300)
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(BENCH_SOURCES)

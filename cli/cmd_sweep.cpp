@@ -11,7 +11,9 @@
 
 #include "cli/commands.h"
 #include "core/input_error.h"
+#include "core/params.h"
 #include "core/stop_signal.h"
+#include "sim/runner.h"
 #include "sweep/sweep.h"
 
 namespace gs::cli {
@@ -47,6 +49,7 @@ Command addSweepCommand(CLI::App& app) {
     int jobs = 0;
     bool quiet = false, dry = false;
     std::vector<std::string> sets;  // --set NAME=VALUE on every run
+    std::string checkpoint_every;   // --checkpoint-every S
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
@@ -61,10 +64,20 @@ Command addSweepCommand(CLI::App& app) {
   sub->add_flag("--dry-run", a->dry, "validate every run and list them (index, name, values); run nothing");
   sub->add_option("--set", a->sets, "NAME=VALUE on every run, before its <vary> values (as run --set); repeatable")
       ->take_first();
+  sub->add_option("--checkpoint-every", a->checkpoint_every,
+                  "every run keeps a checkpoint every S simulated seconds (as run --checkpoint-every; 0: none); started "
+                  "again into the same folder (a requeued task) the sweep takes the runs that finished and resumes the others");
   return {sub, [a] {
             SweepSpec spec = loadSweep(a->file, modelsDir());
             applySweepSettings(spec, a->sets);
             const std::vector<SweepRun> runs = expandSweep(spec);
+            double every = 0;
+            if (!a->checkpoint_every.empty()) {
+              every = parseNumber(a->checkpoint_every, "--checkpoint-every", 0, "checkpoint interval [s]");
+              if (every < 0) throw InputError("--checkpoint-every", 0, "a negative interval (got " + a->checkpoint_every + " s, expected S >= 0)");
+              checkpointSteps(spec.base, every);
+              for (const auto& kv : spec.scenarios) checkpointSteps(kv.second, every);
+            }
             if (a->dry) {
               for (const SweepRun& r : runs) {
                 std::printf("%zu %s", r.index, r.name.c_str());
@@ -77,6 +90,7 @@ Command addSweepCommand(CLI::App& app) {
             }
             SweepOptions o;
             o.models_dir = modelsDir();
+            o.checkpoint_every_s = every;
             o.jobs = a->jobs > 0 ? a->jobs : std::max(1u, std::thread::hardware_concurrency());
             if (!a->shard.empty()) {
               parseShard(a->shard, o.shard, o.shards, "--shard");

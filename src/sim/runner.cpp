@@ -191,6 +191,12 @@ long checkpointSteps(const Scenario& sc, double dt, double every_s) {
   return std::lround(k) * out;
 }
 
+}  // namespace
+
+long checkpointSteps(const Scenario& sc, double every_s) { return checkpointSteps(sc, sc.timestep_s, every_s); }
+
+namespace {
+
 // Test-only (tests/cli/test_checkpoint.sh): GRADER_SIM_TEST_KILL_AT_STEP=N kills the process
 // with SIGKILL after step N, the way a node failure or Slurm's kill -9 ends a run. 0: never.
 long testKillStep() {

@@ -110,6 +110,10 @@ class RunLog {
 // summary says "complete": false with the time and cause, then the error is rethrown. A failed
 // write throws OutputError (summary: "output_failure"); SIGINT/SIGTERM (core/stop_signal.h)
 // stop it at the end of a step and throw Terminated (summary: "terminated").
+// The checkpoint interval in steps of `sc` (0 for every_s 0); InputError "--checkpoint-every"
+// unless every_s is a whole multiple of the scenario's output interval.
+long checkpointSteps(const Scenario& sc, double every_s);
+
 nlohmann::json runScenario(const Scenario& sc, const std::string& modelsDir, const RunOptions& opt);
 
 }  // namespace gs

@@ -123,6 +123,11 @@ struct SweepOptions {
   // Called by the waiting thread about every 50 ms (the Python module's Ctrl-C check, which may
   // call requestStop: the sweep then stops as on SIGINT).
   std::function<void()> poll;
+  // > 0: every run keeps a checkpoint every this many simulated seconds (run --checkpoint-every),
+  // and a sweep started again into the same folder (a requeued Slurm task) takes a run that
+  // finished with the same inputs from its folder (runs/<run>/sweep_result.json) and resumes one
+  // that has a checkpoint of the same inputs; a stale or damaged checkpoint is started over.
+  double checkpoint_every_s = 0;
 };
 
 struct SweepOutcome {

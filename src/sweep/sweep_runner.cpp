@@ -27,6 +27,7 @@
 #include "core/input_error.h"
 #include "core/progress.h"
 #include "core/stop_signal.h"
+#include "sim/checkpoint.h"
 #include "sim/runner.h"
 #include "sweep/sweep.h"
 #include "sim/event_log.h"
@@ -79,6 +80,19 @@ std::string inputsFingerprint(const SweepSpec& sp, const std::string& modelsDir)
   std::string all = readBytes(sp.file) + '\0' + programVersion();
   for (const std::string& h : hashes) all += '\0' + h;
   return fnv1a64(all);
+}
+
+// What a finished run of a checkpointed sweep leaves in its folder: its result, under the
+// fingerprint of its inputs, so a requeued task takes it instead of running it again.
+constexpr const char* kRunResultFile = "sweep_result.json";
+
+bool readRunResult(const std::string& dir, const std::string& fingerprint, nlohmann::json& out) {
+  std::ifstream f(dir + "/" + kRunResultFile);
+  if (!f) return false;
+  const nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
+  if (field(j, "fingerprint") != fingerprint || !j.contains("result") || !j["result"].is_object()) return false;
+  out = j["result"];
+  return true;
 }
 
 bool isSymlink(const std::string& p) {
@@ -156,6 +170,8 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
   for (const char* f : {"shard.json", "sweep.csv", "timing.csv", "timing.json"}) removeFile(opt.out_dir + "/" + f);
   syncDir(opt.out_dir);
 
+  checkpointSteps(sp.base, opt.checkpoint_every_s);  // a bad interval is bad input before any run
+  for (const auto& [name, sc] : sp.scenarios) checkpointSteps(sc, opt.checkpoint_every_s);
   std::vector<RowResult> res(mine.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex errMu;
@@ -185,7 +201,36 @@ SweepOutcome runSweep(const SweepSpec& sp, const std::vector<SweepRun>& all, con
         ro.metrics = true;
         Scenario sc = sweepScenario(sp, run);
         if (x) applySubstitution(sc, sp.bisect.name, *x, sp.file, sp.bisect.line);
-        return runScenario(sc, modelsDir, ro);
+        if (opt.checkpoint_every_s <= 0) return runScenario(sc, modelsDir, ro);
+        // The shard's inputs and this run's place in the grid: a folder of the same name from an
+        // edited sweep file is not this run's.
+        const std::string fp = checkpointFingerprint(sc, modelsDir, inputs + '\0' + run.name + '\0' + (x ? *x : std::string()));
+        nlohmann::json done;
+        if (readRunResult(outDir, fp, done)) return done;
+        ro.checkpoint_every_s = opt.checkpoint_every_s;
+        ro.checkpoint.fingerprint = fp;
+        ro.checkpoint.scenario_file = sc.file;
+        ro.checkpoint.scenario_path = sc.file;
+        ro.checkpoint.settings = sp.settings;
+        Checkpoint ck;
+        if (haveCheckpoint(outDir)) {
+          try {
+            ck = readCheckpoint(outDir);
+            if (ck.header.fingerprint == fp) ro.resume = &ck;
+          } catch (const InputError&) {
+            // Damaged or of another format: the run starts over (it removes the file).
+          }
+        }
+        nlohmann::json j;
+        try {
+          j = runScenario(sc, modelsDir, ro);
+        } catch (const InputError&) {
+          if (!ro.resume) throw;
+          ro.resume = nullptr;  // timeseries.csv cut short after the checkpoint: start over
+          j = runScenario(sc, modelsDir, ro);
+        }
+        writeFileAtomic(outDir + "/" + kRunResultFile, nlohmann::json{{"fingerprint", fp}, {"result", j}}.dump(1) + "\n");
+        return j;
       };
       try {
         if (!sp.bisect.active()) {
