@@ -15,6 +15,12 @@
 #       --merge-time T      time limit of the merge job (default 0:10:00)
 #       --max-running K     at most K tasks at once (--array=LIST%K)
 #       --bin PATH          grader-sim (default: build/grader-sim of this checkout, else on PATH)
+#   -k, --checkpoint-every S  every run keeps a checkpoint every S simulated seconds (default 10;
+#                           0: none; a whole multiple of the runs' output_dt): a task that is
+#                           requeued (node failure, preemption, scontrol requeue; `-- --requeue`
+#                           asks Slurm for it) or submitted again takes the runs it finished from
+#                           their folders and resumes the one it was in (grader-sim sweep
+#                           --checkpoint-every)
 #   options after -- go to both sbatch calls (--account, --qos, --mem, --constraint ...)
 #
 # It validates every run (grader-sim sweep --dry-run) before it submits anything, and prints the
@@ -30,7 +36,7 @@ set -euo pipefail
 die() { echo "sweep.sbatch: $*" >&2; exit 2; }
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//' >&2; exit 2; }
 
-ROLE=submit SHARDS="" ARRAY="" OUT="" PARTITION="" TIME=1:00:00 CPUS=1 MERGE_TIME=0:10:00 MAXRUN="" BIN=""
+ROLE=submit SHARDS="" ARRAY="" OUT="" PARTITION="" TIME=1:00:00 CPUS=1 MERGE_TIME=0:10:00 MAXRUN="" BIN="" CKPT=10
 SWEEP="" EXTRA=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -43,6 +49,7 @@ while [ $# -gt 0 ]; do
     --merge-time) MERGE_TIME=$2; shift 2 ;;
     --max-running) MAXRUN=$2; shift 2 ;;
     --bin) BIN=$2; shift 2 ;;
+    -k|--checkpoint-every) CKPT=$2; shift 2 ;;
     --role) ROLE=$2; shift 2 ;;
     --*=*) set -- "${1%%=*}" "${1#*=}" "${@:2}" ;;
     --) shift; EXTRA=("$@"); break ;;
@@ -56,7 +63,8 @@ case "$ROLE" in
   shard)
     # One shard: runs with index % N == SLURM_ARRAY_TASK_ID. The shard number is given, not
     # derived from the array's size, so a re-submitted --array=2,5 still runs shards 2 and 5 of N.
-    "$BIN" sweep "$SWEEP" -j "${SLURM_CPUS_PER_TASK:-$CPUS}" --shard "$SLURM_ARRAY_TASK_ID/$SHARDS" -o "$OUT/shards" && rc=0 || rc=$?
+    "$BIN" sweep "$SWEEP" -j "${SLURM_CPUS_PER_TASK:-$CPUS}" --shard "$SLURM_ARRAY_TASK_ID/$SHARDS" -o "$OUT/shards" \
+      --checkpoint-every "$CKPT" && rc=0 || rc=$?
     # 3: some simulations diverged; their rows say so (complete=0) and the shard is complete.
     # Anything else fails the task, so the merge job never runs on it: 5 an output could not be
     # written (disk full; no shard.json), 2 bad input or the shard folder held by another writer,
@@ -84,7 +92,7 @@ SWEEP=$(readlink -f "$SWEEP")
 SELF=$(readlink -f "$0")
 
 # Every run validated here, on the login node, rather than as N failing tasks.
-LIST=$("$BIN" sweep "$SWEEP" --dry-run) || exit $?
+LIST=$("$BIN" sweep "$SWEEP" --dry-run --checkpoint-every "$CKPT") || exit $?
 # (awk reads the whole list: `head` would leave printf a broken pipe on a long one.)
 RUNS=$(awk 'END { print $1 }' <<<"$LIST")
 NAME=$(awk 'NR == 1 { sub(/_[0-9]+$/, "", $2); print $2 }' <<<"$LIST")
@@ -104,7 +112,7 @@ done
 [ -z "$MAXRUN" ] || ARRAY="$ARRAY%$MAXRUN"
 
 COMMON=(--parsable --chdir="$OUT" ${PARTITION:+--partition="$PARTITION"})
-ARGS=(--shards "$SHARDS" --out "$OUT" --bin "$BIN" --cpus-per-task "$CPUS" "$SWEEP")
+ARGS=(--shards "$SHARDS" --out "$OUT" --bin "$BIN" --cpus-per-task "$CPUS" --checkpoint-every "$CKPT" "$SWEEP")
 # The options after -- come last, so they can override these.
 JOB=$(sbatch "${COMMON[@]}" --job-name="gs-sweep-$NAME" --array="$ARRAY" --time="$TIME" --cpus-per-task="$CPUS" \
   --output="$OUT/logs/%A_%a.out" "${EXTRA[@]}" "$SELF" --role shard "${ARGS[@]}")

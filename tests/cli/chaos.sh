@@ -8,6 +8,8 @@
 #   SIGTERM at random times                   -> exit 143, whole rows, summary "complete": false,
 #       "terminated": "SIGTERM"; in a sweep: no shard.json
 #   kill -9 over an older complete run        -> the old "complete": true is gone
+#   kill -9 / SIGTERM at random times of a run with --checkpoint-every, then run --resume -> the
+#       same timeseries.csv, events.csv and summary.json (but wall times) as a run never stopped
 #   two writers into one folder               -> the second exits 2 naming the first's pid
 #   planted symlinks                          -> their targets are never written
 #   compare over those folders                -> a warning for each run that is not complete
@@ -88,6 +90,27 @@ wait $pid 2>/dev/null
 notComplete "$d/summary.json" || fail "kill -9: an older complete summary.json sits beside the new rows"
 grep -q '"in_progress": true' "$d/summary.json" || fail "kill -9: summary.json does not say in progress"
 ok "kill -9: the folder says in progress, not complete"
+
+# ---- kill -9 and SIGTERM at random times with checkpoints, then resume: the same bytes
+sed 's/duration="2"/duration="8"/; s/name="short"/name="mid"/' "$work/short.xml" > "$work/mid.xml"
+"$bin" run "$work/mid.xml" -q -o "$work/mid_ref" || fail "mid run failed"
+noWall() { grep -v '"wall_time_s"\|"real_time_factor"' "$1"; }
+for sig in KILL TERM KILL; do
+  d=$work/resume_$sig$RANDOM
+  "$bin" run "$work/mid.xml" -q -o "$d" --checkpoint-every 0.5 2> /dev/null &
+  pid=$!
+  for _ in $(seq 300); do [ -s "$d/checkpoint.gsck" ] && break; sleep 0.01; done
+  sleep "0.$((RANDOM % 3))$((RANDOM % 10))"
+  kill -$sig $pid 2> /dev/null
+  wait $pid 2> /dev/null
+  rc=$?
+  if [ $rc -ne 0 ]; then  # 0: it ended before the signal; nothing to resume
+    "$bin" run --resume "$d" -q 2> "$work/err" || fail "resume after SIG$sig (exit $rc): $(cat "$work/err")"
+  fi
+  for f in timeseries.csv events.csv; do cmp -s "$work/mid_ref/$f" "$d/$f" || fail "resume after SIG$sig: $f differs"; done
+  cmp -s <(noWall "$work/mid_ref/summary.json") <(noWall "$d/summary.json") || fail "resume after SIG$sig: summary.json differs"
+done
+ok "kill -9 / SIGTERM at random times, then run --resume: the same bytes as a run never stopped"
 
 # ---- two writers into one folder
 d=$work/two
