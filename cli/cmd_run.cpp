@@ -85,9 +85,13 @@ int run(const RunArgs& a) {
   std::vector<std::string> sets = a.resume.empty() ? a.sets : resume.header.settings;
   if (!a.duration.empty()) sets.push_back("duration=" + a.duration);
   if (!sets.empty()) applySettings(sc, sets);
-  if (!a.resume.empty()) sc.file = resume.header.scenario_file;  // summary.json says what the run was given
+  // By content: the absolute path a resume reads gives the fingerprint the run's own path gave.
   const std::string fingerprint = checkpointFingerprint(sc, modelsDir(), settingsContext(sets));
-  if (!a.resume.empty()) checkFingerprint(a.resume, resume, fingerprint);
+  const std::string scenarioPath = absolutePath(sc.file);
+  if (!a.resume.empty()) {
+    checkFingerprint(a.resume, resume, fingerprint);
+    sc.file = resume.header.scenario_file;  // summary.json says what the run was given
+  }
   // Before the run, so a missing gnuplot costs no simulation time.
   render::PlotFormat plotFormat;
   try {
@@ -111,7 +115,7 @@ int run(const RunArgs& a) {
   }
   opt.checkpoint.fingerprint = fingerprint;
   opt.checkpoint.scenario_file = sc.file;
-  opt.checkpoint.scenario_path = absolutePath(sc.file);
+  opt.checkpoint.scenario_path = scenarioPath;
   opt.checkpoint.settings = sets;
   std::unique_ptr<render::VideoRecorder> rec;
   if (!a.video.empty()) {

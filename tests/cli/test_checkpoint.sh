@@ -7,14 +7,15 @@
 #   hill start on a slope (slope_base), creep with events: killed by SIGKILL after steps 500 (the
 #   step a checkpoint is written at), 777 and 1999 (the last but one), via the test-only
 #   GRADER_SIM_TEST_KILL_AT_STEP; a real kill -9 from outside at a random time; SIGTERM (exit
-#   143, a checkpoint at that step); a resume that is killed again and resumed;
+#   143, a checkpoint at that step); a resume that is killed again and resumed; a resume from
+#   another working directory;
 #   refused with exit 2 and one line: no checkpoint yet, an edited scenario, a foreign file, a
 #   timeseries.csv cut short, an interval that is not a multiple of output_dt;
 #   a sweep killed in its first run and started again: the same sweep.csv and rows.
 # Usage: test_checkpoint.sh GRADER_SIM SOURCE_DIR
 set -u
-bin=$1
-src=$2
+bin=$(readlink -f "$1")
+src=$(readlink -f "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -82,6 +83,13 @@ killed env GRADER_SIM_TEST_KILL_AT_STEP=1300 "$bin" run --resume "$d" -q
 [ $? -eq 137 ] || fail "twice: the resumed run was not killed"
 "$bin" run --resume "$d" -q || fail "twice: second resume failed"
 same "$work/single/ref" "$d" "killed twice"
+
+# Started with a relative scenario path, resumed from another directory: the checkpoint's absolute
+# path finds the scenario, and summary.json's "file" is still what the run was given.
+(cd "$work" && "$bin" run sim1.xml --duration 4 -q -o rel_ref) || fail "relative: the uninterrupted run failed"
+(cd "$work" && killed env GRADER_SIM_TEST_KILL_AT_STEP=900 "$bin" run sim1.xml --duration 4 -q -o rel --checkpoint-every 1)
+(cd / && "$bin" run --resume "$work/rel" -q) || fail "relative: resume from / failed"
+same "$work/rel_ref" "$work/rel" "resumed from another directory"
 
 # A real kill -9 from outside, at a random time after the first checkpoint, of a longer run.
 "$bin" run "$work/sim1.xml" -q -o "$work/long_ref" || fail "long uninterrupted run failed"
