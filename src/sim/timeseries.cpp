@@ -1,11 +1,10 @@
 #include "sim/timeseries.h"
 
-#include <charconv>
-#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "core/files.h"
+#include "core/number_format.h"
 #include "sim/drive_registry.h"
 
 namespace gs {
@@ -14,14 +13,6 @@ namespace {
 
 // Listed once, so the header and the rows cannot drift apart.
 using Column = TimeseriesColumn;
-
-// std::to_chars with a precision prints exactly what printf would ("as if by printf" in the C
-// locale), at a fraction of the cost; output files are read by people and diffed byte for byte.
-char* format(char* p, char* end, const char* fmt, double v) {
-  const int prec = fmt[2] - '0';
-  const std::chars_format f = fmt[3] == 'g' ? std::chars_format::general : std::chars_format::fixed;
-  return std::to_chars(p, end, v, f, prec).ptr;
-}
 
 double sumOf(const double* v, std::initializer_list<int> idx) {
   double s = 0;
@@ -119,6 +110,17 @@ const std::vector<Column>& columns() {
   return cols;
 }
 
+// The columns' printf formats, parsed once (formatNumber prints what printf would: output files
+// are read by people and diffed byte for byte).
+const std::vector<NumberFormat>& formats() {
+  static const std::vector<NumberFormat> f = [] {
+    std::vector<NumberFormat> f;
+    for (const Column& c : columns()) f.push_back(parseNumberFormat(c.fmt));
+    return f;
+  }();
+  return f;
+}
+
 }  // namespace
 
 const std::vector<TimeseriesColumn>& timeseriesColumns() { return columns(); }
@@ -147,10 +149,12 @@ void TimeseriesWriter::write(const Signals& s) {
   char buf[4096];
   char* p = buf;
   char* const end = buf + sizeof(buf) - 1;
-  for (const Column& c : columns()) {
-    double v = c.value(s);
+  const std::vector<Column>& cols = columns();
+  const std::vector<NumberFormat>& fmts = formats();
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    double v = cols[i].value(s);
     if (v == 0) v = 0;  // no "-0" in the file
-    p = format(p, end - 1, c.fmt, v);
+    p = formatNumber(p, end - 1, v, fmts[i]);
     *p++ = ',';
   }
   p[-1] = '\n';
