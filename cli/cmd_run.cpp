@@ -34,7 +34,7 @@ struct RunArgs {
 // clean exit 2 rather than a failure after the first frames.
 void checkCamera(const Scenario& sc, const std::string& camera) {
   if (render::isBuiltinCamera(camera)) return;
-  mjModel* m = compileScene(sc, modelsDir());
+  mjModel* m = compileScene(sc, modelsDir(), MachineModel::Visual);  // the physics model has no cameras
   try {
     render::CameraRig rig(m, camera);
   } catch (...) {

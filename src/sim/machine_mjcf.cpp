@@ -43,7 +43,8 @@ void collectVisualClasses(const XMLElement* parent, bool inside, std::set<std::s
   }
 }
 
-// Removes the geoms whose class (their own, else the nearest childclass above them) is drawn-only.
+// Removes the geoms whose class (their own, else the nearest childclass above them) is drawn-only,
+// and the cameras and lights (the renderer draws the visual model, which keeps them).
 void dropVisualGeoms(XMLElement* parent, const std::string& inherited, const std::set<std::string>& visual,
                      const std::string& file) {
   for (XMLElement* e = parent->FirstChildElement(); e;) {
@@ -55,6 +56,8 @@ void dropVisualGeoms(XMLElement* parent, const std::string& inherited, const std
         checkDrawnOnly(e, file);
         parent->DeleteChild(e);
       }
+    } else if (name == "camera" || name == "light") {
+      parent->DeleteChild(e);  // drawn-only too: MuJoCo poses every camera and light each step
     } else if (name == "body") {
       const char* cc = e->Attribute("childclass");
       dropVisualGeoms(e, cc ? cc : inherited, visual, file);

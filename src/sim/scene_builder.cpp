@@ -1,8 +1,11 @@
 #include "sim/scene_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "core/input_error.h"
 #include "sim/drive_registry.h"
@@ -16,8 +19,8 @@ double gradeAngle(const TerrainSpec& t) { return std::atan(t.grade_percent / 100
 // Boxes whose top faces run from (x0, z0) to (x1, z1) in the x-z plane, `halfWidth` wide in y,
 // reaching `depth` below the lower end. Split into pieces of at most `piece` metres: MuJoCo's
 // general convex collision (cylinder-box) loses precision on boxes far larger than the wheel.
-void topFacedBoxes(std::ostringstream& os, const std::string& name, double x0, double z0, double x1,
-                   double z1, double halfWidth, double depth, double piece) {
+void topFacedBoxes(std::ostringstream& os, std::vector<std::string>& names, const std::string& name, double x0,
+                   double z0, double x1, double z1, double halfWidth, double depth, double piece) {
   const int n = std::max(1, static_cast<int>(std::ceil((x1 - x0) / piece)));
   for (int k = 0; k < n; ++k) {
     const double xa = x0 + (x1 - x0) * k / n, xb = x0 + (x1 - x0) * (k + 1) / n;
@@ -28,7 +31,8 @@ void topFacedBoxes(std::ostringstream& os, const std::string& name, double x0, d
     const double thickness = std::fabs(dz) + depth;
     const double nx = -std::sin(a), nz = std::cos(a);  // the top face's normal
     const double cx = 0.5 * (xa + xb) - nx * thickness / 2, cz = 0.5 * (za + zb) - nz * thickness / 2;
-    os << "    <geom name=\"" << name << "_" << k << "\" type=\"box\" class=\"terrain\" pos=\"" << cx
+    names.push_back(name + "_" + std::to_string(k));
+    os << "    <geom name=\"" << names.back() << "\" type=\"box\" class=\"terrain\" pos=\"" << cx
        << " 0 " << cz << "\" size=\"" << len / 2 << " " << halfWidth << " " << thickness / 2
        << "\" euler=\"0 " << -a << " 0\"/>\n";
   }
@@ -74,6 +78,13 @@ namespace {
 // (tyre and terrain contacts are normal-only), so elliptic and pyramidal give the same bytes, and
 // elliptic keeps a scene file's friction independent of the heading in mujoco-simulate.
 constexpr const char* kSceneOptions = "integrator=\"Euler\" cone=\"elliptic\"";
+// The physics model collides only its predefined pairs, every tyre against every terrain geom
+// (the only geoms that collide: grader.xml, the terrain class): MuJoCo skips its broad phase and
+// its tests of pairs that cannot touch (the tyres against each other across the machine). The
+// visual model and `grader-sim scene` keep dynamic collision, so a scene file stays editable.
+constexpr const char* kPhysicsCollision = " collision=\"predefined\"";
+// grader.xml's contract: the six tyre collision geoms.
+constexpr const char* kTyreGeoms[] = {"tyre_fl", "tyre_fr", "tyre_rl_f", "tyre_rl_b", "tyre_rr_f", "tyre_rr_b"};
 
 // The scene with `machineFile` as its include. The physics model gets no textures: they are drawn
 // only, and MuJoCo builds their pixels at compile time (the two here were 90 % of a compile).
@@ -84,7 +95,7 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile, Machine
   os.precision(10);
   os << "<mujoco model=\"" << sc.name << "\">\n"
      << "  <include file=\"" << machineFile << "\"/>\n"
-     << "  <option timestep=\"" << sc.timestep_s << "\" " << kSceneOptions << "/>\n"
+     << "  <option timestep=\"" << sc.timestep_s << "\" " << kSceneOptions << (visual ? "" : kPhysicsCollision) << "/>\n"
      << "  <size nuserdata=\"" << frontDriveStateSize(sc.hydraulics) << "\"/>\n"
      << "  <visual><headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.5 0.5 0.5\"/><quality shadowsize=\"4096\"/></visual>\n"
      << "  <asset>\n";
@@ -95,8 +106,10 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile, Machine
      << " reflectance=\"0\"/>\n"
      << "  </asset>\n"
      << "  <default><default class=\"terrain\"><geom material=\"scene_ground\" contype=\"1\" conaffinity=\"1\" condim=\"1\"/></default></default>\n"
-     << "  <worldbody>\n"
-     << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 50\" dir=\"-0.3 0.2 -1\" castshadow=\"true\" diffuse=\"0.7 0.7 0.7\"/>\n";
+     << "  <worldbody>\n";
+  if (visual)  // drawn only; MuJoCo poses every light each step
+    os << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 50\" dir=\"-0.3 0.2 -1\" castshadow=\"true\" diffuse=\"0.7 0.7 0.7\"/>\n";
+  std::vector<std::string> terrain = {"ground"};  // the geoms of class terrain, for the pairs
   switch (sc.terrain.type) {
     case TerrainType::Flat:
       os << "    <geom name=\"ground\" type=\"plane\" class=\"terrain\" size=\"" << L << " " << L << " 1\"/>\n";
@@ -118,11 +131,11 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile, Machine
       const double base = std::min(0.0, h);
       os << "    <geom name=\"ground\" type=\"plane\" class=\"terrain\" pos=\"0 0 " << base
          << "\" size=\"" << L << " " << L << " 1\"/>\n";
-      if (h < 0) topFacedBoxes(os, "ramp_start", -L, 0, x0, 0, w, -h + 1, piece);
-      topFacedBoxes(os, "ramp_up", x0, 0, x1, h, w, 1, piece);
-      topFacedBoxes(os, "ramp_top", x1, h, x2, h, w, h > 0 ? h + 1 : 1, piece);
-      topFacedBoxes(os, "ramp_down", x2, h, x3, 0, w, 1, piece);
-      if (h < 0) topFacedBoxes(os, "ramp_end", x3, 0, x3 + L, 0, w, -h + 1, piece);
+      if (h < 0) topFacedBoxes(os, terrain, "ramp_start", -L, 0, x0, 0, w, -h + 1, piece);
+      topFacedBoxes(os, terrain, "ramp_up", x0, 0, x1, h, w, 1, piece);
+      topFacedBoxes(os, terrain, "ramp_top", x1, h, x2, h, w, h > 0 ? h + 1 : 1, piece);
+      topFacedBoxes(os, terrain, "ramp_down", x2, h, x3, 0, w, 1, piece);
+      if (h < 0) topFacedBoxes(os, terrain, "ramp_end", x3, 0, x3 + L, 0, w, -h + 1, piece);
       break;
     }
     case TerrainType::Platform: {
@@ -138,11 +151,19 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile, Machine
   int k = 0;
   for (const Obstacle& o : sc.terrain.obstacles) {
     const double z = terrainHeight(sc.terrain, o.x_m);
-    os << "    <geom name=\"obstacle_" << k++ << "\" type=\"box\" class=\"terrain\" rgba=\"0.5 0.5 0.5 1\" pos=\""
+    terrain.push_back("obstacle_" + std::to_string(k++));
+    os << "    <geom name=\"" << terrain.back() << "\" type=\"box\" class=\"terrain\" rgba=\"0.5 0.5 0.5 1\" pos=\""
        << o.x_m << " " << o.y_m << " " << z + o.height_m / 2 << "\" size=\"" << o.length_m / 2 << " "
        << o.width_m / 2 << " " << o.height_m / 2 << "\" euler=\"0 " << -terrainPitch(sc.terrain, o.x_m) << " 0\"/>\n";
   }
   os << "  </worldbody>\n";
+  if (!visual) {
+    // Parameters are filled in after compiling (setPairsFromGeoms), from the geoms themselves.
+    os << "  <contact>\n";
+    for (const std::string& g : terrain)
+      for (const char* tyre : kTyreGeoms) os << "    <pair geom1=\"" << g << "\" geom2=\"" << tyre << "\"/>\n";
+    os << "  </contact>\n";
+  }
   if (sc.terrain.type == TerrainType::Platform)
     os << "  <equality><weld name=\"platform\" body1=\"rear_frame\"/></equality>\n";
   os << "</mujoco>\n";
@@ -194,11 +215,34 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
   return scene;
 }
 
+void setPairsFromGeoms(mjModel* m) {
+  for (int i = 0; i < m->npair; ++i) {
+    const int g1 = m->pair_geom1[i], g2 = m->pair_geom2[i];
+    // MuJoCo's rule for geoms of different priority: the higher one's parameters. Equal
+    // priorities would mix (solmix); grader.xml gives the tyres priority 1 so that they never do.
+    if (m->geom_priority[g1] == m->geom_priority[g2])
+      throw std::logic_error("contact pair of geoms with equal priority: their mix is not reproduced");
+    const int g = m->geom_priority[g1] > m->geom_priority[g2] ? g1 : g2;
+    m->pair_dim[i] = m->geom_condim[g];
+    std::memcpy(m->pair_solref + mjNREF * i, m->geom_solref + mjNREF * g, sizeof(mjtNum) * mjNREF);
+    std::memcpy(m->pair_solimp + mjNIMP * i, m->geom_solimp + mjNIMP * g, sizeof(mjtNum) * mjNIMP);
+    // Sliding, torsional and rolling friction, each used for both of its directions.
+    const mjtNum* f = m->geom_friction + 3 * g;
+    const mjtNum pairFriction[5] = {f[0], f[0], f[1], f[2], f[2]};
+    std::memcpy(m->pair_friction + 5 * i, pairFriction, sizeof pairFriction);
+    m->pair_margin[i] = std::max(m->geom_margin[g1], m->geom_margin[g2]);
+    m->pair_gap[i] = std::max(m->geom_gap[g1], m->geom_gap[g2]);
+  }
+}
+
 mjModel* compileScene(const Scenario& sc, const std::string& modelsDir, MachineModel which) {
   const std::string machineFile = modelsDir + "/grader.xml";
   std::string err;
   mjModel* m = loadFromMemory(sceneXml(sc, kMachineVfsName, which), machineXml(machineFile, which), &err);
-  if (m) return m;
+  if (m) {
+    setPairsFromGeoms(m);
+    return m;
+  }
   if (which == MachineModel::Physics) {
     // MuJoCo's message names lines of the filtered copy: the file as written gives its own lines.
     std::string fullErr;

@@ -19,6 +19,12 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir);
 mjModel* compileScene(const Scenario& sc, const std::string& modelsDir,
                       MachineModel which = MachineModel::Physics);
 
+// The contact parameters of the model's predefined pairs (the physics model's tyre-terrain
+// pairs), as MuJoCo's dynamic collision would mix them from the two geoms: the higher priority
+// geom's condim, solref, solimp and friction; the larger margin and gap. compileScene calls it;
+// call it again after changing a paired geom's contact parameters.
+void setPairsFromGeoms(mjModel* m);
+
 // Height of the terrain surface at x (tandem-centre track), for the initial placement and tests.
 double terrainHeight(const TerrainSpec& t, double x_m);
 // Terrain pitch angle at x [rad], positive = rising along +x.

@@ -59,6 +59,7 @@ VehicleIds VehicleIds::resolve(const mjModel* m, const std::string& file) {
 
 void applyVehicleParams(mjModel* m, const VehicleIds& ids, const ParamSet& p) {
   for (int w = 0; w < kWheels; ++w) m->geom_condim[ids.tyre_geom[w]] = 1;
+  setPairsFromGeoms(m);  // the predefined pairs carry their own copy
 
   // Total mass: scale every body (mass and inertia) so the machine keeps its mass distribution.
   double total = 0;

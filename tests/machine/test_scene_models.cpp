@@ -1,6 +1,8 @@
 // The two models compiled from the one MJCF (src/sim/machine_mjcf.h) and the scene options:
-//  - the physics model is the visual model less drawn-only geoms: the same bodies, joints,
-//    masses, constraints and solver scale, and every geom it leaves out collides with nothing;
+//  - the physics model is the visual model less drawn-only geoms, cameras and lights: the same
+//    bodies, joints, masses, constraints and solver scale, every geom it leaves out collides with
+//    nothing, and its predefined contact pairs are the contacts the visual model's dynamic
+//    collision would make, with the same parameters;
 //  - the renderer's pose (the visual model at Simulation::posedQpos, kinematics only) is the
 //    physics' own frames, bit for bit: a frame shows exactly what the physics saw;
 //  - the shipped scene files set the options every scenario runs with.
@@ -13,7 +15,10 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <set>
 #include <string>
 
 #include "../common/harness.h"
@@ -66,6 +71,59 @@ bool sameGeom(const mjModel* p, int i, const mjModel* v, int j) {
          p->geom_margin[i] == v->geom_margin[j] && p->geom_gap[i] == v->geom_gap[j];
 }
 
+// The physics model collides only predefined pairs (collision="predefined"): they must be every
+// pair the visual model's dynamic collision could make contacts from, bar the tyres against each
+// other (never within reach: the two of a tandem, the closest, are excluded in grader.xml; the
+// others are a track or a wheelbase apart, checked here at qpos0 with 0.1 m to spare), each with
+// the parameters MuJoCo would mix:
+// the higher-priority geom's condim, solref, solimp and friction, the larger margin and gap.
+void expectPairsAreTheDynamicContacts(const mjModel* p, const mjModel* v) {
+  EXPECT_EQ(p->opt.collision, mjCOL_PAIR);
+  EXPECT_EQ(v->opt.collision, mjCOL_ALL);
+  std::set<std::pair<std::string, std::string>> dynamic, pairs;
+  auto name = [](const mjModel* m, int g) { return std::string(mj_id2name(m, mjOBJ_GEOM, g)); };
+  mjData* d = mj_makeData(v);
+  mj_forward(v, d);
+  for (int a = 0; a < v->ngeom; ++a)
+    for (int b = a + 1; b < v->ngeom; ++b) {
+      const bool canTouch = (v->geom_contype[a] & v->geom_conaffinity[b]) || (v->geom_contype[b] & v->geom_conaffinity[a]);
+      const int ba = v->geom_bodyid[a], bb = v->geom_bodyid[b];
+      if (!canTouch || ba == bb) continue;
+      bool excluded = false;
+      for (int e = 0; e < v->nexclude; ++e) {
+        const int s = v->exclude_signature[e];
+        excluded = excluded || s == ((ba << 16) + bb) || s == ((bb << 16) + ba);
+      }
+      if (excluded) continue;
+      if (v->geom_bodyid[a] != 0 && v->geom_bodyid[b] != 0) {  // tyre against tyre
+        const double gap = std::sqrt(std::pow(d->geom_xpos[3 * a] - d->geom_xpos[3 * b], 2) +
+                                     std::pow(d->geom_xpos[3 * a + 1] - d->geom_xpos[3 * b + 1], 2) +
+                                     std::pow(d->geom_xpos[3 * a + 2] - d->geom_xpos[3 * b + 2], 2)) -
+                           v->geom_size[3 * a] - v->geom_size[3 * b];
+        EXPECT_GT(gap, 0.1) << name(v, a) << " " << name(v, b);
+        continue;
+      }
+      dynamic.insert({name(v, a), name(v, b)});
+    }
+  mj_deleteData(d);
+  for (int i = 0; i < p->npair; ++i) {
+    const int g1 = p->pair_geom1[i], g2 = p->pair_geom2[i];
+    pairs.insert(g1 < g2 ? std::pair{name(p, g1), name(p, g2)} : std::pair{name(p, g2), name(p, g1)});
+    const int g = p->geom_priority[g1] > p->geom_priority[g2] ? g1 : g2;
+    EXPECT_NE(p->geom_priority[g1], p->geom_priority[g2]);
+    EXPECT_EQ(p->pair_dim[i], p->geom_condim[g]);
+    EXPECT_TRUE(same(p->pair_solref + mjNREF * i, p->geom_solref + mjNREF * g, mjNREF));
+    EXPECT_TRUE(same(p->pair_solimp + mjNIMP * i, p->geom_solimp + mjNIMP * g, mjNIMP));
+    const mjtNum* f = p->geom_friction + 3 * g;
+    const mjtNum want[5] = {f[0], f[0], f[1], f[2], f[2]};
+    EXPECT_TRUE(same(p->pair_friction + 5 * i, want, 5));
+    EXPECT_EQ(p->pair_margin[i], std::max(p->geom_margin[g1], p->geom_margin[g2]));
+    EXPECT_EQ(p->pair_gap[i], std::max(p->geom_gap[g1], p->geom_gap[g2]));
+  }
+  EXPECT_EQ(pairs, dynamic);
+  EXPECT_EQ(static_cast<int>(pairs.size()), p->npair);  // no pair twice
+}
+
 TEST(SceneModels, PhysicsModelLeavesOutOnlyDrawnGeoms) {
   for (const char* terrain : kTerrains) {
     SCOPED_TRACE(terrain);
@@ -80,7 +138,10 @@ TEST(SceneModels, PhysicsModelLeavesOutOnlyDrawnGeoms) {
     EXPECT_EQ(p->neq, v->neq);
     EXPECT_EQ(p->ntendon, v->ntendon);
     EXPECT_EQ(p->nsite, v->nsite);
-    EXPECT_EQ(p->ncam, v->ncam);
+    // Cameras and lights are drawn only: the renderer's visual model keeps them.
+    EXPECT_EQ(p->ncam, 0);
+    EXPECT_EQ(p->nlight, 0);
+    EXPECT_GT(v->ncam, 0);
     EXPECT_EQ(p->nexclude, v->nexclude);
     EXPECT_EQ(p->nuserdata, v->nuserdata);
     EXPECT_TRUE(same(p->body_mass, v->body_mass, p->nbody));
@@ -113,6 +174,7 @@ TEST(SceneModels, PhysicsModelLeavesOutOnlyDrawnGeoms) {
     EXPECT_EQ(p->ngeom + dropped, v->ngeom);
     for (const char* tyre : {"tyre_fl", "tyre_fr", "tyre_rl_f", "tyre_rl_b", "tyre_rr_f", "tyre_rr_b"})
       EXPECT_GE(mj_name2id(p, mjOBJ_GEOM, tyre), 0) << tyre;
+    expectPairsAreTheDynamicContacts(p, v);
   }
 }
 
