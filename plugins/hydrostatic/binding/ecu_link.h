@@ -4,7 +4,11 @@
 // the state it keeps per mjData (in d->userdata after the circuit's state, so mj_copyData copies
 // it and mj_resetData powers it on again: all-zero bytes = EcuState{} = power-on).
 //
-// Signal mapping (one control cycle per simulation step, dt = the step):
+// The controller runs on its own cycle, ecu_link.cycle_s, not on the step (hydrostatic_drive.cpp):
+// every cycle that starts within a step runs at its start, on the inputs below; a step in which
+// none starts keeps the last cycle's commands. At the default step (= the cycle) it is one cycle
+// per step.
+// Signal mapping (per cycle):
 //   EEC1  engine speed        = engine speed at the start of this step
 //         actual % torque     = engine (indicated, governor) torque of the previous step /
 //                               ecu.engine_reference_torque_Nm x 100; driver's demand % = the same
@@ -40,11 +44,13 @@
 namespace gs {
 
 // What the link keeps per mjData: the controller's state and, for logs and replays, the inputs
-// and outputs of its last cycle.
+// and outputs of its last cycle; and when its next cycle starts, counted from the start of the
+// next step (0 at power-on: the first step runs one).
 struct EcuLinkState {
   ecu::EcuState ecu;
   ecu::EcuInput input;
   ecu::EcuOutput output;
+  double next_cycle_s = 0;
 };
 static_assert(std::is_trivially_copyable_v<EcuLinkState>, "kept in d->userdata by memcpy");
 constexpr int kEcuLinkDoubles = static_cast<int>((sizeof(EcuLinkState) + sizeof(mjtNum) - 1) / sizeof(mjtNum));
@@ -59,6 +65,7 @@ struct EcuLinkParams {
   double engine_reference_torque_Nm = 0;  // = ecu.engine_reference_torque_Nm (the engine's EC1)
   double brake_switch_pct = 0;            // ecu_link.brake_switch_pct
   double ccvs1_wheel_radius_m = 0;        // ecu_link.ccvs1_wheel_radius_m
+  double cycle_s = 0;                     // ecu_link.cycle_s
 };
 
 // The circuit's sensors as the controller reads them (previous step).

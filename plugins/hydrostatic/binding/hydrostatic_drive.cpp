@@ -26,6 +26,9 @@ namespace {
 using namespace hyd;
 
 constexpr double kW = 1e-3;      // W -> kW
+// A cycle that starts within this fraction of a step of the step's end runs in the next step:
+// far below any step, far above the rounding of a sum of a million steps.
+constexpr double kCycleMarginOfStep = 1e-6;
 
 int need(const mjModel* m, mjtObj type, const char* name) {
   return gs::need(m, type, name, "models/grader.xml", "the hydrostatic front drive");
@@ -43,6 +46,7 @@ class HydrostaticDrive : public FrontDrive {
       link_.engine_reference_torque_Nm = ecuParams_.engine_reference_torque_Nm;
       link_.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
       link_.ccvs1_wheel_radius_m = p.get("ecu_link.ccvs1_wheel_radius_m");
+      link_.cycle_s = p.get("ecu_link.cycle_s");
     }
     dof_[0] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fl")];
     dof_[1] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fr")];
@@ -112,7 +116,7 @@ class HydrostaticDrive : public FrontDrive {
  private:
   static void store(mjData* d, const CircuitState& s) { std::memcpy(d->userdata + kCircuitStateOffset, &s, sizeof s); }
 
-  // ECU control: one controller cycle per step (ecu_link.h: its inputs), its commands mapped to
+  // ECU control: the controller's cycles in this step (ecu_link.h: its inputs), its commands mapped to
   // the circuit's: pump stroke -> solenoid current with the pump's own calibration (the inverse
   // of its current -> stroke map, dead band included), the same for both pumps of
   // dual_pump_pto; motor commands, F/R valve, clutch valve, divider as they are (the schedule's
@@ -131,8 +135,18 @@ class HydrostaticDrive : public FrontDrive {
       sn.port_b_bar[k] = s.p[t.pumpB[k]] / kPaPerBar;
       sn.swash_position[k] = s.stroke[k];
     }
-    ls.input = makeEcuInput(link_, *fi.in, prev, fi.engine_speed_radps * kRpmPerRadps, sn, ls.ecu.direction);
-    ls.output = ecu::ecuStep(ecuParams_, ls.ecu, ls.input, fi.dt_s);
+    // The controller's own cycle (ecu_link.h): its filters, timers and J1939 rates are those of
+    // its calibration at any step. The cycles starting in [0, dt) of this step run now, in order
+    // (a step longer than the cycle runs several on the step's inputs: the sensors are sampled
+    // once a step). The start is compared with a margin far below any step, so that the sums of
+    // steps and cycles, rounded in binary, neither skip nor repeat a cycle.
+    const double dt = fi.dt_s, margin = kCycleMarginOfStep * dt;
+    while (ls.next_cycle_s < dt - margin) {
+      ls.input = makeEcuInput(link_, *fi.in, prev, fi.engine_speed_radps * kRpmPerRadps, sn, ls.ecu.direction);
+      ls.output = ecu::ecuStep(ecuParams_, ls.ecu, ls.input, link_.cycle_s);
+      ls.next_cycle_s += link_.cycle_s;
+    }
+    ls.next_cycle_s -= dt;
     std::memcpy(d->userdata + kEcuLinkOffset, &ls, sizeof ls);
     const ecu::AwdCommand& a = ls.output.cmd;
     DriveCommand c;
