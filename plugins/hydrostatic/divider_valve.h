@@ -14,7 +14,10 @@
 // branch, and the split is Q_L = Q/2 (1 - e), Q_R = Q/2 (1 + e) with the division error
 // e = e_max tanh((p_L - p_R) / dp_ref) (|e| <= e_max; docs/design.md 6: +-3 %). Flow back from the
 // motors (combining, reverse travel) sees min(p_L, p_R) - dp(Q) and the same split. The max/min
-// are smoothed over valve.smoothing_bar.
+// are smoothed over valve.smoothing_bar. Switching between the positions takes
+// divider.switch_time_s (the lock's solenoid valve): the circuit passes the blend of the two
+// splits meanwhile (circuit.cpp); in one step, a lock onto a wheel spinning at twice the other's
+// speed starved its motor's inlet (7.8 L/min of cavitation).
 #include "core/params.h"
 #include "hydrostatic/orifice.h"
 
