@@ -229,10 +229,10 @@
          source="= engine.inertia_kgm2: the torque the clutch passes on is the engine's net torque less J dw/dt (thesis eq. 3.2's engine balance); in F1 J reflects to 17 700 kg m2 at the wheels, so a 2 Hz swing of +-20 rpm moves the rear's torque +-4 kNm that EEC1 does not show"/>
   <param name="ecu.engine_accel_filter_time_s" value="0.02" min="0.001" max="1"
          source="[est] filter of the engine speed's rate for that term: 14 deg of lag at the 2 Hz driveline swing (the 0.2 s deceleration filter lags it 68 deg), 10 control cycles against EEC1's 0.125 rpm counts"/>
-  <param name="ecu.torque_landing_time_s" value="0.03" min="0.001" max="1"
-         source="[est] with no hydrostatic braking asked for, the commanded torque rate is never below -T / this: the torque lands on zero instead of swinging through it; 0.03 s, under half the loop's 1/k (0.067 s) so it binds only on fast drops (envelope corpus: 0.015-0.03 s circulate 77-79 kJ, 0.06 s 109, 0.1 s 210, none 106)"/>
-  <param name="ecu.torque_landing_lead_s" value="0.02" min="0" max="1"
-         source="[est] the landing acts on the torque this far ahead along its rate (filtered over ecu.torque_rate_filter_time_s): the swashplate goes on after the command stops, so on the present torque a 10 kNm drop still landed at -0.7 kNm (loaded upshift, dual pump); corpus 0 / 0.02 / 0.04 / 0.08 s: 78 / 76 / 91 / 157 kJ circulated"/>
+  <param name="ecu.torque_landing_time_s" value="0.02" min="0.001" max="1"
+         source="[est] with no hydrostatic braking asked for, the commanded torque rate is never below -T / this (T taken ecu.torque_landing_lead_s ahead): the torque lands on zero instead of swinging through it; 0.02 s, under a third of the loop's 1/k (0.067 s), so it binds only on fast drops and a lift-off still falls below 0.3 kNm within 0.1 s (AwdAcceptance.LiftOffAndResumeWithoutBraking: 0.30 kNm at 0.03 s)"/>
+  <param name="ecu.torque_landing_lead_s" value="0.04" min="0" max="1"
+         source="[est] the landing acts on the torque this far ahead along its rate (filtered over ecu.torque_rate_filter_time_s): the swashplate goes on after the command stops, so on the present torque the floor itself made the loop swing through zero (tests/unit/test_ecu_plant.cpp, Landing: 7.6 % of the drop at 0, 2.5 % at 0.02 s, none from 0.03 s); on the present torque a 10 kNm drop on the machine landed at -0.7 kNm (loaded upshift, dual pump)"/>
   <param name="ecu.pump_lead_filter_time_s" value="0.03" min="0.001" max="1"
          source="[est] filter of the ground speed's and the engine speed's rates for the pump's lead: 0.03 s, well under the swashplate's 0.08 s it makes up (CCVS1's 1/256 km/h counts give 0.04 m/s2 of rate noise at it)"/>
   <param name="ecu.rear_torque_lead_s" value="0.15" min="0" max="1"

@@ -280,5 +280,43 @@ TEST(EcuPlant, StrokeFeedbackDampsTheSwashplateLag) {
   }
 }
 
+// The landing (issue 25, defect 6; README "Inner torque loop"): with no hydrostatic braking asked
+// for, a target that drops to zero is met without swinging through it. The engine torque steps
+// from 40 % to 0 (T* -> 0 at once) on the plant with the swashplate's lag and the stroke feedback
+// at the default damping. Without the landing (its time 0.001 s: the floor -T/0.001 never binds)
+// the stroke clamped at zero lands the torque on zero by itself on this plant (on the machine,
+// with the motors' speeds moving, it swung 15 kNm -> -5 kNm: docs/envelope.md); the landing must
+// not make it worse. Taken on the present torque it would: the floor holds the command up while
+// the lagging stroke is still coming back, and the torque crosses zero by 7.6 % of the drop (2.5 %
+// at a lead of 0.02 s). At the default lead (0.04 s, half the swashplate's lag) it stays above -0.5 %.
+TEST(EcuPlant, LandingSettlesOnZeroInsteadOfSwingingThrough) {
+  double undershoot[2] = {0, 0};
+  for (int landing = 0; landing < 2; ++landing) {
+    EcuParams p = innerLoopParams();
+    const EcuParams d = test::defaultParams();
+    p.torque_integral_gain_per_s = 0;
+    p.pump_time_constant_s = d.pump_time_constant_s;
+    p.torque_loop_damping = d.torque_loop_damping;
+    p.torque_rate_filter_time_s = d.torque_rate_filter_time_s;
+    p.torque_landing_time_s = landing ? d.torque_landing_time_s : 0.001;
+    p.pump_leakage_lpm_per_bar = p.motor_leakage_lpm_per_bar = 0;
+    Plant pl = calibratedPlant(p);
+    pl.swash_tau_s = p.pump_time_constant_s;
+    const Trace tr = closedLoop(p, pl, 0.001, 40, 0, 2.0, 1.0);
+    ASSERT_EQ(tr.state.front(), AwdState::Active);
+    const double T0 = tr.T.front();
+    ASSERT_GT(T0, 5000.0) << "the drop must be a real one";
+    EXPECT_EQ(tr.T_des.back(), 0.0);
+    double low = 0;
+    for (double T : tr.T) low = std::fmin(low, T);
+    undershoot[landing] = -low / T0;
+    std::printf("landing %s: from %.0f Nm the torque reaches %.0f Nm (%.2f %% of the drop), %.0f Nm at 1 s\n",
+                landing ? "on" : "off", T0, low, 100 * undershoot[landing], tr.T.back());
+    EXPECT_NEAR(tr.T.back(), 0.0, 0.01 * T0);
+  }
+  EXPECT_LT(undershoot[0], 0.005);
+  EXPECT_LT(undershoot[1], 0.005);
+}
+
 }  // namespace
 }  // namespace gs::ecu
