@@ -114,10 +114,10 @@ const std::vector<ScenarioField>& scenarioFields() {
          else if (v == "slope") t = TerrainType::Slope;
          else if (v == "ramp") t = TerrainType::Ramp;
          else if (v == "platform") t = TerrainType::Platform;
-         else throw InputError(f, l, "unknown terrain type (got \"" + v + "\", expected flat, slope, ramp or platform)");
+         else if (v == "profile") t = TerrainType::Profile;
+         else throw InputError(f, l, "unknown terrain type (got \"" + v + "\", expected flat, slope, ramp, profile or platform)");
        }},
-      // 100 % (45 deg) is far past any grader's traction; steeper is almost surely a typo.
-      NUM("terrain.grade_percent", -100, 100, terrain.grade_percent),
+      NUM("terrain.grade_percent", -kMaxGradePercent, kMaxGradePercent, terrain.grade_percent),
       NUM("terrain.flat_m", 0, 1e4, terrain.flat_m),
       NUM("terrain.slope_m", 1, 1e4, terrain.slope_m),
       NUM("terrain.top_m", 1, 1e4, terrain.top_m),

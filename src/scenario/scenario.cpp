@@ -2,14 +2,17 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "core/files.h"
+#include "core/number_format.h"
 #include "core/input_error.h"
 #include "core/suggest.h"
 #include "core/xml_util.h"
@@ -32,6 +35,7 @@ const char* toString(TerrainType t) {
     case TerrainType::Slope: return "slope";
     case TerrainType::Ramp: return "ramp";
     case TerrainType::Platform: return "platform";
+    case TerrainType::Profile: return "profile";
   }
   return "?";
 }
@@ -170,21 +174,126 @@ SurfaceRef parseSurface(const XMLElement* e, const std::string& file, const Para
   return surfaceFromParams(p, "dry_clay_loam", file, line);
 }
 
+std::string numText(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// A profile point's numbers: finite, |x|, |z| within the terrain's extent, cross-slope in range.
+ProfilePoint profilePoint(double x, double z, double cross, const std::string& file, int line, double extent) {
+  const auto check = [&](const char* what, double v, double lim) {
+    if (!std::isfinite(v) || std::fabs(v) > lim)
+      throw InputError(file, line, std::string(what) + " must be a finite number within +-" + numText(lim) +
+                                       " (got " + numText(v) + ")");
+  };
+  check("x_m", x, extent);
+  check("z_m", z, extent);
+  check("cross_slope_percent", cross, kMaxGradePercent);
+  return ProfilePoint{x, z, cross, line};
+}
+
+// file="road.csv": a header line x_m,z_m[,cross_slope_percent], then one point a line; blank
+// lines and lines starting with # are skipped. Errors name the CSV's own file and line.
+void readProfileCsv(const std::string& path, std::vector<ProfilePoint>& pts, double extent) {
+  std::ifstream in(path);
+  std::string text, header;
+  int line = 0;
+  bool cross = false, seenHeader = false;
+  while (std::getline(in, text)) {
+    ++line;
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    if (text.empty() || text[0] == '#') continue;
+    if (!seenHeader) {
+      seenHeader = true;
+      if (text != "x_m,z_m" && text != "x_m,z_m,cross_slope_percent")
+        throw InputError(path, line, "expected the header x_m,z_m or x_m,z_m,cross_slope_percent (got \"" + text + "\")");
+      cross = text != "x_m,z_m";
+      continue;
+    }
+    double v[3] = {0, 0, 0};
+    std::stringstream ss(text);
+    std::string cell;
+    int k = 0;
+    while (std::getline(ss, cell, ',')) {
+      if (k >= (cross ? 3 : 2)) throw InputError(path, line, "too many columns (got \"" + text + "\")");
+      char* end = nullptr;
+      v[k] = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end != '\0') throw InputError(path, line, "not a number (got \"" + cell + "\")");
+      ++k;
+    }
+    if (k != (cross ? 3 : 2)) throw InputError(path, line, "too few columns (got \"" + text + "\")");
+    pts.push_back(profilePoint(v[0], v[1], v[2], path, line, extent));
+  }
+  if (!seenHeader) throw InputError(path, 0, "empty profile file");
+}
+
+void parseProfilePoints(const XMLElement* e, const std::string& file, Scenario& sc) {
+  TerrainSpec& t = sc.terrain;
+  t.points.clear();
+  const double extent = sc.params.get("terrain.ground_size_m");
+  const bool isProfile = t.type == TerrainType::Profile;
+  const XMLElement* first = e->FirstChildElement();
+  if (!isProfile) {
+    if (first) throw InputError(file, first->GetLineNum(), std::string("<") + first->Name() + "> needs terrain type profile");
+    if (xml::hasAttr(e, "file")) throw InputError(file, e->GetLineNum(), "file needs terrain type profile");
+    return;
+  }
+  for (const XMLElement* c = first; c; c = c->NextSiblingElement()) {
+    if (std::string(c->Name()) != "point")
+      throw InputError(file, c->GetLineNum(), std::string("unknown element (got <") + c->Name() + ">, expected point)");
+    xml::allowOnly(c, {"x_m", "z_m", "cross_slope_percent"}, file);
+    for (const char* a : {"x_m", "z_m"})
+      if (!xml::hasAttr(c, a)) throw InputError(file, c->GetLineNum(), std::string("missing attribute ") + a + " of <point>");
+    const double x = xml::number(c, "x_m", file, -extent, extent, 0);
+    const double z = xml::number(c, "z_m", file, -extent, extent, 0);
+    const double cr = xml::number(c, "cross_slope_percent", file, -kMaxGradePercent, kMaxGradePercent, 0);
+    t.points.push_back(profilePoint(x, z, cr, file, c->GetLineNum(), extent));
+  }
+  if (const char* f = e->Attribute("file")) {
+    if (first) throw InputError(file, e->GetLineNum(), "give the profile as <point>s or as file=, not both");
+    const std::string full = f[0] == '/' ? std::string(f) : dirOf(file) + "/" + f;
+    if (!isRegularFile(full)) throw InputError(file, e->GetLineNum(), "cannot read profile file (got \"" + std::string(f) + "\")");
+    readProfileCsv(full, t.points, extent);
+  }
+  if (t.points.empty()) throw InputError(file, e->GetLineNum(), "a terrain profile needs <point x_m= z_m=/> elements or file=");
+}
+
 void parseTerrain(const XMLElement* e, const std::string& file, Scenario& sc) {
   xml::allowOnly(e, {"type", "grade_percent", "flat_m", "slope_m", "top_m", "surface", "friction",
                      "rolling_resistance", "slip_peak", "slide_ratio", "surface_right",
-                     "friction_right", "rolling_resistance_right"}, file);
+                     "friction_right", "rolling_resistance_right", "file"}, file);
   TerrainSpec& t = sc.terrain;
   const ParamSet& p = sc.params;
   for (const char* a : {"type", "grade_percent", "flat_m", "slope_m", "top_m"})
     setField(sc, e, a, std::string("terrain.") + a, file);
   checkGrade(t, file, e->GetLineNum());
+  parseProfilePoints(e, file, sc);
+  buildRoadProfile(t, p, file);
   t.left = parseSurface(e, file, p, "surface", "friction", "rolling_resistance", nullptr);
   t.split = xml::hasAttr(e, "surface_right") || xml::hasAttr(e, "friction_right");
   t.right = parseSurface(e, file, p, "surface_right", "friction_right", "rolling_resistance_right", &t.left);
 }
 
 }  // namespace
+
+void buildRoadProfile(TerrainSpec& t, const ParamSet& p, const std::string& file) {
+  t.road.reset();
+  std::vector<ProfilePoint> pts = t.points;
+  double R = p.get("terrain.vertical_curve_radius_m");
+  if (t.type == TerrainType::Ramp) {
+    // A ramp too short for its curves at this grade gets tighter ones (they then meet mid-slope
+    // or mid-top) rather than an error: ramps predate the curves and sweeps vary their lengths.
+    const double g = std::fabs(t.grade_percent) / 100;
+    if (g > 0) R = std::min({R, t.slope_m / g, t.top_m / g});
+    // Up the slope, along the top, down again at the same grade, then level ground.
+    const double h = t.grade_percent / 100 * t.slope_m, x0 = t.flat_m, x1 = x0 + t.slope_m, x2 = x1 + t.top_m;
+    pts = {{x0, 0, 0, 0}, {x1, h, 0, 0}, {x2, h, 0, 0}, {x2 + t.slope_m, 0, 0, 0}};
+  } else if (t.type != TerrainType::Profile) {
+    return;
+  }
+  t.road = std::make_shared<const RoadProfile>(std::move(pts), R, kMaxGradePercent, file);
+}
 
 Scenario loadScenario(const std::string& path, const std::string& modelsDir) {
   return loadScenario(path, loadDefaultParams(modelsDir));

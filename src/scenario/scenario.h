@@ -2,15 +2,17 @@
 // A scenario file (docs/design.md section 4): terrain, hydraulic configuration, parameter overrides and
 // the operator's input schedule. Parsing is strict: any unknown element, attribute or bad value is
 // an InputError naming file and line.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/params.h"
+#include "scenario/road_profile.h"
 #include "scenario/schedule.h"
 
 namespace gs {
 
-enum class TerrainType { Flat, Slope, Ramp, Platform };
+enum class TerrainType { Flat, Slope, Ramp, Platform, Profile };
 
 struct SurfaceRef {
   std::string name;          // preset name, or "custom" when numbers were given
@@ -32,7 +34,15 @@ struct TerrainSpec {
   SurfaceRef right;              // right wheel track (same as left unless split-mu)
   bool split = false;
   std::vector<Obstacle> obstacles;
+  std::vector<ProfilePoint> points;  // profile: the road's (x, z) points, sorted by x
+  // Ramp and profile: the smoothed road (road_profile.h), built by buildRoadProfile from the
+  // fields above and terrain.vertical_curve_radius_m; null for the other types.
+  std::shared_ptr<const RoadProfile> road;
 };
+
+// (Re)builds t.road from t's fields (a sweep may have changed them since parsing). Throws
+// InputError(file, line of the offending point) for a profile the terrain cannot hold.
+void buildRoadProfile(TerrainSpec& t, const ParamSet& p, const std::string& file);
 
 // Where the machine starts: heading of its forward axis from +x [deg], on the terrain at x = 0.
 struct InitialState {

@@ -9,6 +9,7 @@
 
 #include "core/input_error.h"
 #include "sim/drive_registry.h"
+#include "sim/hfield_contact.h"
 
 namespace gs {
 
@@ -16,25 +17,62 @@ namespace {
 
 double gradeAngle(const TerrainSpec& t) { return std::atan(t.grade_percent / 100.0); }
 
-// Boxes whose top faces run from (x0, z0) to (x1, z1) in the x-z plane, `halfWidth` wide in y,
-// reaching `depth` below the lower end. Split into pieces of at most `piece` metres: MuJoCo's
-// general convex collision (cylinder-box) loses precision on boxes far larger than the wheel.
-void topFacedBoxes(std::ostringstream& os, std::vector<std::string>& names, const std::string& name, double x0,
-                   double z0, double x1, double z1, double halfWidth, double depth, double piece) {
-  const int n = std::max(1, static_cast<int>(std::ceil((x1 - x0) / piece)));
-  for (int k = 0; k < n; ++k) {
-    const double xa = x0 + (x1 - x0) * k / n, xb = x0 + (x1 - x0) * (k + 1) / n;
-    const double za = z0 + (z1 - z0) * k / n, zb = z0 + (z1 - z0) * (k + 1) / n;
-    const double dx = xb - xa, dz = zb - za;
-    const double len = std::hypot(dx, dz);
-    const double a = std::atan2(dz, dx);  // MuJoCo's rotation about +y lowers +x: use -a
-    const double thickness = std::fabs(dz) + depth;
-    const double nx = -std::sin(a), nz = std::cos(a);  // the top face's normal
-    const double cx = 0.5 * (xa + xb) - nx * thickness / 2, cz = 0.5 * (za + zb) - nz * thickness / 2;
-    names.push_back(name + "_" + std::to_string(k));
-    os << "    <geom name=\"" << names.back() << "\" type=\"box\" class=\"terrain\" pos=\"" << cx
-       << " 0 " << cz << "\" size=\"" << len / 2 << " " << halfWidth << " " << thickness / 2
-       << "\" euler=\"0 " << -a << " 0\"/>\n";
+const RoadProfile& roadOf(const TerrainSpec& t) {
+  if (!t.road) throw std::logic_error("terrain ramp/profile without its road (buildRoadProfile not called)");
+  return *t.road;
+}
+
+// A ramp or profile as one MuJoCo height field: nrow = 2 rows at y = +-half width (a cross-slope
+// is linear in y, so two rows hold it exactly), one column every terrain.profile_cell_m along x.
+// One geom for the whole road: no joins between geoms for a tyre to meet (hfield_contact.h).
+// The geom sits at the lowest height, the samples are [0, 1] of size z above it (MuJoCo's scale).
+struct RoadField {
+  double xa = 0, xb = 0, w = 0, zmin = 0, range = 1;
+  int ncol = 0;
+  std::vector<float> data;  // row-major, row 0 at y = -w (MuJoCo's order)
+};
+
+RoadField roadField(const Scenario& sc) {
+  const RoadProfile& road = roadOf(sc.terrain);
+  RoadField f;
+  f.w = sc.params.get("terrain.ramp_half_width_m");
+  const double margin = sc.params.get("terrain.profile_margin_m");
+  f.xa = road.firstX() - margin;
+  f.xb = road.lastX() + margin;
+  f.ncol = static_cast<int>(std::ceil((f.xb - f.xa) / sc.params.get("terrain.profile_cell_m"))) + 1;
+  std::vector<double> z(2 * static_cast<std::size_t>(f.ncol));
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < f.ncol; ++i) {
+      const double x = f.xa + (f.xb - f.xa) * i / (f.ncol - 1), y = j == 0 ? -f.w : f.w;
+      z[static_cast<std::size_t>(j * f.ncol + i)] = road.height(x) + road.crossSlope(x) * y;
+    }
+  f.zmin = *std::min_element(z.begin(), z.end());
+  const double zmax = *std::max_element(z.begin(), z.end());
+  f.range = zmax > f.zmin ? zmax - f.zmin : 1.0;  // a level road: any size z, every sample at 0
+  for (double v : z) f.data.push_back(static_cast<float>((v - f.zmin) / f.range));
+  return f;
+}
+
+// MuJoCo 2.2.2's hfield takes its heights from a file or from mjModel after compiling (no
+// elevation attribute yet): the scene declares the grid, compileScene fills it (fillRoad).
+void roadHeightField(const Scenario& sc, bool visual, std::ostringstream& asset, std::ostringstream& body) {
+  const RoadProfile& road = roadOf(sc.terrain);
+  const RoadField f = roadField(sc);
+  const double xa = f.xa, xb = f.xb, w = f.w;
+  asset << "    <hfield name=\"road\" nrow=\"2\" ncol=\"" << f.ncol << "\" size=\"" << (xb - xa) / 2 << " " << w << " "
+        << f.range << " " << sc.params.get("terrain.profile_base_m") << "\"/>\n";
+  body << "    <geom name=\"ground\" type=\"hfield\" hfield=\"road\" class=\"terrain\" pos=\"" << (xa + xb) / 2 << " 0 " << f.zmin
+       << "\"/>\n";
+  if (!visual) return;
+  // Drawn only: level ground from the field's ends to the edge of the world (the contact holds
+  // the end heights there too).
+  const double L = sc.params.get("terrain.ground_size_m");
+  for (const auto& [x0, x1] : {std::pair{-L, xa}, std::pair{xb, L}}) {
+    if (x1 <= x0) continue;
+    const double xe = x0 == -L ? xa : xb, ze = road.height(xe), c = road.crossSlope(xe), depth = 1.0 + std::fabs(c) * w;
+    body << "    <geom type=\"box\" material=\"scene_ground\" contype=\"0\" conaffinity=\"0\" pos=\"" << (x0 + x1) / 2
+         << " 0 " << ze - depth / 2 << "\" size=\"" << (x1 - x0) / 2 << " " << w << " " << depth / 2 << "\" euler=\""
+         << std::atan(c) << " 0 0\"/>\n";
   }
 }
 
@@ -44,26 +82,16 @@ double terrainPitch(const TerrainSpec& t, double x) {
   switch (t.type) {
     case TerrainType::Slope: return gradeAngle(t);
     case TerrainType::Ramp:
-      if (x >= t.flat_m && x < t.flat_m + t.slope_m) return gradeAngle(t);
-      if (x >= t.flat_m + t.slope_m + t.top_m && x < t.flat_m + 2 * t.slope_m + t.top_m)
-        return -gradeAngle(t);
-      return 0.0;
+    case TerrainType::Profile: return std::atan(roadOf(t).grade(x));
     default: return 0.0;
   }
 }
 
 double terrainHeight(const TerrainSpec& t, double x) {
-  const double g = t.grade_percent / 100.0;
   switch (t.type) {
-    case TerrainType::Slope: return g * x;
-    case TerrainType::Ramp: {
-      // Up the slope, along the top, down again at the same grade, then level ground.
-      const double x1 = t.flat_m + t.slope_m, x2 = x1 + t.top_m, x3 = x2 + t.slope_m;
-      if (x < t.flat_m || x >= x3) return 0.0;
-      if (x < x1) return g * (x - t.flat_m);
-      if (x < x2) return g * t.slope_m;
-      return g * (x3 - x);
-    }
+    case TerrainType::Slope: return t.grade_percent / 100.0 * x;
+    case TerrainType::Ramp:
+    case TerrainType::Profile: return roadOf(t).height(x);
     default: return 0.0;
   }
 }
@@ -88,11 +116,14 @@ constexpr const char* kTyreGeoms[] = {"tyre_fl", "tyre_fr", "tyre_rl_f", "tyre_r
 
 // The scene with `machineFile` as its include. The physics model gets no textures: they are drawn
 // only, and MuJoCo builds their pixels at compile time (the two here were 90 % of a compile).
-std::string sceneXml(const Scenario& sc, const std::string& machineFile, MachineModel which) {
+std::string sceneXml(const Scenario& given, const std::string& machineFile, MachineModel which) {
+  Scenario sc = given;  // the road from the fields as they are now (a sweep may have set them)
+  buildRoadProfile(sc.terrain, sc.params, sc.file);
   const bool visual = which == MachineModel::Visual;
   const double L = sc.params.get("terrain.ground_size_m");
-  std::ostringstream os;
-  os.precision(10);
+  std::ostringstream os, roadAsset, road;
+  for (std::ostringstream* o : {&os, &roadAsset, &road}) o->precision(10);
+  if (sc.terrain.road) roadHeightField(sc, visual, roadAsset, road);
   os << "<mujoco model=\"" << sc.name << "\">\n"
      << "  <include file=\"" << machineFile << "\"/>\n"
      << "  <option timestep=\"" << sc.timestep_s << "\" " << kSceneOptions << (visual ? "" : kPhysicsCollision) << "/>\n"
@@ -104,7 +135,7 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile, Machine
        << "    <texture name=\"scene_ground\" type=\"2d\" builtin=\"checker\" rgb1=\"0.62 0.52 0.38\" rgb2=\"0.55 0.46 0.33\" mark=\"edge\" markrgb=\"0.4 0.33 0.24\" width=\"512\" height=\"512\"/>\n";
   os << "    <material name=\"scene_ground\"" << (visual ? " texture=\"scene_ground\" texrepeat=\"0.5 0.5\" texuniform=\"true\"" : "")
      << " reflectance=\"0\"/>\n"
-     << "  </asset>\n"
+     << roadAsset.str() << "  </asset>\n"
      << "  <default><default class=\"terrain\"><geom material=\"scene_ground\" contype=\"1\" conaffinity=\"1\" condim=\"1\"/></default></default>\n"
      << "  <worldbody>\n";
   if (visual)  // drawn only; MuJoCo poses every light each step
@@ -120,24 +151,8 @@ std::string sceneXml(const Scenario& sc, const std::string& machineFile, Machine
          << " 1\" euler=\"0 " << -a << " 0\"/>\n";
       break;
     }
-    case TerrainType::Ramp: {
-      const TerrainSpec& t = sc.terrain;
-      const double x0 = t.flat_m, x1 = x0 + t.slope_m, x2 = x1 + t.top_m, x3 = x2 + t.slope_m;
-      const double h = terrainHeight(t, x1);
-      const double w = sc.params.get("terrain.ramp_half_width_m");
-      const double piece = sc.params.get("terrain.box_piece_m");
-      // Level ground everywhere (a plane), the ramp built on it from boxes. A descending ramp
-      // (negative grade) is a cut: its boxes would be below the plane, so the plane drops.
-      const double base = std::min(0.0, h);
-      os << "    <geom name=\"ground\" type=\"plane\" class=\"terrain\" pos=\"0 0 " << base
-         << "\" size=\"" << L << " " << L << " 1\"/>\n";
-      if (h < 0) topFacedBoxes(os, terrain, "ramp_start", -L, 0, x0, 0, w, -h + 1, piece);
-      topFacedBoxes(os, terrain, "ramp_up", x0, 0, x1, h, w, 1, piece);
-      topFacedBoxes(os, terrain, "ramp_top", x1, h, x2, h, w, h > 0 ? h + 1 : 1, piece);
-      topFacedBoxes(os, terrain, "ramp_down", x2, h, x3, 0, w, 1, piece);
-      if (h < 0) topFacedBoxes(os, terrain, "ramp_end", x3, 0, x3 + L, 0, w, -h + 1, piece);
-      break;
-    }
+    case TerrainType::Ramp:
+    case TerrainType::Profile: os << road.str(); break;
     case TerrainType::Platform: {
       const double drop = sc.params.get("platform.ground_drop_m");
       os << "    <geom name=\"ground\" type=\"plane\" class=\"terrain\" pos=\"0 0 " << -drop << "\" size=\"" << L
@@ -241,6 +256,15 @@ mjModel* compileScene(const Scenario& sc, const std::string& modelsDir, MachineM
   mjModel* m = loadFromMemory(sceneXml(sc, kMachineVfsName, which), machineXml(machineFile, which), &err);
   if (m) {
     setPairsFromGeoms(m);
+    installHFieldSphereContact();
+    unboundHFields(m);
+    Scenario withRoad = sc;
+    buildRoadProfile(withRoad.terrain, withRoad.params, withRoad.file);
+    if (withRoad.terrain.road) {
+      const RoadField f = roadField(withRoad);
+      const int h = mj_name2id(m, mjOBJ_HFIELD, "road");
+      std::copy(f.data.begin(), f.data.end(), m->hfield_data + m->hfield_adr[h]);
+    }
     return m;
   }
   if (which == MachineModel::Physics) {

@@ -20,9 +20,10 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
                                  sc.params.get("hill_start.brake_release_time_s"),
                                  sc.params.get("hill_start.spin_slip")}),
       monitor_(sc.params) {
+  buildRoadProfile(sc_.terrain, sc_.params, sc_.file);  // as the scene builds it
   model_ = compileScene(sc, modelsDir);
   try {
-    vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc.terrain, sc.initial, modelsDir + "/grader.xml");
+    vehicle_ = std::make_unique<Vehicle>(model_, sc.params, sc_.terrain, sc.initial, modelsDir + "/grader.xml");
     applyVehicleParams(model_, vehicle_->ids(), sc.params);
     data_ = mj_makeData(model_);
     frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params, sc.hydraulics_control);
