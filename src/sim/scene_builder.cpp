@@ -55,7 +55,7 @@ RoadField roadField(const Scenario& sc) {
 
 // MuJoCo 2.2.2's hfield takes its heights from a file or from mjModel after compiling (no
 // elevation attribute yet): the scene declares the grid, compileScene fills it (fillRoad).
-void roadHeightField(const Scenario& sc, bool visual, std::ostringstream& asset, std::ostringstream& body) {
+void roadHeightField(const Scenario& sc, std::ostringstream& asset, std::ostringstream& body) {
   const RoadProfile& road = roadOf(sc.terrain);
   const RoadField f = roadField(sc);
   const double xa = f.xa, xb = f.xb, w = f.w;
@@ -63,14 +63,13 @@ void roadHeightField(const Scenario& sc, bool visual, std::ostringstream& asset,
         << f.range << " " << sc.params.get("terrain.profile_base_m") << "\"/>\n";
   body << "    <geom name=\"ground\" type=\"hfield\" hfield=\"road\" class=\"terrain\" pos=\"" << (xa + xb) / 2 << " 0 " << f.zmin
        << "\"/>\n";
-  if (!visual) return;
-  // Drawn only: level ground from the field's ends to the edge of the world (the contact holds
-  // the end heights there too).
+  // Level ground from the field's ends to the edge of the world, colliding with nothing (the
+  // contact holds the end heights there); in both models, so they keep the same terrain geoms.
   const double L = sc.params.get("terrain.ground_size_m");
   for (const auto& [x0, x1] : {std::pair{-L, xa}, std::pair{xb, L}}) {
     if (x1 <= x0) continue;
     const double xe = x0 == -L ? xa : xb, ze = road.height(xe), c = road.crossSlope(xe), depth = 1.0 + std::fabs(c) * w;
-    body << "    <geom type=\"box\" material=\"scene_ground\" contype=\"0\" conaffinity=\"0\" pos=\"" << (x0 + x1) / 2
+    body << "    <geom type=\"box\" group=\"2\" material=\"scene_ground\" contype=\"0\" conaffinity=\"0\" pos=\"" << (x0 + x1) / 2
          << " 0 " << ze - depth / 2 << "\" size=\"" << (x1 - x0) / 2 << " " << w << " " << depth / 2 << "\" euler=\""
          << std::atan(c) << " 0 0\"/>\n";
   }
@@ -123,7 +122,7 @@ std::string sceneXml(const Scenario& given, const std::string& machineFile, Mach
   const double L = sc.params.get("terrain.ground_size_m");
   std::ostringstream os, roadAsset, road;
   for (std::ostringstream* o : {&os, &roadAsset, &road}) o->precision(10);
-  if (sc.terrain.road) roadHeightField(sc, visual, roadAsset, road);
+  if (sc.terrain.road) roadHeightField(sc, roadAsset, road);
   os << "<mujoco model=\"" << sc.name << "\">\n"
      << "  <include file=\"" << machineFile << "\"/>\n"
      << "  <option timestep=\"" << sc.timestep_s << "\" " << kSceneOptions << (visual ? "" : kPhysicsCollision) << "/>\n"
