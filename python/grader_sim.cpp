@@ -440,12 +440,14 @@ PYBIND11_MODULE(grader_sim, m) {
            [](PySimulation& s, const py::object& throttle, const py::object& gear, const py::object& brake,
               const py::object& steer_deg, const py::object& awd, const py::object& blade_force_N,
               const py::object& inching, const py::object& diff_lock, const py::object& mode,
-              const py::object& direction) {
+              const py::object& direction, const py::object& wheel_steer_deg, const py::object& lean_deg) {
              InputOverride o;
              o.throttle_pct = number(throttle, "throttle");
              o.gear = integer(gear, "gear");
              o.brake_pct = number(brake, "brake");
              o.steer_deg = number(steer_deg, "steer_deg");
+             o.wheel_steer_deg = number(wheel_steer_deg, "wheel_steer_deg");
+             o.lean_deg = number(lean_deg, "lean_deg");
              o.awd = flag(awd, "awd");
              o.blade_force_N = number(blade_force_N, "blade_force_N");
              o.inching_pct = number(inching, "inching");
@@ -461,8 +463,10 @@ PYBIND11_MODULE(grader_sim, m) {
            py::arg("brake") = py::none(), py::arg("steer_deg") = py::none(), py::arg("awd") = py::none(),
            py::arg("blade_force_N") = py::none(), py::arg("inching") = py::none(),
            py::arg("diff_lock") = py::none(), py::arg("mode") = py::none(), py::arg("direction") = py::none(),
+           py::arg("wheel_steer_deg") = py::none(), py::arg("lean_deg") = py::none(),
            "operator inputs that replace the schedule's from the next step on (the channels given; "
-           "the schedule's units and ranges: throttle/brake/inching %, steer_deg, blade_force_N; "
+           "the schedule's units and ranges: throttle/brake/inching %, steer_deg (articulation), wheel_steer_deg "
+           "(front wheels' mean steer), lean_deg, blade_force_N; "
            "ValueError when out of range, TypeError for a wrong type: gear an int, awd/diff_lock a bool or 0/1)")
       .def("clear_inputs", &PySimulation::clearInputs, "hand every channel back to the schedule")
       .def("save_state", &PySimulation::saveState,

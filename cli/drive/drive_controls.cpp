@@ -15,6 +15,7 @@ const std::vector<KeyName>& keyNames() {
       {"m", Key::Mode},         {"b", Key::BladeMore},       {"v", Key::BladeLess},    {"c", Key::Camera},
       {"p", Key::Pause},        {"h", Key::Help},            {"f1", Key::Help},        {"escape", Key::Quit},
       {"esc", Key::Quit},  // as the help names it
+      {"j", Key::WheelLeft},    {"k", Key::WheelRight},      {"u", Key::LeanLeft},     {"o", Key::LeanRight},
   };
   return k;
 }
@@ -38,7 +39,8 @@ const char* kHelp[][2] = {
     {"Space", "service brake (held)"},           {"I", "inching pedal: clutch open (held)"},
     {"E / Q", "gear up / down"},                 {"R", "direction forward / reverse"},
     {"A / Left", "steer left (articulation, held)"}, {"D / Right", "steer right"},
-    {"X", "steering straight"},                  {"F", "AWD button"},
+    {"J / K", "front wheels steer left / right (held)"}, {"U / O", "front wheels lean left / right (held)"},
+    {"X", "steering straight (frames, wheels, lean)"}, {"F", "AWD button"},
     {"L", "rear differential lock"},             {"M", "mode: work, travel, creep, park"},
     {"B / V", "blade draft up / down (held)"},   {"C", "camera"},
     {"P", "pause"},                              {"H / F1", "this help"},
@@ -99,7 +101,11 @@ void DriveControls::press(Key k, const OperatorInputs& now) {
       if (now.gear != 0) o_.gear = now.gear > 0 ? -std::min(now.gear, 3) : -now.gear;
       else o_.direction = -now.direction;
       break;
-    case Key::SteerCentre: o_.steer_deg = 0; break;
+    case Key::SteerCentre:
+      o_.steer_deg = 0;
+      o_.wheel_steer_deg = 0;
+      o_.lean_deg = 0;
+      break;
     case Key::Awd: o_.awd = !now.awd; break;
     case Key::DiffLock: o_.diff_lock = !now.diff_lock; break;
     case Key::Mode: o_.mode = nextMode(now.mode); break;
@@ -119,7 +125,11 @@ void DriveControls::update(double dt, const OperatorInputs& now) {
     if (dir != 0) ch = std::clamp(ch.value_or(from) + dir * rate * dt, lo, hi);
   };
   lever(Key::ThrottleUp, Key::ThrottleDown, o_.throttle_pct, now.throttle_pct, rate_.throttle_pct_per_s, 0, 100);
-  lever(Key::SteerLeft, Key::SteerRight, o_.steer_deg, now.steer_deg, rate_.steer_deg_per_s, -25, 25);
+  lever(Key::SteerLeft, Key::SteerRight, o_.steer_deg, now.steer_deg, rate_.steer_deg_per_s, -kArticulationMaxDeg,
+        kArticulationMaxDeg);
+  lever(Key::WheelLeft, Key::WheelRight, o_.wheel_steer_deg, now.wheel_steer_deg, rate_.wheel_steer_deg_per_s,
+        -kWheelSteerMaxDeg, kWheelSteerMaxDeg);
+  lever(Key::LeanLeft, Key::LeanRight, o_.lean_deg, now.lean_deg, rate_.lean_deg_per_s, -kLeanMaxDeg, kLeanMaxDeg);
   lever(Key::BladeMore, Key::BladeLess, o_.blade_force_N, now.blade_force_N, rate_.blade_N_per_s, 0, 5e5);
 }
 

@@ -14,6 +14,7 @@ namespace gs::drive {
 enum class Key {
   ThrottleUp, ThrottleDown, Brake, Inching, GearUp, GearDown, Direction, SteerLeft, SteerRight,
   SteerCentre, Awd, DiffLock, Mode, BladeMore, BladeLess,
+  WheelLeft, WheelRight, LeanLeft, LeanRight,  // front wheels' steer and lean (issue 28)
   Camera, Pause, Help, Quit,  // the window's own keys (not operator inputs)
   kCount
 };
@@ -34,6 +35,8 @@ std::string helpText();  // the same as one text, for --help
 struct ControlRates {
   double throttle_pct_per_s = 50;
   double steer_deg_per_s = 20;
+  double wheel_steer_deg_per_s = 30;  // full lock (35 deg) in ~1.2 s, as a steering wheel
+  double lean_deg_per_s = 20;
   double blade_N_per_s = 20e3;
 };
 

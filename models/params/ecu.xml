@@ -244,6 +244,8 @@
          source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>
   <param name="ecu_link.brake_switch_pct" value="5" min="0" max="100"
          source="[est] service brake switch (CCVS1 SPN 597) closes above this pedal travel: pedal free play, so a resting foot does not cut the AWD"/>
+  <param name="ecu_link.steer_sensor_resolution_deg" value="0.5" min="0" max="5"
+         source="[est] steer angle sensor step, coarse: below it the knuckle servos' flexing (up to 0.18 deg in a 25 deg articulated turn at F2) reads as no steer; a 0.25 deg error moves a 30 deg turn's ratios by ~1 %. 0 = unquantised"/>
   <param name="ecu_link.cycle_s" value="0.002" min="0.0001" max="0.05"
          source="[est] the controller's task period, whatever the simulation step: its calibration counts in it (ecu.sync_hold_s = 20 cycles, the rate filters 10 cycles)"/>
 </params>

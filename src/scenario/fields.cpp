@@ -69,7 +69,7 @@ const std::vector<ScheduleChannel>& scheduleChannels() {
       NUM("throttle", 0, 100, throttle_pct),
       NUM("brake", 0, 100, brake_pct),
       NUM("inching", 0, 100, inching_pct),
-      NUM("steer_deg", -25, 25, steer_deg),
+      NUM("steer_deg", -kArticulationMaxDeg, kArticulationMaxDeg, steer_deg),
       NUM("blade_force_N", 0, 5e5, blade_force_N),
       {"gear", [](OperatorInputs& o, S v, S f, int l, S w) { o.gear = parseGear(v, f, l, w); }},
       FLAG("awd", awd),
@@ -87,6 +87,8 @@ const std::vector<ScheduleChannel>& scheduleChannels() {
       NUM("front_load_Nm", 0, 1e5, front_load_Nm),
       NUM("load_speed_kmh", 0, 40, load_speed_kmh),
       FLAG("hill_start", hill_start),
+      NUM("wheel_steer_deg", -kWheelSteerMaxDeg, kWheelSteerMaxDeg, wheel_steer_deg),
+      NUM("lean_deg", -kLeanMaxDeg, kLeanMaxDeg, lean_deg),
   };
 #undef NUM
 #undef FLAG

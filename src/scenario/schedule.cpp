@@ -30,6 +30,8 @@ OperatorInputs Schedule::at(double t, std::size_t* hint) const {
     out.brake_pct = lerp(a.in.brake_pct, b.in.brake_pct);
     out.inching_pct = lerp(a.in.inching_pct, b.in.inching_pct);
     out.steer_deg = lerp(a.in.steer_deg, b.in.steer_deg);
+    out.wheel_steer_deg = lerp(a.in.wheel_steer_deg, b.in.wheel_steer_deg);
+    out.lean_deg = lerp(a.in.lean_deg, b.in.lean_deg);
     out.blade_force_N = lerp(a.in.blade_force_N, b.in.blade_force_N);
     out.load_speed_kmh = lerp(a.in.load_speed_kmh, b.in.load_speed_kmh);
     out.pump_cmd_pct = lerp(a.in.pump_cmd_pct, b.in.pump_cmd_pct);

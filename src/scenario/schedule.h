@@ -1,6 +1,7 @@
 #pragma once
 // Operator input schedule. Every row fixes all channels at its time (an attribute a row leaves out
-// keeps the value it had at that time). Throttle, brake, inching, steering, blade force and load-car speed are
+// keeps the value it had at that time). Throttle, brake, inching, steering (articulation, wheel steer,
+// lean), blade force and load-car speed are
 // linear between consecutive rows; gear, AWD button, mode, diff lock, direction and divider_pos are held until the next
 // row that sets them. Two rows at the same time make a step.
 #include <cstddef>
@@ -12,11 +13,19 @@ namespace gs {
 enum class Mode { Park, Work, Travel, Creep };
 const char* toString(Mode m);
 
+// The steering channels' ranges [deg], the machine's joints' (models/grader.xml; a test reads them
+// back): articulation +-25 deg (joint articulation); lean +-18 deg (joints lean_fl/lean_fr). The
+// mean wheel steer is held to +-35 deg so that the inner wheel's Ackermann angle stays inside its
+// +-45 deg knuckle (joints steer_fl/steer_fr) even at full articulation (42.5 deg; sim/steering.h).
+constexpr double kArticulationMaxDeg = 25, kWheelSteerMaxDeg = 35, kLeanMaxDeg = 18;
+
 struct OperatorInputs {
   double throttle_pct = 0;
   double brake_pct = 0;
   double inching_pct = 0;
   double steer_deg = 0;        // articulation angle, positive = front frame to the left
+  double wheel_steer_deg = 0;  // front wheels' mean (bicycle) steer relative to the front frame, + = left
+  double lean_deg = 0;         // front wheels' lean, + = tops to the left
   double blade_force_N = 0;    // demanded draft at the blade edge (the most it resists with; 0 at rest)
   double load_speed_kmh = 0;   // > 0: a load car on the drawbar regulates the draft to this speed
   // Hydrostatic drive in manual control (<hydraulics control="manual">: rigs, replays):
@@ -37,6 +46,7 @@ template <class Ar>
 void visit(Ar& ar, OperatorInputs& x) {
   ar(x.throttle_pct, x.brake_pct, x.inching_pct, x.steer_deg, x.blade_force_N, x.load_speed_kmh, x.pump_cmd_pct,
      x.motor_cmd_pct, x.front_load_Nm, x.gear, x.awd, x.hill_start, x.diff_lock, x.direction, x.divider_pos, x.mode);
+  ar(x.wheel_steer_deg, x.lean_deg);
 }
 
 struct ScheduleRow {

@@ -32,6 +32,8 @@ void InputOverride::merge(const InputOverride& o) {
   take(brake_pct, o.brake_pct);
   take(inching_pct, o.inching_pct);
   take(steer_deg, o.steer_deg);
+  take(wheel_steer_deg, o.wheel_steer_deg);
+  take(lean_deg, o.lean_deg);
   take(blade_force_N, o.blade_force_N);
   take(gear, o.gear);
   take(direction, o.direction);
@@ -45,6 +47,8 @@ void InputOverride::applyTo(OperatorInputs& in) const {
   put(brake_pct, in.brake_pct);
   put(inching_pct, in.inching_pct);
   put(steer_deg, in.steer_deg);
+  put(wheel_steer_deg, in.wheel_steer_deg);
+  put(lean_deg, in.lean_deg);
   put(blade_force_N, in.blade_force_N);
   put(gear, in.gear);
   put(direction, in.direction);
@@ -58,7 +62,9 @@ void InputOverride::check() const {
   range(throttle_pct, "throttle", 0, 100);
   range(brake_pct, "brake", 0, 100);
   range(inching_pct, "inching", 0, 100);
-  range(steer_deg, "steer_deg", -25, 25);
+  range(steer_deg, "steer_deg", -kArticulationMaxDeg, kArticulationMaxDeg);
+  range(wheel_steer_deg, "wheel_steer_deg", -kWheelSteerMaxDeg, kWheelSteerMaxDeg);
+  range(lean_deg, "lean_deg", -kLeanMaxDeg, kLeanMaxDeg);
   range(blade_force_N, "blade_force_N", 0, 5e5);
   range(gear, "gear", -3, 6);
   if (direction && *direction != 1 && *direction != -1)

@@ -10,6 +10,7 @@ namespace gs {
 
 struct InputOverride {
   std::optional<double> throttle_pct, brake_pct, inching_pct, steer_deg, blade_force_N;
+  std::optional<double> wheel_steer_deg, lean_deg;
   std::optional<int> gear, direction;
   std::optional<bool> awd, diff_lock;
   std::optional<Mode> mode;
@@ -23,6 +24,7 @@ struct InputOverride {
   template <class Ar>
   void visit(Ar& ar) {  // for checkpoints (core/archive.h)
     ar(throttle_pct, brake_pct, inching_pct, steer_deg, blade_force_N, gear, direction, awd, diff_lock, mode);
+    ar(wheel_steer_deg, lean_deg);
   }
 };
 

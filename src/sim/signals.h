@@ -97,6 +97,10 @@ struct Signals {
   std::array<double, kMaxDriveColumns> drive_detail{};  // the plugin's own columns, in its table's order
   double x_m = 0, y_m = 0, z_m = 0, pitch_deg = 0, heading_deg = 0;
   double articulation_deg = 0;
+  // Front-wheel steering (issue 28): each knuckle's Ackermann command and actual angle (+ = left,
+  // relative to the front frame), the actual mean (bicycle) steer the steer sensor reads
+  // (sim/steering.h), and each wheel's actual lean (+ = top to the left).
+  double steer_cmd_deg[2] = {}, steer_deg[2] = {}, wheel_steer_deg = 0, lean_deg[2] = {};
 };
 
 template <class Ar>
@@ -107,6 +111,7 @@ void visit(Ar& ar, Signals& x) {
      x.vehicle_speed_kmh, x.fuel_rate_lph, x.draft_demand_N, x.draft_force_N, x.draft_power_kW);
   ar(x.wheel_speed_rpm, x.normal_N, x.traction_N, x.lateral_N, x.slip, x.brake_torque_Nm, x.hyd, x.drive_detail);
   ar(x.x_m, x.y_m, x.z_m, x.pitch_deg, x.heading_deg, x.articulation_deg);
+  ar(x.steer_cmd_deg, x.steer_deg, x.wheel_steer_deg, x.lean_deg);
 }
 
 }  // namespace gs

@@ -98,6 +98,21 @@ std::vector<Column> draftAndFuelColumns() {
   };
 }
 
+// Front-wheel steering and lean (issue 28), appended after those.
+std::vector<Column> steeringColumns() {
+  return {
+      {"wheel_steer_cmd_deg", "%.4g", [](const Signals& s) { return s.in.wheel_steer_deg; }},
+      {"wheel_steer_deg", "%.5g", [](const Signals& s) { return s.wheel_steer_deg; }},
+      {"steer_fl_cmd_deg", "%.5g", [](const Signals& s) { return s.steer_cmd_deg[0]; }},
+      {"steer_fr_cmd_deg", "%.5g", [](const Signals& s) { return s.steer_cmd_deg[1]; }},
+      {"steer_fl_deg", "%.5g", [](const Signals& s) { return s.steer_deg[0]; }},
+      {"steer_fr_deg", "%.5g", [](const Signals& s) { return s.steer_deg[1]; }},
+      {"lean_cmd_deg", "%.4g", [](const Signals& s) { return s.in.lean_deg; }},
+      {"lean_fl_deg", "%.5g", [](const Signals& s) { return s.lean_deg[0]; }},
+      {"lean_fr_deg", "%.5g", [](const Signals& s) { return s.lean_deg[1]; }},
+  };
+}
+
 const std::vector<Column>& columns() {
   static const std::vector<Column> cols = [] {
     std::vector<Column> cols = hostColumns();
@@ -105,6 +120,7 @@ const std::vector<Column>& columns() {
     for (std::size_t i = 0; i < drive.size(); ++i)
       cols.push_back({drive[i].name, drive[i].fmt, nullptr, static_cast<int>(i)});
     for (const Column& c : draftAndFuelColumns()) cols.push_back(c);
+    for (const Column& c : steeringColumns()) cols.push_back(c);
     return cols;
   }();
   return cols;

@@ -52,6 +52,10 @@ VehicleIds VehicleIds::resolve(const mjModel* m, const std::string& file) {
   id.act_steer_fr = need(m, mjOBJ_ACTUATOR, "steer_fr", file);
   id.act_lean_fl = need(m, mjOBJ_ACTUATOR, "lean_fl", file);
   id.act_lean_fr = need(m, mjOBJ_ACTUATOR, "lean_fr", file);
+  id.steer_jnt[0] = need(m, mjOBJ_JOINT, "steer_fl", file);
+  id.steer_jnt[1] = need(m, mjOBJ_JOINT, "steer_fr", file);
+  id.lean_jnt[0] = need(m, mjOBJ_JOINT, "lean_fl", file);
+  id.lean_jnt[1] = need(m, mjOBJ_JOINT, "lean_fr", file);
   id.ten_drive_left = need(m, mjOBJ_TENDON, "drive_left", file);
   id.ten_drive_right = need(m, mjOBJ_TENDON, "drive_right", file);
   return id;
@@ -91,6 +95,7 @@ Vehicle::Vehicle(const mjModel* m, const ParamSet& p, const TerrainSpec& terrain
     : ids_(VehicleIds::resolve(m, modelFile)),
       terrain_(terrain),
       initial_(init),
+      steer_(SteerGeometry::fromModel(m, modelFile)),
       tyreParams_(TyreParams::from(p)),
       fuel_(FuelMapParams::from(p)),
       loadCar_(LoadCarParams{p.get("loadcar.kp_N_per_mps"), p.get("loadcar.ki_N_per_m"),
@@ -303,6 +308,15 @@ void Vehicle::beforeStep(const mjModel* m, mjData* d, const OperatorInputs& in, 
     sig_.brake_torque_Nm[w] = t;
   }
   d->ctrl[ids_.act_articulation] = in.steer_deg * kPi / 180.0;
+  // Front wheels: Ackermann about the ICR on the rear axle line at the actual articulation
+  // (sim/steering.h). Lean: the joints turn about +x (forward), so + (top to the left) is -x.
+  const double gam = d->qpos[m->jnt_qposadr[ids_.articulation_jnt]];
+  const WheelAngles wa = ackermannAngles(steer_, gam, in.wheel_steer_deg * kPi / 180.0);
+  d->ctrl[ids_.act_steer_fl] = wa.left_rad;
+  d->ctrl[ids_.act_steer_fr] = wa.right_rad;
+  d->ctrl[ids_.act_lean_fl] = d->ctrl[ids_.act_lean_fr] = -in.lean_deg * kPi / 180.0;
+  sig_.steer_cmd_deg[0] = wa.left_rad * 180.0 / kPi;
+  sig_.steer_cmd_deg[1] = wa.right_rad * 180.0 / kPi;
 
   sig_.gear_engaged = po.gear_engaged;
   sig_.shifting = po.shifting;
@@ -341,10 +355,15 @@ void Vehicle::afterStep(const mjModel* m, mjData* d) {
   sig_.pitch_deg = std::asin(std::max(-1.0, std::min(1.0, R[6]))) * 180.0 / kPi;
   sig_.heading_deg = std::atan2(R[3], R[0]) * 180.0 / kPi;
   sig_.articulation_deg = d->qpos[m->jnt_qposadr[ids_.articulation_jnt]] * 180.0 / kPi;
+  for (int i = 0; i < 2; ++i) {
+    sig_.steer_deg[i] = d->qpos[m->jnt_qposadr[ids_.steer_jnt[i]]] * 180.0 / kPi;
+    sig_.lean_deg[i] = -d->qpos[m->jnt_qposadr[ids_.lean_jnt[i]]] * 180.0 / kPi;
+  }
+  sig_.wheel_steer_deg = meanSteerRad(sig_.steer_deg[0] * kPi / 180.0, sig_.steer_deg[1] * kPi / 180.0) * 180.0 / kPi;
 }
 
 Vehicle::Vehicle(const Vehicle& o)
-    : ids_(o.ids_), terrain_(o.terrain_), initial_(o.initial_), tyreParams_(o.tyreParams_), surfLeft_(o.surfLeft_),
+    : ids_(o.ids_), terrain_(o.terrain_), initial_(o.initial_), steer_(o.steer_), tyreParams_(o.tyreParams_), surfLeft_(o.surfLeft_),
       surfRight_(o.surfRight_), tyres_(o.tyres_), brakes_(o.brakes_), dyno_(o.dyno_),
       powertrain_(std::make_unique<Powertrain>(*o.powertrain_)), fuel_(o.fuel_), loadCar_(o.loadCar_),
       draftRegSpeed_(o.draftRegSpeed_), airDensity_(o.airDensity_), dragArea_(o.dragArea_), windSpeed_(o.windSpeed_),
@@ -357,6 +376,7 @@ Vehicle& Vehicle::operator=(const Vehicle& o) {
     ids_ = o.ids_;
     terrain_ = o.terrain_;
     initial_ = o.initial_;
+    steer_ = o.steer_;
     tyreParams_ = o.tyreParams_;
     surfLeft_ = o.surfLeft_;
     surfRight_ = o.surfRight_;

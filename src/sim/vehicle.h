@@ -14,6 +14,7 @@
 #include "powertrain/powertrain.h"
 #include "scenario/scenario.h"
 #include "sim/signals.h"
+#include "sim/steering.h"
 #include "tyre/tyre_model.h"
 
 namespace gs {
@@ -25,6 +26,7 @@ struct VehicleIds {
   int wheel_body[kWheels], wheel_jnt[kWheels], wheel_dof[kWheels], tyre_geom[kWheels];
   int act_drive_left, act_drive_right, act_drive_fl, act_drive_fr, act_articulation;
   int act_steer_fl, act_steer_fr, act_lean_fl, act_lean_fr;
+  int steer_jnt[2], lean_jnt[2];  // left, right
   int act_brake[kWheels];
   int ten_drive_left, ten_drive_right;
   static VehicleIds resolve(const mjModel* m, const std::string& file);
@@ -81,6 +83,7 @@ class Vehicle {
   VehicleIds ids_;
   TerrainSpec terrain_;
   InitialState initial_;
+  SteerGeometry steer_;  // read from the model once (sim/steering.h)
   TyreParams tyreParams_;
   SurfaceParams surfLeft_, surfRight_;
   std::vector<TyreModel> tyres_;

@@ -73,7 +73,10 @@ ecu::EcuInput makeEcuInput(const EcuLinkParams& lp, const OperatorInputs& in, co
   e.pump2_pressure_low_bar = reverse ? s.port_a_bar[1] : s.port_b_bar[1];
   e.swash2_position = s.swash_position[1];
   e.articulation_deg = prev.articulation_deg;
-  e.wheel_steer_deg = 0;
+  // A sensor's steps (rounded to the nearest): the knuckle servos flex by up to ~0.2 deg in an
+  // articulated turn; below half a step that reads as no steer (ecu.xml says why it is coarse).
+  const double res = lp.steer_sensor_resolution_deg;
+  e.wheel_steer_deg = res > 0 ? res * std::round(prev.wheel_steer_deg / res) : prev.wheel_steer_deg;
   e.inclination_deg = prev.pitch_deg;
   e.front_wheel_speed_left_rpm = prev.wheel_speed_rpm[FL];
   e.front_wheel_speed_right_rpm = prev.wheel_speed_rpm[FR];

@@ -30,8 +30,11 @@
 //   pump pressures            = ports A / B of each pump after the previous step, swapped while the
 //                               latched direction is reverse (high = the driving port)
 //   swash positions           = each pump's actual stroke after the previous step (-1..1)
-//   articulation sensor       = articulation angle of the previous step; wheel steer = 0 (the
-//                               scene's front wheels are held straight)
+//   articulation sensor       = articulation angle of the previous step
+//   wheel steer sensor        = the front wheels' actual mean (bicycle) steer of the previous
+//                               step, relative to the front frame, + = left (sim/steering.h: the
+//                               Ackermann inverse of the two knuckles' angles), in steps of
+//                               ecu_link.steer_sensor_resolution_deg: the angle turn_geometry.h's d
 //   inclinometer              = pitch of the rear frame of the previous step
 #include <mujoco/mujoco.h>
 
@@ -66,6 +69,7 @@ struct EcuLinkParams {
   double brake_switch_pct = 0;            // ecu_link.brake_switch_pct
   double ccvs1_wheel_radius_m = 0;        // ecu_link.ccvs1_wheel_radius_m
   double cycle_s = 0;                     // ecu_link.cycle_s
+  double steer_sensor_resolution_deg = 0; // ecu_link.steer_sensor_resolution_deg (0: unquantised)
 };
 
 // The circuit's sensors as the controller reads them (previous step).

@@ -47,6 +47,7 @@ class HydrostaticDrive : public FrontDrive {
       link_.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
       link_.ccvs1_wheel_radius_m = p.get("ecu_link.ccvs1_wheel_radius_m");
       link_.cycle_s = p.get("ecu_link.cycle_s");
+      link_.steer_sensor_resolution_deg = p.get("ecu_link.steer_sensor_resolution_deg");
     }
     dof_[0] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fl")];
     dof_[1] = m->jnt_dofadr[need(m, mjOBJ_JOINT, "wheel_fr")];

@@ -38,7 +38,7 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
   // What the controller also reads (EEC3 friction, CCVS1 from the rear wheels, articulation and
   // inclination sensors); optional, so an older run's CSV still replays.
   const int cfr = c.col("engine_friction_Nm", false), cart = c.col("articulation_deg", false);
-  const int cpitch = c.col("pitch_deg", false);
+  const int cpitch = c.col("pitch_deg", false), csteer = c.col("wheel_steer_deg", false);
   const int crw[4] = {c.col("wheel_speed_rl_f_rpm", false), c.col("wheel_speed_rl_b_rpm", false),
                       c.col("wheel_speed_rr_f_rpm", false), c.col("wheel_speed_rr_b_rpm", false)};
   const int cfw[2] = {c.col("wheel_speed_fl_rpm", false), c.col("wheel_speed_fr_rpm", false)};
@@ -46,6 +46,7 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
   lp.engine_reference_torque_Nm = ecu::loadEcuParams(p).engine_reference_torque_Nm;
   lp.brake_switch_pct = p.get("ecu_link.brake_switch_pct");
   lp.ccvs1_wheel_radius_m = p.get("ecu_link.ccvs1_wheel_radius_m");
+  lp.steer_sensor_resolution_deg = p.get("ecu_link.steer_sensor_resolution_deg");
   const double vp = p.get("pump.max_displacement_cc");
   EcuLog log;
   Signals prev;
@@ -75,6 +76,7 @@ EcuLog ecuLogFromTimeseries(const std::string& path, const ParamSet& p) {
     if (cfr >= 0) now.engine_friction_Nm = c.num(r, cfr);
     if (cart >= 0) now.articulation_deg = c.num(r, cart);
     if (cpitch >= 0) now.pitch_deg = c.num(r, cpitch);
+    if (csteer >= 0) now.wheel_steer_deg = c.num(r, csteer);  // the logged sensor (issue 28)
     const int rear[4] = {RL_F, RL_B, RR_F, RR_B};
     for (int k = 0; k < 4; ++k)  // without the rear wheel speeds: the speed through the tyre radius
       now.wheel_speed_rpm[rear[k]] = crw[k] >= 0 ? c.num(r, crw[k])
