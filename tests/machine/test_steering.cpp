@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/input_error.h"
 #include "sim/steering.h"
 #include "turn_stats.h"
 
@@ -113,6 +114,29 @@ TEST(Steering, GeometryFromTheModelAndAckermannLaw) {
   // The channel's range keeps the inner wheel within its joint (+-45 deg) at full articulation.
   const WheelAngles full = ackermannAngles(g, kArticulationMaxDeg * kPi / 180, kWheelSteerMaxDeg * kPi / 180);
   EXPECT_LT(full.left_rad * 180 / kPi, 45.0);
+}
+
+// The channels' ranges are the joints' (models/grader.xml), and a value past them is bad input
+// naming the file and line (exit 2 on the command line, as every schedule channel).
+TEST(Steering, ChannelRangesAreTheJointsAndCheckedWithFileLine) {
+  Simulation sim(scenario("ranges", awdScenario("ranges", 0.01, kFlat, "none", "    <at t=\"0\"/>\n")), GRADER_SIM_MODELS_DIR);
+  const mjModel* m = sim.model();
+  auto rangeDeg = [&](const char* j) { return m->jnt_range[2 * mj_name2id(m, mjOBJ_JOINT, j) + 1] * 180 / kPi; };
+  EXPECT_NEAR(rangeDeg("articulation"), kArticulationMaxDeg, 0.01);
+  EXPECT_NEAR(rangeDeg("lean_fl"), kLeanMaxDeg, 0.01);
+  EXPECT_NEAR(rangeDeg("lean_fr"), kLeanMaxDeg, 0.01);
+  EXPECT_GT(rangeDeg("steer_fl"), 42.5);  // the inner wheel at full articulation (test above)
+  for (const char* bad : {"wheel_steer_deg=\"40\"", "lean_deg=\"-18.5\"", "wheel_steer_deg=\"nan\""}) {
+    const std::string xml = awdScenario("bad", 1, kFlat, "none", std::string("    <at t=\"0\"/>\n    <at t=\"0.5\" ") + bad + "/>\n");
+    try {
+      scenario("bad", xml);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const InputError& e) {
+      const std::string w = e.what();
+      EXPECT_NE(w.find(".xml:6: "), std::string::npos) << w;  // line 6: the second <at>
+      EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+    }
+  }
 }
 
 // Steady circles in F1 at full throttle (~4.4 km/h), radius of the tandem centre's path fitted
