@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "core/files.h"
 #include "scenario/scenario.h"
 #include "sim/scene_builder.h"
 
@@ -46,10 +47,26 @@ Command addParamsCommand(CLI::App& app) {
 
 Command addSceneCommand(CLI::App& app) {
   auto file = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("scene", "print the MJCF scene a scenario builds (open it in mujoco-simulate)");
   sub->add_option("scenario", *file, "scenario XML file")->required();
-  return {sub, [file] {
-            std::cout << buildSceneXml(loadScenario(*file, modelsDir()), modelsDir());
+  sub->add_option("-o,--out", *out, "write DIR/scene.xml (and DIR/road.bin, a ramp's or profile's heights) instead of printing");
+  return {sub, [file, out] {
+            const Scenario sc = loadScenario(*file, modelsDir());
+            if (out->empty()) {
+              const std::string xml = buildSceneXml(sc, modelsDir());
+              if (!roadHeightsBin(sc).empty())
+                std::cerr << "warning: the printed scene's road is level (its heights need a file: grader-sim scene "
+                          << *file << " -o DIR)\n";
+              std::cout << xml;
+              return 0;
+            }
+            const std::string road = roadHeightsBin(sc);
+            const std::string xml = buildSceneXml(sc, modelsDir(), road.empty() ? "" : "road.bin");
+            makeDirs(*out);
+            if (!road.empty()) writeFileAtomic(*out + "/road.bin", road);
+            writeFileAtomic(*out + "/scene.xml", xml);
+            std::cout << "wrote " << *out << "/scene.xml" << (road.empty() ? "" : " and road.bin") << "\n";
             return 0;
           }};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -211,7 +212,19 @@ mjModel* loadFromMemory(const std::string& scene, const std::string& machine, st
 
 }  // namespace
 
-std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
+std::string roadHeightsBin(const Scenario& given) {
+  Scenario sc = given;
+  buildRoadProfile(sc.terrain, sc.params, sc.file);
+  if (!sc.terrain.road) return {};
+  const RoadField f = roadField(sc);
+  // MuJoCo's custom hfield file: int32 nrow, int32 ncol, then nrow x ncol float32, row-major.
+  const std::int32_t dims[2] = {2, f.ncol};
+  std::string bytes(reinterpret_cast<const char*>(dims), sizeof dims);
+  bytes.append(reinterpret_cast<const char*>(f.data.data()), f.data.size() * sizeof(float));
+  return bytes;
+}
+
+std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir, const std::string& roadFile) {
   // Self-contained: the machine's elements in place of the include. MuJoCo 2.2.2 puts the including
   // file's folder in front of even an absolute include path, so an include opens only from the
   // folder it names; the inlined scene opens anywhere, on any machine.
@@ -223,6 +236,17 @@ std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir) {
   if (root == std::string::npos || open == std::string::npos || close == std::string::npos || close < open)
     throw InputError(machinePath, 0, "not an MJCF file (expected a <mujoco> root)");
   std::string scene = sceneXml(sc, machinePath, MachineModel::Visual);
+  // The road's heights (a ramp or profile): MuJoCo 2.2.2 reads an hfield's from a file only, so a
+  // printed scene declares the grid level and says so; with a file beside it, it carries them.
+  const std::size_t hf = scene.find("<hfield name=\"road\" ");
+  if (hf != std::string::npos) {
+    const std::size_t sz = scene.find(" size=", hf);
+    if (!roadFile.empty())
+      scene.replace(hf, sz - hf, "<hfield name=\"road\" file=\"" + roadFile + "\"");
+    else
+      scene.insert(hf, "<!-- the road's heights are not in a printed scene (MuJoCo 2.2.2 reads them from a file only):\n"
+                       "         this hfield is level; grader-sim scene SCENARIO -o DIR writes it with DIR/road.bin -->\n    ");
+  }
   const std::string include = "  <include file=\"" + machinePath + "\"/>\n";
   scene.replace(scene.find(include), include.size(),
                 "  <!-- the machine, " + machinePath + ", inlined -->" + machine.substr(open + 1, close - open - 1));

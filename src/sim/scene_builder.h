@@ -12,7 +12,11 @@ namespace gs {
 
 // MJCF text of the scene (for inspection: `grader-sim scene X.xml` writes it), including the
 // machine file as it is: it opens in mujoco-simulate with every geom.
-std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir);
+// With a ramp or profile, roadFile names the heights file (roadHeightsBin) the hfield reads; empty:
+// the printed scene's hfield is level, and a comment in it says so.
+std::string buildSceneXml(const Scenario& sc, const std::string& modelsDir, const std::string& roadFile = "");
+// The road's heights in MuJoCo's custom hfield format; empty for terrain without a road.
+std::string roadHeightsBin(const Scenario& sc);
 
 // Compiles the scene with the machine as `which` needs it (machine_mjcf.h): the physics model
 // unless asked for the visual one. Throws InputError if MuJoCo rejects it. Caller owns the model.

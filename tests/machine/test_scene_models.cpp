@@ -268,4 +268,35 @@ TEST(SceneModels, SceneOutputOpensFromAnotherFolder) {
   ::rmdir(dir.c_str());
 }
 
+// A ramp's or profile's heights live in a file beside the scene (MuJoCo 2.2.2 reads an hfield's
+// heights from a file only): scene.xml with road.bin loads to the heights the simulator compiles;
+// the printed scene says that its road is level.
+TEST(SceneModels, SceneOutputCarriesTheRoadsHeights) {
+  Scenario sc = onTerrain(kTerrains[2]);
+  ASSERT_FALSE(roadHeightsBin(sc).empty()) << "the case must have a road";
+  const std::string dir = ::testing::TempDir() + "scene_road_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  std::ofstream(dir + "/road.bin", std::ios::binary) << roadHeightsBin(sc);
+  std::ofstream(dir + "/scene.xml") << buildSceneXml(sc, GRADER_SIM_MODELS_DIR, "road.bin");
+  char err[512] = "";
+  mjModel* m = mj_loadXML((dir + "/scene.xml").c_str(), nullptr, err, sizeof err);
+  ASSERT_NE(m, nullptr) << err;
+  mjModel* v = compileScene(sc, GRADER_SIM_MODELS_DIR, MachineModel::Visual);
+  const int hm = mj_name2id(m, mjOBJ_HFIELD, "road"), hv = mj_name2id(v, mjOBJ_HFIELD, "road");
+  ASSERT_GE(hm, 0);
+  ASSERT_EQ(m->hfield_nrow[hm], v->hfield_nrow[hv]);
+  ASSERT_EQ(m->hfield_ncol[hm], v->hfield_ncol[hv]);
+  float worst = 0;
+  for (int i = 0; i < m->hfield_nrow[hm] * m->hfield_ncol[hm]; ++i)
+    worst = std::max(worst, std::fabs(m->hfield_data[m->hfield_adr[hm] + i] - v->hfield_data[v->hfield_adr[hv] + i]));
+  EXPECT_LE(worst, 1e-6f) << "the file's heights against the compiled ones (float32 both)";
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(m->hfield_size[4 * hm + k], v->hfield_size[4 * hv + k]);
+  mj_deleteModel(m);
+  mj_deleteModel(v);
+  EXPECT_NE(buildSceneXml(sc, GRADER_SIM_MODELS_DIR).find("this hfield is level"), std::string::npos);
+  std::remove((dir + "/scene.xml").c_str());
+  std::remove((dir + "/road.bin").c_str());
+  ::rmdir(dir.c_str());
+}
+
 }  // namespace
