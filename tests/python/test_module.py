@@ -110,6 +110,26 @@ def test_set_inputs_acts_as_the_schedule_row():
     assert abs(a["articulation_deg"][-1]) > 5  # the frame followed the steering command
 
 
+def test_set_inputs_steers_and_leans_the_front_wheels():
+    # issue 28: wheel steer and lean are inputs of their own beside the articulation (steer_deg).
+    s = grader_sim.Simulation.from_string(LIVE)
+    s.run_until(0.5)
+    s.set_inputs(wheel_steer_deg=20, lean_deg=-10)
+    s.run_until(2.0)
+    sig = s.signals()
+    assert sig["wheel_steer_cmd_deg"] == 20 and sig["lean_cmd_deg"] == -10
+    assert abs(sig["wheel_steer_deg"] - 20) < 1.0  # the knuckle servos followed (0.18 deg of flex measured)
+    # The lean cylinders are position servos of 5e4 N m/rad carrying the axle's load on one edge
+    # (models/grader.xml; 2.4 deg off here): the wheels lean the asked way, within 3.5 deg.
+    for w in ("lean_fl_deg", "lean_fr_deg"):
+        assert -10 - 3.5 < sig[w] < -10 + 3.5, (w, sig[w])
+    # A separate input: the articulation stays commanded at 0; the steered wheels' side forces wind
+    # its servo (1e6 N m/rad) by about 1 deg in the turn.
+    assert sig["steer_cmd_deg"] == 0 and abs(sig["articulation_deg"]) < 2.0
+    with pytest.raises(ValueError, match=r"wheel_steer_deg out of range \(got 40, expected -35 \.\. 35\)"):
+        s.set_inputs(wheel_steer_deg=40)
+
+
 def test_clear_inputs_hands_back_to_the_schedule():
     s = grader_sim.Simulation.from_string(SCHEDULED)
     s.settle()
