@@ -32,6 +32,9 @@ HudData hudData(const Signals& s, const double slip[kWheels], const std::string&
   h.awd_active = s.hyd.awd_active;
   h.diff_lock = s.hyd.diff_lock;
   h.pitch_deg = s.pitch_deg;
+  h.articulation_deg = s.articulation_deg;
+  h.wheel_steer_deg = s.wheel_steer_deg;
+  h.lean_deg = 0.5 * (s.lean_deg[0] + s.lean_deg[1]);
   for (int w = 0; w < kWheels; ++w) h.slip[w] = slip[w];
   h.title = title;
   return h;
@@ -155,6 +158,9 @@ void drawHud(const mjrContext* con, mjrRect vp, const HudData& h) {
       {"T front", fixed(h.front_torque_Nm / 1e3, 2) + " kN m"},
       {"T rear", fixed(h.rear_torque_Nm / 1e3, 2) + " kN m"},
       {"pitch", fixed(h.pitch_deg, 1) + " deg"},
+      {"artic.", fixed(h.articulation_deg, 1) + " deg"},
+      {"steer", fixed(h.wheel_steer_deg, 1) + " deg"},
+      {"lean", fixed(h.lean_deg, 1) + " deg"},
   };
   const int ch = con->charHeight, gap = std::max(2, ch / 4);
   const int top = vp.bottom + vp.height - gap;

@@ -19,6 +19,7 @@ struct HudData {
   double t_s = 0, speed_kmh = 0, throttle_pct = 0, engine_rpm = 0, pressure_high_bar = 0;
   double front_torque_Nm = 0, rear_torque_Nm = 0, blade_force_N = 0;
   double pitch_deg = 0;     // machine pitch, + nose up
+  double articulation_deg = 0, wheel_steer_deg = 0, lean_deg = 0;  // actual; + = left (lean: mean of the wheels)
   double grade_pct = NAN;   // terrain grade under the machine (its fall line); NaN: not shown
   int gear = 0, gear_engaged = 0, mode = 0;
   bool shifting = false, awd_button = false, awd_active = false, diff_lock = false;
