@@ -301,8 +301,8 @@ struct EcuState {
   double we_accel = 0;          // its filtered rate [rad/s^2]
   bool lead_init = false;
   double speed_lead_mps = 0;    // ground speed low-passed for the pump lead's rate [m/s]
-  bool test_init = false;
-  double test_filt_Nm[2] = {0, 0};  // each loop's torque estimate low-passed (its rate) [Nm]
+  bool est_init = false;
+  double est_filt_Nm[2] = {0, 0};  // each loop's torque estimate low-passed (its rate) [Nm]
   bool slip_init = false;
   double slip_filt_radps = 0;   // transmission clutch slip, low-passed (its rate) [rad/s]
   double takeup_w = 0;          // how near the clutch is to locking, 0..1 (the take-up's end)

@@ -78,26 +78,17 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
     const double turning = std::fabs(l.w_meas) > w_floor ? (l.w_meas > 0 ? 1.0 : -1.0) : l.w_meas / w_floor;
     l.T_est = c * l.VM * dp_motor_bar * kPaPerBar - turning * p.front_friction_torque_Nm / nloops;
     // Where the torque is heading (the landing, ecu_torque_loop.cpp): its filtered rate.
-    if (!s.test_init) s.test_filt_Nm[k] = l.T_est;
-    const double T_before = s.test_filt_Nm[k];
-    lowPass(s.test_filt_Nm[k], l.T_est, p.torque_rate_filter_time_s, dt);
-    l.T_ahead = l.T_est + p.torque_landing_lead_s * (s.test_filt_Nm[k] - T_before) / dt;
+    if (!s.est_init) s.est_filt_Nm[k] = l.T_est;
+    const double T_before = s.est_filt_Nm[k];
+    lowPass(s.est_filt_Nm[k], l.T_est, p.torque_rate_filter_time_s, dt);
+    l.T_ahead = l.T_est + p.torque_landing_lead_s * (s.est_filt_Nm[k] - T_before) / dt;
     T_est_total += l.T_est;
   }
-  s.test_init = true;
+  s.est_init = true;
   o.front_torque_estimate_Nm = T_est_total;
   o.motor_speed_ref_rpm = w_ref_centre * kRpmPerRadps;
 }
 
-// ---- 11. Allocation: desired front torque from the rear's torque on the ground ----------------
-// Net engine torque = indicated (EEC1) - friction (EEC3) - the pump's own load (its stroke and
-// pressures: V_p dp / eta_hm, plus its charge pump and drag), through the engaged gear and the driveline: the rear wheels'
-// torque. The front gets T_r s / (1 - s): with s the front's share of the normal load, the
-// front and rear adhesion utilisation (traction / normal force) are equal.
-// The pump's load T_p = T_0 + a T_f: drag and the divider valve's loss do not scale with this
-// cycle's front torque; the motors' pressure does (dp = T_f / (c V_M) per loop, T_p = |u| dp /
-// eta_hm). Solved with the allocation below as one fixed point, not fed back from the last
-// cycle: that loop (gain ~0.5 in F1) rang with the engine governor at ~2 Hz.
 namespace {
 // The front's torque answers its target with the swashplate's lag and the torque loop's 1/k
 // (0.08 + 0.067 s): where the rear's torque falls (a take-up's end as the engine reaches its
@@ -150,6 +141,16 @@ double takeUpEnd(const EcuParams& p, EcuState& s, const Cycle& cy, double T_rear
   return std::fmin(T_rear, T_rear + s.takeup_w * (T_locked - T_rear));
 }
 }  // namespace
+
+// ---- 11. Allocation: desired front torque from the rear's torque on the ground ----------------
+// Net engine torque = indicated (EEC1) - friction (EEC3) - the pump's own load (its stroke and
+// pressures: V_p dp / eta_hm, plus its charge pump and drag), through the engaged gear and the driveline: the rear wheels'
+// torque. The front gets T_r s / (1 - s): with s the front's share of the normal load, the
+// front and rear adhesion utilisation (traction / normal force) are equal.
+// The pump's load T_p = T_0 + a T_f: drag and the divider valve's loss do not scale with this
+// cycle's front torque; the motors' pressure does (dp = T_f / (c V_M) per loop, T_p = |u| dp /
+// eta_hm). Solved with the allocation below as one fixed point, not fed back from the last
+// cycle: that loop (gain ~0.5 in F1) rang with the engine governor at ~2 Hz.
 
 void allocate(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy, EcuOutput& o) {
   const double dt = cy.dt, c = cy.c, accel = cy.accel, net_Nm = cy.net_Nm, T_est_total = cy.T_est_total;
