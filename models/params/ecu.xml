@@ -239,6 +239,8 @@
          source="[est] a falling rear torque is allocated this far ahead: the front's response, the swashplate's 0.08 s (pump.displacement_time_constant_s) plus the torque loop's 1/k = 0.067 s"/>
   <param name="ecu.rear_torque_rate_filter_time_s" value="0.03" min="0.001" max="1"
          source="[est] filter of the rear torque's rate for that lead: 3 control cycles spread EEC1's 1 % steps, 21 deg of lag at the 2 Hz driveline swing"/>
+  <param name="ecu.takeup_slip_band_rpm" value="15" min="0" max="1000"
+         source="[est] the transmission clutch counts as locked (no take-up to predict) below this slip, engine side: EEC1's 0.125 rpm counts and CCVS1's 1/256 km/h (x g / r, about 2 rpm in F1) well inside it; the value ecu.sync_band_rpm has, which it used before it had its own"/>
   <!-- The machine side of the link (plugins/hydrostatic/binding/ecu_link.h), not the ECU's calibration. -->
   <param name="ecu_link.ccvs1_wheel_radius_m" from="tyre.rolling_radius_m" value="0.66" min="0.1" max="3"
          source="the transmission ECU's tyre radius for the CCVS1 wheel-based speed (SPN 84) from its output shaft: = tyre.rolling_radius_m, docs/design.md 6 (0.66 m)"/>

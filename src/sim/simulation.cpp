@@ -16,10 +16,10 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
       fallLimit_(sc.params.get("sim.fall_limit_m")),
       maxDofSpeed_(sc.params.get("sim.max_dof_speed")),
       maxEngineRpm_(sc.params.get("sim.max_engine_speed_rpm")),
-      hillStart_(HillStartParams{sc.params.get("hill_start.inching_rate_pct_per_s"),
-                                 sc.params.get("hill_start.brake_release_time_s"),
-                                 sc.params.get("hill_start.spin_slip")}),
-      monitor_(sc.params) {
+      run_(HillStart(HillStartParams{sc.params.get("hill_start.inching_rate_pct_per_s"),
+                                     sc.params.get("hill_start.brake_release_time_s"),
+                                     sc.params.get("hill_start.spin_slip")}),
+           EventMonitor(sc.params)) {
   buildRoadProfile(sc_.terrain, sc_.params, sc_.file);  // as the scene builds it
   model_ = compileScene(sc, modelsDir);
   try {
@@ -29,7 +29,7 @@ Simulation::Simulation(const Scenario& sc, const std::string& modelsDir)
     frontDrive_ = makeFrontDrive(sc.hydraulics, model_, sc.params, sc.hydraulics_control);
     vehicle_->reset(model_, data_);
     if (frontDrive_) frontDrive_->reset(model_, data_);
-    posedQpos_.assign(data_->qpos, data_->qpos + model_->nq);  // reset() ran mj_forward on it
+    run_.posedQpos.assign(data_->qpos, data_->qpos + model_->nq);  // reset() ran mj_forward on it
   } catch (...) {
     if (data_) mj_deleteData(data_);
     mj_deleteModel(model_);
@@ -50,42 +50,20 @@ mjModel* Simulation::compileVisualModel() const {
 
 class Simulation::State {
  public:
-  State(const mjModel* m, const HillStart& h, const EventMonitor& e)
-      : model(m), data(mj_makeData(m)), hillStart(h), monitor(e) {}
+  State(const mjModel* m, const Run& r) : model(m), data(mj_makeData(m)), run(r) {}
   ~State() { mj_deleteData(data); }
   State(const State&) = delete;
   State& operator=(const State&) = delete;
   const mjModel* model;
   mjData* data;
   std::unique_ptr<Vehicle> vehicle;
-  std::vector<mjtNum> posedQpos;
-  HillStart hillStart;
-  bool hillStartOn = false;
-  FrontDriveSignals hyd;
-  std::array<double, kMaxDriveColumns> driveDetail{};
-  Signals signals;
-  std::size_t scheduleHint = 0;
-  InputOverride override_;
-  long steps = 0;
-  EventMonitor monitor;
-  bool settled = false;
-  double stepEndTime = 0;
+  Run run;
 };
 
 std::shared_ptr<const Simulation::State> Simulation::saveState() const {
-  auto s = std::make_shared<State>(model_, hillStart_, monitor_);
+  auto s = std::make_shared<State>(model_, run_);
   mj_copyData(s->data, model_, data_);
   s->vehicle = std::make_unique<Vehicle>(*vehicle_);
-  s->posedQpos = posedQpos_;
-  s->hillStartOn = hillStartOn_;
-  s->hyd = hyd_;
-  s->driveDetail = driveDetail_;
-  s->signals = signals_;
-  s->scheduleHint = scheduleHint_;
-  s->override_ = override_;
-  s->steps = steps_;
-  s->settled = settled_;
-  s->stepEndTime = stepEndTime_;
   return s;
 }
 
@@ -93,26 +71,15 @@ void Simulation::loadState(const State& s) {
   if (s.model != model_) throw std::invalid_argument("load_state: a state of another Simulation (expected one this Simulation saved)");
   mj_copyData(data_, model_, s.data);
   *vehicle_ = *s.vehicle;
-  posedQpos_ = s.posedQpos;
-  hillStart_ = s.hillStart;
-  hillStartOn_ = s.hillStartOn;
-  hyd_ = s.hyd;
-  driveDetail_ = s.driveDetail;
-  signals_ = s.signals;
-  scheduleHint_ = s.scheduleHint;
-  override_ = s.override_;
-  steps_ = s.steps;
-  monitor_ = s.monitor;
-  settled_ = s.settled;
-  stepEndTime_ = s.stepEndTime;
+  run_ = s.run;
 }
 
-// Every field saveState() copies, in one list.
+// Everything saveState() copies.
 template <class Ar>
 void Simulation::visit(Ar& ar) {
   visitData(ar, model_, data_);
-  ar(*vehicle_, posedQpos_, hillStart_, hillStartOn_, hyd_, driveDetail_, signals_, scheduleHint_, override_, steps_,
-     monitor_, settled_, stepEndTime_);
+  ar(*vehicle_);
+  run_.visit(ar);
 }
 template void Simulation::visit(ArchiveWriter&);
 template void Simulation::visit(ArchiveReader&);
@@ -149,55 +116,55 @@ void Simulation::settle() {
   }
   // The schedule starts at t = 0 with the machine resting on its tyres; states carry over.
   data_->time = 0;
-  steps_ = 0;
+  run_.steps = 0;
   vehicle_->afterStep(model_, data_);  // signals at t = 0
-  signals_ = vehicle_->signals();
-  signals_.hyd = hyd_;
-  signals_.drive_detail = driveDetail_;
+  run_.signals = vehicle_->signals();
+  run_.signals.hyd = run_.hyd;
+  run_.signals.drive_detail = run_.driveDetail;
   // The t = 0 row shows the schedule's inputs at t = 0, not the settle's held brakes; a hill
   // start begins as it settled, brakes held and the inching pedal down (hill_start.h).
-  signals_.in = inputsAt(nullptr);
-  if (signals_.in.hill_start) {
-    signals_.in.brake_pct = hold.brake_pct;
-    signals_.in.inching_pct = 100;
+  run_.signals.in = inputsAt(nullptr);
+  if (run_.signals.in.hill_start) {
+    run_.signals.in.brake_pct = hold.brake_pct;
+    run_.signals.in.inching_pct = 100;
   }
-  monitor_ = EventMonitor(sc_.params);
-  monitor_.begin(signals_);
-  settled_ = true;
+  run_.monitor = EventMonitor(sc_.params);
+  run_.monitor.begin(run_.signals);
+  run_.settled = true;
 }
 
 OperatorInputs Simulation::inputsAt(std::size_t* hint) const {
   OperatorInputs in = sc_.schedule.at(data_->time, hint);
-  override_.applyTo(in);
+  run_.override_.applyTo(in);
   return in;
 }
 
-void Simulation::step() { step(inputsAt(&scheduleHint_)); }
+void Simulation::step() { step(inputsAt(&run_.scheduleHint)); }
 
 void Simulation::step(const OperatorInputs& scheduled) {
   const double dt = model_->opt.timestep;
   OperatorInputs in = scheduled;
   if (in.hill_start) {
     // The operator acts on what the machine did in the last step (its brakes and wheel slip).
-    if (!hillStartOn_) hillStart_.reset();
-    const Signals& s = signals_;
+    if (!run_.hillStartOn) run_.hillStart.reset();
+    const Signals& s = run_.signals;
     const double brakeRear = s.brake_torque_Nm[RL_F] + s.brake_torque_Nm[RL_B] + s.brake_torque_Nm[RR_F] + s.brake_torque_Nm[RR_B];
     const double slipRear = 0.25 * (s.slip[RL_F] + s.slip[RL_B] + s.slip[RR_F] + s.slip[RR_B]);
-    hillStart_.apply(brakeRear, slipRear, dt, &in.brake_pct, &in.inching_pct);
+    run_.hillStart.apply(brakeRear, slipRear, dt, &in.brake_pct, &in.inching_pct);
   }
-  hillStartOn_ = in.hill_start;
+  run_.hillStartOn = in.hill_start;
   // Kept apart from data_->time: MuJoCo resets mjData (time 0) when it finds a bad state.
-  stepEndTime_ = data_->time + dt;
+  run_.stepEndTime = data_->time + dt;
   mj_step1(model_, data_);
-  mju_copy(posedQpos_.data(), data_->qpos, model_->nq);
+  mju_copy(run_.posedQpos.data(), data_->qpos, model_->nq);
   double pumpLoad = 0;
   if (frontDrive_) {
     FrontDriveInput fi;
     fi.dt_s = dt;
     fi.in = &in;
-    fi.prev = &signals_;
+    fi.prev = &run_.signals;
     fi.engine_speed_radps = vehicle_->engineSpeedRadps();
-    pumpLoad = frontDrive_->compute(model_, data_, fi, hyd_, driveDetail_.data());
+    pumpLoad = frontDrive_->compute(model_, data_, fi, run_.hyd, run_.driveDetail.data());
   }
   try {
     vehicle_->beforeStep(model_, data_, in, dt, pumpLoad);
@@ -206,21 +173,21 @@ void Simulation::step(const OperatorInputs& scheduled) {
   } catch (const std::exception& e) {
     // The powertrain and tyres reject non-finite states (std::invalid_argument): that is a
     // diverged simulation (exit 3 with the time), not a program error.
-    throw SimulationError(stepEndTime_, std::string("vehicle model: ") + e.what());
+    throw SimulationError(run_.stepEndTime, std::string("vehicle model: ") + e.what());
   }
   mj_step2(model_, data_);
   vehicle_->afterStep(model_, data_);
-  signals_ = vehicle_->signals();
-  signals_.hyd = hyd_;
-  signals_.drive_detail = driveDetail_;
-  ++steps_;
+  run_.signals = vehicle_->signals();
+  run_.signals.hyd = run_.hyd;
+  run_.signals.drive_detail = run_.driveDetail;
+  ++run_.steps;
   checkHealth();
-  if (settled_) monitor_.step(signals_);
+  if (run_.settled) run_.monitor.step(run_.signals);
 }
 
 void Simulation::checkHealth() {
   const mjData* d = data_;
-  const double t = stepEndTime_;
+  const double t = run_.stepEndTime;
   // MuJoCo resets the state when it finds NaN or huge values; its warning counters survive.
   auto dof = [&](int w) { return " (degree of freedom " + std::to_string(d->warning[w].lastinfo) + ")"; };
   if (d->warning[mjWARN_BADQPOS].number > 0)
@@ -236,7 +203,7 @@ void Simulation::checkHealth() {
   for (int i = 0; i < model_->nv; ++i)
     if (!std::isfinite(d->qvel[i]) || std::fabs(d->qvel[i]) > maxDofSpeed_)
       throw SimulationError(t, "runaway velocity in degree of freedom " + std::to_string(i));
-  const Signals& s = signals_;
+  const Signals& s = run_.signals;
   // Below the terrain by more than a wheel diameter: it fell off the edge of the world or
   // through the ground; nothing after that is meaningful.
   if (s.z_m < terrainHeight(sc_.terrain, s.x_m) - fallLimit_)

@@ -31,16 +31,16 @@ class Simulation {
   // first (std::invalid_argument), merged with what was set before.
   void overrideInputs(const InputOverride& o) {
     o.check();
-    override_.merge(o);
+    run_.override_.merge(o);
   }
-  void clearOverride() { override_ = InputOverride{}; }
+  void clearOverride() { run_.override_ = InputOverride{}; }
   // The inputs the next step() will use: the schedule's at this time under the override.
   OperatorInputs currentInputs() const { return inputsAt(nullptr); }
   // One step with given inputs (tests, rigs).
   void step(const OperatorInputs& in);
 
   double time() const { return data_->time; }
-  const Signals& signals() const { return signals_; }
+  const Signals& signals() const { return run_.signals; }
   bool hasFrontDrive() const { return frontDrive_ != nullptr; }
   // The physics model: the scene without the machine's drawn-only geoms (machine_mjcf.h).
   const mjModel* model() const { return model_; }
@@ -48,17 +48,17 @@ class Simulation {
   // The qpos that data()'s frames (xpos, xmat, geom and site frames) were computed from: the
   // positions at the last mj_step1, one step behind data()->qpos once mj_step2 has integrated.
   // A renderer poses its own model from these, so it draws what the physics saw.
-  const mjtNum* posedQpos() const { return posedQpos_.data(); }
+  const mjtNum* posedQpos() const { return run_.posedQpos.data(); }
   // The same scene with every geom of the MJCF, adjusted by the same parameters (mass, centre of
   // mass): the same bodies, joints and qpos layout, for renderers. Caller owns it.
   mjModel* compileVisualModel() const;
   Vehicle& vehicle() { return *vehicle_; }
   const Scenario& scenario() const { return sc_; }
-  long steps() const { return steps_; }
+  long steps() const { return run_.steps; }
   // The run monitor (event_monitor.h), fed every step after settle(): its open episodes (for a
   // HUD), and every event so far with what is still open closed at the present time.
-  const EventMonitor& monitor() const { return monitor_; }
-  std::vector<Event> events() const { return monitor_.eventsAt(data_->time); }
+  const EventMonitor& monitor() const { return run_.monitor; }
+  std::vector<Event> events() const { return run_.monitor.eventsAt(data_->time); }
 
   // Everything that evolves, copied (issue 26): MuJoCo's data (the front drive keeps its whole
   // state in d->userdata), the vehicle (powertrain, tyres, brakes, load car), the hill start, the
@@ -82,20 +82,31 @@ class Simulation {
   double fallLimit_, maxDofSpeed_, maxEngineRpm_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
-  std::vector<mjtNum> posedQpos_;
   std::unique_ptr<Vehicle> vehicle_;
   std::unique_ptr<FrontDrive> frontDrive_;
-  HillStart hillStart_;
-  bool hillStartOn_ = false;
-  FrontDriveSignals hyd_;
-  std::array<double, kMaxDriveColumns> driveDetail_{};
-  Signals signals_;
-  std::size_t scheduleHint_ = 0;
-  InputOverride override_;
-  long steps_ = 0;
-  EventMonitor monitor_;
-  bool settled_ = false;  // the monitor watches from t = 0 on
-  double stepEndTime_ = 0;  // simulated time at the end of the step in progress
+  // What a step changes besides mjData and the vehicle, in one place: saveState() and loadState()
+  // copy it whole, visit() (checkpoints) lists it once.
+  struct Run {
+    Run(const HillStart& h, const EventMonitor& m) : hillStart(h), monitor(m) {}
+    std::vector<mjtNum> posedQpos;
+    HillStart hillStart;
+    bool hillStartOn = false;
+    FrontDriveSignals hyd;
+    std::array<double, kMaxDriveColumns> driveDetail{};
+    Signals signals;
+    std::size_t scheduleHint = 0;
+    InputOverride override_;
+    long steps = 0;
+    EventMonitor monitor;
+    bool settled = false;      // the monitor watches from t = 0 on
+    double stepEndTime = 0;    // simulated time at the end of the step in progress
+    template <class Ar>
+    void visit(Ar& ar) {
+      ar(posedQpos, hillStart, hillStartOn, hyd, driveDetail, signals, scheduleHint, override_, steps, monitor, settled,
+         stepEndTime);
+    }
+  };
+  Run run_;
 };
 
 }  // namespace gs

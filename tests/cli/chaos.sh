@@ -57,6 +57,8 @@ wholeRows() {
 notComplete() { ! grep -q '"complete": true' "$1"; }
 # Waits (up to 30 s) until a file has bytes, so a kill lands inside the run, not before it.
 waitFor() { for _ in $(seq 300); do [ -s "$1" ] && return 0; sleep 0.1; done; return 1; }
+# Sends signal $1 to process $2 0.1-0.9 s from now (seeded), waits for it; returns its exit code.
+stopLater() { sleep "0.$((RANDOM % 9 + 1))"; kill -"$1" "$2"; wait "$2" 2> /dev/null; }
 
 # ---- SIGTERM at random times, twice
 for k in 1 2; do
@@ -64,9 +66,7 @@ for k in 1 2; do
   "$bin" run "$work/long.xml" -q -o "$d" 2> "$work/err" &
   pid=$!
   waitFor "$d/timeseries.csv"
-  sleep "0.$((RANDOM % 9 + 1))"
-  kill -TERM $pid
-  wait $pid
+  stopLater TERM $pid
   rc=$?
   [ $rc -eq 143 ] || fail "SIGTERM run $k: exit $rc (expected 143): $(cat "$work/err")"
   grep -q '"terminated": "SIGTERM"' "$d/summary.json" && notComplete "$d/summary.json" ||
@@ -84,9 +84,7 @@ grep -q '"complete": true' "$d/summary.json" || fail "short run not complete"
 pid=$!
 for _ in $(seq 300); do [ "$(head -1 "$d/timeseries.csv" 2>/dev/null | cut -c1-3)" = t_s ] && \
   [ $(wc -l < "$d/timeseries.csv") -gt 500 ] && break; sleep 0.1; done
-sleep "0.$((RANDOM % 9 + 1))"
-kill -KILL $pid
-wait $pid 2>/dev/null
+stopLater KILL $pid
 notComplete "$d/summary.json" || fail "kill -9: an older complete summary.json sits beside the new rows"
 grep -q '"in_progress": true' "$d/summary.json" || fail "kill -9: summary.json does not say in progress"
 ok "kill -9: the folder says in progress, not complete"
@@ -167,9 +165,7 @@ sed 's/base="short.xml"/base="long.xml"/' "$work/sweep.xml" > "$work/sweep_long.
 "$bin" sweep "$work/sweep_long.xml" -q -j 2 -o "$d" 2> "$work/err" &
 pid=$!
 waitFor "$d/runs/chaos_0000/timeseries.csv"
-sleep "0.$((RANDOM % 9 + 1))"
-kill -TERM $pid
-wait $pid
+stopLater TERM $pid
 rc=$?
 [ $rc -eq 143 ] || fail "SIGTERM sweep: exit $rc (expected 143): $(cat "$work/err")"
 [ -e "$d/shard.json" ] && fail "SIGTERM sweep: shard.json written (it marks a complete shard)"

@@ -188,6 +188,7 @@ struct EcuParams {
   double pump_lead_filter_time_s = 0;     // the pump lead's rates are filtered over this
   double rear_torque_lead_s = 0;          // a falling rear torque is taken this far ahead
   double rear_torque_rate_filter_time_s = 0;  //   along its rate filtered over this
+  double takeup_slip_band_rpm = 0;        // a transmission clutch slipping less than this has locked
 };
 
 // Inputs of one cycle: the latest J1939 frames and the ECU's own I/O.

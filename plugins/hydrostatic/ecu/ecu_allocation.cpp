@@ -79,9 +79,7 @@ void measureLoops(const EcuParams& p, EcuState& s, const EcuInput& in, Cycle& cy
     l.T_est = c * l.VM * dp_motor_bar * kPaPerBar - turning * p.front_friction_torque_Nm / nloops;
     // Where the torque is heading (the landing, ecu_torque_loop.cpp): its filtered rate.
     if (!s.est_init) s.est_filt_Nm[k] = l.T_est;
-    const double T_before = s.est_filt_Nm[k];
-    lowPass(s.est_filt_Nm[k], l.T_est, p.torque_rate_filter_time_s, dt);
-    l.T_ahead = l.T_est + p.torque_landing_lead_s * (s.est_filt_Nm[k] - T_before) / dt;
+    l.T_ahead = l.T_est + p.torque_landing_lead_s * rateOf(s.est_filt_Nm[k], l.T_est, p.torque_rate_filter_time_s, dt);
     T_est_total += l.T_est;
   }
   s.est_init = true;
@@ -99,10 +97,7 @@ namespace {
 double leadFalling(const EcuParams& p, EcuState& s, double T_rear, double dt) {
   if (!s.rear_init) s.rear_filt_Nm = T_rear;
   s.rear_init = true;
-  const double tf = p.rear_torque_rate_filter_time_s;
-  const double before = s.rear_filt_Nm;
-  lowPass(s.rear_filt_Nm, T_rear, tf, dt);
-  const double rate = (s.rear_filt_Nm - before) / dt;
+  const double rate = rateOf(s.rear_filt_Nm, T_rear, p.rear_torque_rate_filter_time_s, dt);
   return T_rear + p.rear_torque_lead_s * std::fmin(0.0, rate);
 }
 
@@ -122,10 +117,8 @@ double takeUpEnd(const EcuParams& p, EcuState& s, const Cycle& cy, double T_rear
   const double slip = cy.we - cy.v / p.wheel_radius_m * g;  // engine side [rad/s]
   if (!s.slip_init) s.slip_filt_radps = slip;
   s.slip_init = true;
-  const double before = s.slip_filt_radps;
-  lowPass(s.slip_filt_radps, slip, p.rear_torque_rate_filter_time_s, cy.dt);
-  const double rate = (s.slip_filt_radps - before) / cy.dt;
-  const double band = p.sync_band_rpm * kRadpsPerRpm;
+  const double rate = rateOf(s.slip_filt_radps, slip, p.rear_torque_rate_filter_time_s, cy.dt);
+  const double band = p.takeup_slip_band_rpm * kRadpsPerRpm;
   // How far into the last rear_torque_lead_s before the lock (0..1), held while the slip keeps
   // closing (its rate's counts flicker), dropped once it locks or opens again.
   const double ttl = rate < 0 ? slip / -rate : INFINITY;

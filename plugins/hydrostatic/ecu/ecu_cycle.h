@@ -25,6 +25,12 @@ inline double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > 
 inline double rampToward(double x, double target, double max_step) { return x + clamp(target - x, -max_step, max_step); }
 // First-order low pass, backward Euler: y follows x with time constant tau over a step dt.
 inline void lowPass(double& y, double x, double tau, double dt) { y += dt / (tau + dt) * (x - y); }
+// Low-passes x into y (lowPass) and returns the filtered signal's rate this cycle.
+inline double rateOf(double& y, double x, double tau, double dt) {
+  const double before = y;
+  lowPass(y, x, tau, dt);
+  return (y - before) / dt;
+}
 
 // States in which the hub clutches are commanded closed.
 inline bool clutched(AwdState s) {

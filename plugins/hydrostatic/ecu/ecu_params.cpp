@@ -132,6 +132,7 @@ EcuParams loadEcuParams(const ParamSet& ps, PumpCircuit circuit) {
   GS_ECU_SCALAR(torque_landing_lead_s);
   GS_ECU_SCALAR(pump_lead_filter_time_s);
   GS_ECU_SCALAR(rear_torque_lead_s);
+  GS_ECU_SCALAR(takeup_slip_band_rpm);
   GS_ECU_SCALAR(rear_torque_rate_filter_time_s);
 #undef GS_ECU_SCALAR
   p.geometry.articulation_to_rear_axle_m = get("articulation_to_rear_axle_m");
